@@ -1,0 +1,64 @@
+"""A ground-truth object of the virtual measurement facility.
+
+The truth is what the instruments measure and what estimates are graded against; no
+``fit`` function may read it.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Callable
+
+import numpy as np
+
+
+@dataclass(frozen=True, eq=False)
+class SurfaceMaps:
+    """Truth fields on the surface, as functions of position so they are mesh-independent.
+
+    Each callable takes points (P, 3) float64 in m (on or near the surface) and returns:
+    - ``mu``: (P,) Coulomb friction coefficient;
+    - ``roughness``: (P, 4) float64 rows ``(a1, a2, sigma, period_m)``: AR(2) coefficients
+      and innovation σ of μ̃ on the spatial step ``roughness_step``, and the period (m) of an
+      added periodic groove component (0 for none);
+    - ``albedo``: (P, 3) linear RGB in [0, 1];
+    - ``region``: (P,) int region label (e.g. 0 glazed, 1 unglazed, 2 rough band).
+    """
+
+    mu: Callable[[np.ndarray], np.ndarray]
+    roughness: Callable[[np.ndarray], np.ndarray]
+    albedo: Callable[[np.ndarray], np.ndarray]
+    region: Callable[[np.ndarray], np.ndarray]
+    region_names: tuple
+    roughness_step: float = 1e-4
+
+
+@dataclass(frozen=True, eq=False)
+class VirtualObject:
+    """Attributes
+    ----------
+    name : str
+    surface_vertices : (V, 3) float64, m; surface_faces : (F, 3) int64 — the watertight
+        true surface, z up, resting on the support plane z = 0
+    tet_nodes : (Nn, 3) float64, m; tets : (Nt, 4) int64 — the volume mesh for FEM truth;
+        every surface vertex is also a tet node: ``surface_node[i]`` is its node index
+    surface_node : (V,) int64
+    young : (Nt,) float64, Pa; poisson : (Nt,) float64; density : (Nt,) float64, kg/m³
+    rayleigh : (alpha 1/s, beta s): modal decay d = alpha/2 + beta ω²/2 (material damping)
+    fixed_nodes : (Nn,) bool, nodes held by the fixture (on the support)
+    maps : SurfaceMaps
+    material : str, the material's name
+    """
+
+    name: str
+    surface_vertices: np.ndarray
+    surface_faces: np.ndarray
+    tet_nodes: np.ndarray
+    tets: np.ndarray
+    surface_node: np.ndarray
+    young: np.ndarray
+    poisson: np.ndarray
+    density: np.ndarray
+    rayleigh: tuple
+    fixed_nodes: np.ndarray
+    maps: SurfaceMaps
+    material: str
