@@ -1,0 +1,46 @@
+# physcan: `make demo` installs everything and scans the demo objects; `make test` runs every test.
+PY      ?= python3
+VENV    := .venv
+VPY     := $(VENV)/bin/python
+STAMP   := $(VENV)/.installed
+NODEDIR := tools/gltf-validator
+SEED    ?= 1
+
+.PHONY: all install demo test bench clean node
+
+all: demo
+
+$(VPY):
+	$(PY) -m venv $(VENV)
+	$(VPY) -m pip install --quiet --upgrade pip
+
+$(STAMP): $(VPY) pyproject.toml constraints.txt
+	$(VPY) -m pip install --quiet -c constraints.txt -e '.[test]'
+	touch $(STAMP)
+
+$(NODEDIR)/node_modules/.installed: $(NODEDIR)/package.json $(NODEDIR)/package-lock.json
+	cd $(NODEDIR) && npm ci --no-audit --no-fund --loglevel=error
+	touch $@
+
+node: $(NODEDIR)/node_modules/.installed
+
+install: $(STAMP) node
+
+demo: install
+	$(VENV)/bin/physcan scan tiger --out models --seed $(SEED)
+	$(VENV)/bin/physcan scan pot --out models --seed $(SEED)
+	$(VENV)/bin/physcan info models/tiger.glb
+	$(VENV)/bin/physcan info models/pot.glb
+	@echo
+	@echo "Made models/tiger.glb and models/pot.glb (and their scan bundles in models/)."
+	@echo "Inspect:  $(VENV)/bin/physcan info models/pot.glb --json"
+	@echo "Report:   $(VENV)/bin/physcan report models/pot.glb models/pot.bundle --out models/pot-report  (open models/pot-report/index.html)"
+
+test: install
+	$(VENV)/bin/python -m pytest -q
+
+bench: install
+	@for b in benchmarks/*/run.py; do echo "== $$b"; $(VPY) $$b || exit 1; done
+
+clean:
+	rm -rf $(VENV) $(NODEDIR)/node_modules models build *.egg-info

@@ -1,0 +1,178 @@
+"""The ``physcan`` command: a thin layer over the Python API (typer + rich).
+
+Every subcommand has ``--help``; long work shows progress bars; ``--json`` prints one
+JSON object for scripts. Bad input exits with status 2 and a message naming the file,
+field, value and what is allowed.
+"""
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+from typing import Optional
+
+import typer
+
+from .errors import PhyscanError
+
+app = typer.Typer(add_completion=False, no_args_is_help=True,
+                  help="Scan the physical interaction behavior of 3-D objects into one .glb behavior model.")
+bundle_app = typer.Typer(no_args_is_help=True, help="Work with scan bundles (the measurement format).")
+app.add_typer(bundle_app, name="bundle")
+
+
+def _fail(err: Exception) -> None:
+    typer.secho(f"error: {err}", fg=typer.colors.RED, err=True)
+    raise typer.Exit(code=2)
+
+
+def _print_json(obj) -> None:
+    typer.echo(json.dumps(obj, indent=2, sort_keys=True, default=float))
+
+
+def _modalities(only: Optional[str]):
+    from .scan import MODALITIES
+    if only is None:
+        return MODALITIES
+    chosen = tuple(m.strip().replace("-", "_") for m in only.split(",") if m.strip())
+    bad = [m for m in chosen if m not in MODALITIES]
+    if bad:
+        raise PhyscanError(f"--only: {bad} unknown; allowed: {', '.join(MODALITIES)}")
+    return chosen
+
+
+@app.command()
+def scan(obj: str = typer.Argument(..., metavar="OBJECT", help="tiger, pot, or a watertight mesh file (PLY/OBJ/STL/glTF)"),
+         out: Path = typer.Option(..., "--out", help="output directory for OBJECT.glb and OBJECT.bundle/"),
+         seed: int = typer.Option(0, "--seed", help="seed of every random process (same seed, same bytes)"),
+         material: Optional[str] = typer.Option(None, "--material", help="material name for a user mesh (e.g. plastic, wood, steel)"),
+         young: Optional[float] = typer.Option(None, "--young", help="Young's modulus in Pa (overrides the material)"),
+         poisson: Optional[float] = typer.Option(None, "--poisson", help="Poisson ratio (overrides the material)"),
+         density: Optional[float] = typer.Option(None, "--density", help="density in kg/m³ (overrides the material)"),
+         only: Optional[str] = typer.Option(None, "--only", help="comma-separated modalities: deformation,contact_texture,sound"),
+         levels: int = typer.Option(2, "--levels", min=1, max=4, help="subdivision levels above the base mesh"),
+         base_vertices: int = typer.Option(150, "--base-vertices", min=20, help="vertices of the base (level-0) mesh"),
+         as_json: bool = typer.Option(False, "--json", help="print a JSON summary instead of progress bars")):
+    """Plan, acquire on the virtual facility, estimate, and write OBJECT.glb plus its scan bundle."""
+    from .facility.objects.registry import get_object
+    from .modelfile.summary import format_summary, summarize_model
+    from .progress import rich_progress
+    from .scan import scan_object
+    try:
+        params = {k: v for k, v in (("young", young), ("poisson", poisson), ("density", density)) if v is not None}
+        modalities = _modalities(only)
+        target = get_object(obj, material=material, **params)
+        with rich_progress(enabled=not as_json) as stage:
+            result = scan_object(target, out, seed=seed, modalities=modalities, levels=levels,
+                                 base_vertices=base_vertices, stage=stage)
+    except (PhyscanError, ValueError, FileNotFoundError) as err:
+        _fail(err)
+    summary = summarize_model(result.model)
+    if as_json:
+        _print_json({"model": str(result.model_path), "bundle": str(result.bundle_path),
+                     "seconds": result.seconds, "summary": summary})
+    else:
+        typer.echo(format_summary(summary))
+        typer.echo(f"\nwrote {result.model_path} and {result.bundle_path}/ "
+                   f"(acquire {result.seconds['acquire']} s, fit {result.seconds['fit']} s)")
+
+
+@app.command()
+def fit(bundle: Path = typer.Argument(..., help="scan bundle directory or .zip"),
+        out: Path = typer.Option(..., "--out", help="the behavior model to write (.glb)"),
+        as_json: bool = typer.Option(False, "--json", help="print the model summary as JSON")):
+    """Estimate a behavior model from any scan bundle (virtual or a real rig's)."""
+    from .bundle import bundle_hash, read_bundle
+    from .modelfile import write_model
+    from .modelfile.summary import format_summary, summarize_model
+    from .progress import rich_progress
+    from .scan import fit_bundle
+    if out.suffix.lower() != ".glb":
+        _fail(PhyscanError(f"--out {out}: the model file must end in .glb"))
+    try:
+        records = read_bundle(bundle)
+        with rich_progress(enabled=not as_json) as stage:
+            model = fit_bundle(records, stage=stage,
+                               bundle_id={"name": Path(bundle).name, "sha256": bundle_hash(bundle)})
+        write_model(model, out)
+    except (PhyscanError, ValueError, FileNotFoundError) as err:
+        _fail(err)
+    summary = summarize_model(model)
+    _print_json(summary) if as_json else typer.echo(format_summary(summary) + f"\nwrote {out}")
+
+
+@app.command()
+def info(model: Path = typer.Argument(..., help="behavior model (.glb)"),
+         as_json: bool = typer.Option(False, "--json", help="one JSON object: levels, geometry_source, deformation, contact_texture, sound, ...")):
+    """Describe a behavior model: levels, behaviors present, key figures, residuals, provenance."""
+    from .modelfile import read_model
+    from .modelfile.summary import format_summary, summarize_model
+    try:
+        summary = summarize_model(read_model(model))
+    except (PhyscanError, ValueError, FileNotFoundError) as err:
+        _fail(err)
+    _print_json(summary) if as_json else typer.echo(format_summary(summary))
+
+
+@bundle_app.command("validate")
+def bundle_validate(bundle: Path = typer.Argument(..., help="scan bundle directory or .zip"),
+                    as_json: bool = typer.Option(False, "--json", help="print the summary as JSON")):
+    """Check a scan bundle against its schema and every file it names; exit 2 with a clear error if bad."""
+    from .bundle import validate_bundle
+    try:
+        summary = validate_bundle(bundle)
+    except (PhyscanError, ValueError, FileNotFoundError) as err:
+        _fail(err)
+    if as_json:
+        _print_json(summary)
+    else:
+        typer.echo(f"{bundle}: valid")
+        for key, value in summary.items():
+            typer.echo(f"  {key}: {value}")
+
+
+@app.command()
+def validate(model: Path = typer.Argument(..., help="behavior model (.glb)"),
+             bundle: Path = typer.Argument(..., help="the scan bundle with held-out measurements"),
+             as_json: bool = typer.Option(False, "--json", help="print the figures as JSON")):
+    """Predict the bundle's held-out measurements from the model and report the error per modality."""
+    from .bundle import read_bundle
+    from .modelfile import read_model
+    from .validation import validate_model
+    try:
+        result = validate_model(read_model(model), read_bundle(bundle))
+    except (PhyscanError, ValueError, FileNotFoundError) as err:
+        _fail(err)
+    if as_json:
+        _print_json(result)
+        return
+    for name, figures in result.items():
+        typer.echo(f"{name}:")
+        for key, value in figures.items():
+            typer.echo(f"  {key}: {value}")
+
+
+@app.command()
+def report(model: Path = typer.Argument(..., help="behavior model (.glb)"),
+           bundle: Optional[Path] = typer.Argument(None, help="its scan bundle (adds validation and measured data)"),
+           out: Path = typer.Option(..., "--out", help="directory for index.html and the PNG figures")):
+    """Write an HTML page with the paper's figures for judging a scan."""
+    from .bundle import read_bundle
+    from .modelfile import read_model
+    from .progress import rich_progress
+    from .report import write_report
+    try:
+        with rich_progress() as stage:
+            page = write_report(read_model(model), read_bundle(bundle) if bundle else None, out,
+                                progress=stage("report"))
+    except (PhyscanError, ValueError, FileNotFoundError) as err:
+        _fail(err)
+    typer.echo(f"wrote {page}")
+
+
+def main() -> None:  # pragma: no cover - console entry
+    app()
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(app())

@@ -1,0 +1,37 @@
+"""Progress reporting shared by long-running stages.
+
+A stage reports through a plain callable ``progress(fraction_done, message)`` so library
+code stays free of any terminal library; the CLI supplies one backed by rich.
+"""
+from __future__ import annotations
+
+from contextlib import contextmanager
+from typing import Callable, Iterator
+
+Progress = Callable[[float, str], None]
+
+
+def null_progress(fraction: float, message: str = "") -> None:
+    """A progress sink that ignores everything (the library default)."""
+
+
+@contextmanager
+def rich_progress(enabled: bool = True) -> Iterator[Callable[[str], Progress]]:
+    """Yield ``stage(name) -> progress`` that draws one rich progress bar per stage.
+
+    With ``enabled=False`` (e.g. ``--json`` output) every stage gets ``null_progress``.
+    """
+    if not enabled:
+        yield lambda name: null_progress
+        return
+    from rich.progress import BarColumn, Progress as RichProgress, TextColumn, TimeElapsedColumn
+
+    with RichProgress(TextColumn("{task.description:<28}"), BarColumn(), TextColumn("{task.percentage:>3.0f}%"),
+                      TimeElapsedColumn(), TextColumn("{task.fields[note]}")) as bar:
+        def stage(name: str) -> Progress:
+            task = bar.add_task(name, total=1.0, note="")
+
+            def report(fraction: float, message: str = "") -> None:
+                bar.update(task, completed=min(max(float(fraction), 0.0), 1.0), note=message)
+            return report
+        yield stage

@@ -1,0 +1,62 @@
+"""The scan report: one HTML page with the paper's figures, for a person to judge a scan."""
+from __future__ import annotations
+
+import html
+import json
+from pathlib import Path
+
+from .bundle.records import ScanBundle
+from .modelfile.behavior import BehaviorModel
+
+
+def _figure_makers():
+    from .contact_texture.figure import figure_contact_texture
+    from .deformation.figure import figure_deformation
+    from .sound.figure import figure_sound
+    return {"deformation": figure_deformation, "contact_texture": figure_contact_texture,
+            "sound": figure_sound}
+
+
+def write_report(model: BehaviorModel, bundle: ScanBundle | None, out_dir, *, progress=None) -> Path:
+    """Write ``out_dir/index.html`` and its PNG figures; returns the HTML path.
+
+    Figures: the geometry levels (paper Fig. 3) and each present behavior's figure; with a
+    bundle, the validation table (held-out measurements predicted from the model).
+    """
+    from .geometry.figure import figure_geometry
+    from .modelfile.summary import summarize_model
+    from .validation import validate_model
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    summary = summarize_model(model)
+    sections = []
+    figure_geometry(model.mesh, out_dir / "geometry.png")
+    sections.append(("Geometry (paper Fig. 3)", "geometry.png", summary["geometry_source"]))
+    makers = _figure_makers()
+    steps = [n for n in makers if getattr(model, n) is not None]
+    for i, name in enumerate(steps):
+        png = f"{name}.png"
+        makers[name](model, bundle, out_dir / png)
+        sections.append((name.replace("_", " ").capitalize(), png, ""))
+        if progress:
+            progress((i + 1) / (len(steps) + 1), name)
+    validation = validate_model(model, bundle) if bundle is not None else None
+    missing = [n for n in makers if getattr(model, n) is None]
+    parts = [f"<h1>physcan scan report: {html.escape(model.name)}</h1>",
+             f"<p>Levels (vertices): {summary['levels']}. Geometry: {html.escape(summary['geometry_source'])}.</p>"]
+    if missing:
+        parts.append(f"<p><b>Not in this model:</b> {', '.join(m.replace('_', ' ') for m in missing)}.</p>")
+    for title, png, note in sections:
+        parts.append(f"<h2>{html.escape(title)}</h2><p>{html.escape(note)}</p><img src='{png}' style='max-width:100%'>")
+    if validation is not None:
+        parts.append("<h2>Validation against held-out measurements</h2><pre>"
+                     + html.escape(json.dumps(validation, indent=2, default=float)) + "</pre>")
+    parts.append("<h2>Model summary</h2><pre>" + html.escape(json.dumps(summary, indent=2, default=float)) + "</pre>")
+    page = "<!doctype html><meta charset='utf-8'><title>physcan report</title><body style='font-family:sans-serif;max-width:1100px;margin:auto'>" + "\n".join(parts) + "</body>"
+    target = out_dir / "index.html"
+    tmp = target.with_suffix(".html.tmp")
+    tmp.write_text(page, encoding="utf-8")
+    tmp.replace(target)
+    if progress:
+        progress(1.0, "done")
+    return target

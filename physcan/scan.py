@@ -1,0 +1,167 @@
+"""The scan pipeline: plan → acquire → write bundle → estimate → write model (paper §2).
+
+``acquire_bundle`` runs the virtual measurement facility against a ground-truth object
+and returns exactly the scan bundle a real rig would write; ``fit_bundle`` turns any
+bundle (virtual or real) into a BehaviorModel and never sees the truth; ``scan_object``
+chains them with the files on disk in between, so the model is always estimated from
+the bundle as read back from disk.
+"""
+from __future__ import annotations
+
+import hashlib
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from . import __version__
+from .bundle.records import ScanBundle, GeometryRecords
+from .modelfile.behavior import BehaviorModel
+from .progress import Progress, null_progress
+
+MODALITIES = ("deformation", "contact_texture", "sound")
+
+#: The default modalities and mesh settings per demo object (DESIGN.md: the tiger is the
+#: deformation object, the pot the texture and sound object; both get everything).
+DEFAULTS = {"levels": 2, "base_vertices": 150}
+
+
+def stage_seed(seed: int, stage: str) -> int:
+    """A stable, independent 32-bit seed for one stage, derived from the scan's seed."""
+    digest = hashlib.sha256(f"{int(seed)}:{stage}".encode()).digest()
+    return int.from_bytes(digest[:4], "little")
+
+
+def _acquirers():
+    from .facility.instruments import pinger, probe, rubber
+    return {
+        "deformation": (probe.plan_probes, probe.acquire_probes),
+        "contact_texture": (rubber.plan_rubs, rubber.acquire_rubs),
+        "sound": (pinger.plan_pings, pinger.acquire_pings),
+    }
+
+
+def _fitters():
+    from .contact_texture.fit import fit_contact_texture
+    from .deformation.fit import fit_deformation
+    from .sound.fit import fit_sound
+    return {"deformation": fit_deformation, "contact_texture": fit_contact_texture, "sound": fit_sound}
+
+
+def build_geometric_model(obj, *, levels: int = DEFAULTS["levels"],
+                          base_vertices: int = DEFAULTS["base_vertices"]):
+    """The multiresolution mesh every measurement is registered to.
+
+    Until range-scan reconstruction (paper §4) lands this is a simplified copy of the
+    true surface, and the bundle says so (``geometry.source = "simplified-truth"``).
+    """
+    from .geometry.multires import build_multires
+    return build_multires(obj.surface_vertices, obj.surface_faces, base_vertices=base_vertices,
+                          levels=levels, source="simplified-truth", vertex_color_fn=obj.maps.albedo)
+
+
+def acquire_bundle(obj, *, seed: int = 0, modalities=MODALITIES, levels: int = DEFAULTS["levels"],
+                   base_vertices: int = DEFAULTS["base_vertices"], stage=None) -> ScanBundle:
+    """Plan and acquire every modality on the virtual facility.
+
+    Parameters
+    ----------
+    obj : VirtualObject
+    seed : int, the scan's seed; each stage derives its own (``stage_seed``)
+    modalities : iterable of "deformation", "contact_texture", "sound"
+    levels, base_vertices : the geometric model's subdivision levels and base vertex count
+    stage : callable ``stage(name) -> Progress`` or None
+    """
+    stage = stage or (lambda name: null_progress)
+    unknown = sorted(set(modalities) - set(MODALITIES))
+    if unknown:
+        raise ValueError(f"modalities {unknown} unknown; allowed: {list(MODALITIES)}")
+    report = stage("geometry: model")
+    mesh = build_geometric_model(obj, levels=levels, base_vertices=base_vertices)
+    report(1.0, f"{mesh.level_vertex_counts} vertices")
+    geometry = GeometryRecords(level_vertices=mesh.vertices.astype(np.float64),
+                               level_faces=tuple(f.astype(np.int64) for f in mesh.level_faces),
+                               source=mesh.source,
+                               vertex_colors=None if mesh.vertex_colors is None
+                               else mesh.vertex_colors.astype(np.float64))
+    plans, records, instruments = {}, {}, {}
+    acquirers = _acquirers()
+    for name in MODALITIES:
+        if name not in modalities:
+            continue
+        plan_fn, acquire_fn = acquirers[name]
+        plans[name] = plan_fn(mesh, seed=stage_seed(seed, f"plan:{name}"))
+        records[name], used = acquire_fn(obj, mesh, plans[name], seed=stage_seed(seed, f"acquire:{name}"),
+                                         progress=stage(f"{name.replace('_', ' ')}: acquire"))
+        instruments.update(used)
+    manifest = {
+        "schema": "physcan-bundle",
+        "schema_version": "1.0",
+        "object": {"name": obj.name, "description": f"virtual {obj.name} ({obj.material})"},
+        "units": {"length": "m", "force": "N", "torque": "N*m", "time": "s", "frequency": "Hz",
+                  "pressure": "Pa", "mass": "kg", "angle": "rad"},
+        "frame": {"handedness": "right", "up": "+z", "support_plane_z": 0.0},
+        "created_by": {"software": f"physcan {__version__}", "facility": "virtual", "seed": int(seed)},
+        "instruments": instruments,
+        "plan": plans,
+    }
+    return ScanBundle(manifest=manifest, geometry=geometry, deformation=records.get("deformation"),
+                      contact_texture=records.get("contact_texture"), sound=records.get("sound"))
+
+
+def fit_bundle(bundle: ScanBundle, *, stage=None, bundle_id: dict | None = None) -> BehaviorModel:
+    """Estimate a BehaviorModel from a scan bundle (any rig's); reads no truth.
+
+    ``bundle_id`` (e.g. ``{"name": ..., "sha256": ...}``) is recorded in the provenance.
+    """
+    from .geometry.fit import fit_geometry
+    stage = stage or (lambda name: null_progress)
+    mesh = fit_geometry(bundle.geometry)
+    # No timings here: a model must be bit-identical for the same bundle.
+    parts, residuals = {}, {}
+    fitters = _fitters()
+    for name in MODALITIES:
+        if getattr(bundle, name) is None:
+            continue
+        parts[name] = fitters[name](bundle, mesh, progress=stage(f"{name.replace('_', ' ')}: fit"))
+        residuals[name] = parts[name].diagnostics
+    provenance = {"bundle": bundle_id or {"name": bundle.name},
+                  "software": f"physcan {__version__}",
+                  "geometry_source": mesh.source,
+                  "residuals": residuals,
+                  "created_by": bundle.manifest.get("created_by", {})}
+    return BehaviorModel(name=bundle.name, mesh=mesh, provenance=provenance, **parts)
+
+
+@dataclass(frozen=True)
+class ScanResult:
+    model_path: Path
+    bundle_path: Path
+    model: BehaviorModel
+    seconds: dict
+
+
+def scan_object(obj, out_dir, *, seed: int = 0, modalities=MODALITIES, levels: int = DEFAULTS["levels"],
+                base_vertices: int = DEFAULTS["base_vertices"], stage=None) -> ScanResult:
+    """Scan ``obj`` into ``out_dir/NAME.bundle/`` and ``out_dir/NAME.glb``.
+
+    The model is fitted from the bundle as read back from disk, exactly as
+    ``physcan fit`` would do it. Both files are written atomically.
+    """
+    from .bundle import bundle_hash, read_bundle, write_bundle
+    from .modelfile import write_model
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    t0 = time.perf_counter()
+    bundle = acquire_bundle(obj, seed=seed, modalities=modalities, levels=levels,
+                            base_vertices=base_vertices, stage=stage)
+    t1 = time.perf_counter()
+    bundle_path = write_bundle(bundle, out_dir / f"{obj.name}.bundle")
+    on_disk = read_bundle(bundle_path)
+    model = fit_bundle(on_disk, stage=stage,
+                       bundle_id={"name": bundle_path.name, "sha256": bundle_hash(bundle_path)})
+    t2 = time.perf_counter()
+    model_path = write_model(model, out_dir / f"{obj.name}.glb")
+    return ScanResult(model_path=Path(model_path), bundle_path=Path(bundle_path), model=model,
+                      seconds={"acquire": round(t1 - t0, 2), "fit": round(t2 - t1, 2)})
