@@ -1,0 +1,75 @@
+"""Write a BehaviorModel to one glTF 2.0 binary file (.glb), atomically (DESIGN.md).
+
+The model is checked first (:func:`~physcan.modelfile.check.check_model`), so nothing the
+reader would reject is ever written; the bytes go to a temporary file in the target's
+directory, which is then renamed over the target (``os.replace``): a failed write
+leaves any existing file untouched and no temporary file behind.
+"""
+from __future__ import annotations
+
+import os
+import tempfile
+from pathlib import Path
+
+from ..errors import ModelFileError
+from .behavior import BehaviorModel
+from .check import check_model
+from .encode import encode_model
+from .glb import write_glb
+
+
+def _generator() -> str:
+    from .. import __version__  # late: physcan/__init__ may import this module
+
+    return f"physcan {__version__}"
+
+
+def write_model(model: BehaviorModel, path) -> Path:
+    """Write ``model`` to ``path`` as a .glb with the ``PHYSCAN_behavior`` extension.
+
+    Parameters
+    ----------
+    model : BehaviorModel
+        Arrays must already have the documented dtypes (float32, uint32, uint8);
+        nothing is cast.
+    path : str or os.PathLike
+        Target file; its directory must exist. Conventionally ends in ``.glb``.
+
+    Returns
+    -------
+    Path, the written file.
+
+    Raises
+    ------
+    ModelFileError
+        A field with a wrong dtype, shape or value (names the field and what is
+        allowed), metadata that is not JSON, or a file over the 4 GiB GLB limit.
+
+    Notes
+    -----
+    Layout: docs/format.md. The Green's function U alone takes 36·n² bytes.
+    """
+    path = Path(path)
+    file = str(path)
+    if not isinstance(model, BehaviorModel):
+        raise ModelFileError(file, "model", type(model).__name__, "a physcan.modelfile.BehaviorModel")
+    if not path.parent.is_dir():
+        raise ModelFileError(file, "path", str(path.parent), "an existing directory")
+    check_model(file, model)
+    gltf, blobs, bin_length = encode_model(model, file, _generator())
+    mode = (path.stat().st_mode & 0o777) if path.exists() else 0o644
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        with os.fdopen(fd, "wb") as f:
+            write_glb(f, gltf, blobs, bin_length, file)
+            f.flush()
+            os.fsync(f.fileno())
+        os.chmod(tmp, mode)
+        os.replace(tmp, path)
+    except BaseException:
+        try:
+            os.unlink(tmp)
+        except FileNotFoundError:
+            pass
+        raise
+    return path
