@@ -1,0 +1,1 @@
+"""The JSON Schemas of bundle.json, one file per schema version (loaded with importlib.resources)."""
