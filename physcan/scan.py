@@ -62,7 +62,8 @@ def build_geometric_model(obj, *, levels: int = DEFAULTS["levels"],
 
 
 def acquire_bundle(obj, *, seed: int = 0, modalities=MODALITIES, levels: int = DEFAULTS["levels"],
-                   base_vertices: int = DEFAULTS["base_vertices"], stage=None) -> ScanBundle:
+                   base_vertices: int = DEFAULTS["base_vertices"], plan_options: dict | None = None,
+                   stage=None) -> ScanBundle:
     """Plan and acquire every modality on the virtual facility.
 
     Parameters
@@ -71,6 +72,8 @@ def acquire_bundle(obj, *, seed: int = 0, modalities=MODALITIES, levels: int = D
     seed : int, the scan's seed; each stage derives its own (``stage_seed``)
     modalities : iterable of "deformation", "contact_texture", "sound"
     levels, base_vertices : the geometric model's subdivision levels and base vertex count
+    plan_options : dict mapping a modality to keyword arguments of its plan function
+        (e.g. ``{"sound": {"repeats": 2}}``)
     stage : callable ``stage(name) -> Progress`` or None
     """
     stage = stage or (lambda name: null_progress)
@@ -91,7 +94,7 @@ def acquire_bundle(obj, *, seed: int = 0, modalities=MODALITIES, levels: int = D
         if name not in modalities:
             continue
         plan_fn, acquire_fn = acquirers[name]
-        plans[name] = plan_fn(mesh, seed=stage_seed(seed, f"plan:{name}"))
+        plans[name] = plan_fn(mesh, seed=stage_seed(seed, f"plan:{name}"), **(plan_options or {}).get(name, {}))
         records[name], used = acquire_fn(obj, mesh, plans[name], seed=stage_seed(seed, f"acquire:{name}"),
                                          progress=stage(f"{name.replace('_', ' ')}: acquire"))
         instruments.update(used)
@@ -143,7 +146,8 @@ class ScanResult:
 
 
 def scan_object(obj, out_dir, *, seed: int = 0, modalities=MODALITIES, levels: int = DEFAULTS["levels"],
-                base_vertices: int = DEFAULTS["base_vertices"], stage=None) -> ScanResult:
+                base_vertices: int = DEFAULTS["base_vertices"], plan_options: dict | None = None,
+                stage=None) -> ScanResult:
     """Scan ``obj`` into ``out_dir/NAME.bundle/`` and ``out_dir/NAME.glb``.
 
     The model is fitted from the bundle as read back from disk, exactly as
@@ -155,7 +159,7 @@ def scan_object(obj, out_dir, *, seed: int = 0, modalities=MODALITIES, levels: i
     out_dir.mkdir(parents=True, exist_ok=True)
     t0 = time.perf_counter()
     bundle = acquire_bundle(obj, seed=seed, modalities=modalities, levels=levels,
-                            base_vertices=base_vertices, stage=stage)
+                            base_vertices=base_vertices, plan_options=plan_options, stage=stage)
     t1 = time.perf_counter()
     bundle_path = write_bundle(bundle, out_dir / f"{obj.name}.bundle")
     on_disk = read_bundle(bundle_path)

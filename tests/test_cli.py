@@ -1,0 +1,82 @@
+"""The physcan command: --help everywhere, info --json truthful, bad input exits 2 and writes nothing."""
+import json
+
+import numpy as np
+import pytest
+from typer.testing import CliRunner
+
+from physcan.cli import app
+from physcan.contact_texture.model import ContactTexture
+from physcan.geometry.model import MultiresMesh
+from physcan.geometry.subdivide import subdivide_midpoint
+from physcan.modelfile import write_model
+from physcan.modelfile.behavior import BehaviorModel
+from physcan.sound.model import ModalModel
+
+runner = CliRunner()
+
+
+def _octahedron():
+    v = np.array([[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1]], float) * 0.05
+    f = np.array([[0, 2, 4], [2, 1, 4], [1, 3, 4], [3, 0, 4], [2, 0, 5], [1, 2, 5], [3, 1, 5], [0, 3, 5]])
+    v1, f1 = subdivide_midpoint(v, f)
+    return MultiresMesh(vertices=v1.astype(np.float32), source="user-mesh",
+                        level_faces=(f.astype(np.uint32), f1.astype(np.uint32)))
+
+
+@pytest.fixture
+def sound_only_model(tmp_path):
+    mesh = _octahedron()
+    sound = ModalModel(frequencies=np.array([440.0, 1250.0], np.float32),
+                       decay_rates=np.array([3.0, 9.0], np.float32),
+                       gains=np.array([[1.0, 0.5, 0.2], [0.1, 0.7, 0.3]], np.float32),
+                       vertex_ids=np.array([0, 2, 4], np.uint32), sample_rate=44100.0)
+    path = tmp_path / "sound_only.glb"
+    write_model(BehaviorModel(name="octa", mesh=mesh, sound=sound), path)
+    return path
+
+
+@pytest.mark.parametrize("command", [[], ["scan"], ["fit"], ["info"], ["validate"], ["report"],
+                                     ["bundle"], ["bundle", "validate"]])
+def test_every_command_has_help(command):
+    result = runner.invoke(app, command + ["--help"])
+    assert result.exit_code == 0, result.output
+    assert "Usage" in result.output
+
+
+def test_info_json_reports_present_behaviors_and_nulls_absent_ones(sound_only_model):
+    result = runner.invoke(app, ["info", str(sound_only_model), "--json"])
+    assert result.exit_code == 0, result.output
+    info = json.loads(result.output)
+    assert info["levels"] == [6, 18]
+    assert info["geometry_source"] == "user-mesh"
+    assert info["deformation"] is None and info["contact_texture"] is None
+    assert info["sound"]["modes"] == 2 and info["sound"]["vertices"] == 3
+    assert info["sound"]["frequency_range_hz"] == pytest.approx([440.0, 1250.0])
+
+
+def test_info_on_a_non_glb_file_exits_2_with_the_file_named(tmp_path):
+    bad = tmp_path / "notes.glb"
+    bad.write_text("hello")
+    result = runner.invoke(app, ["info", str(bad)])
+    assert result.exit_code == 2
+    assert "notes.glb" in result.output
+
+
+def test_fit_of_a_missing_bundle_exits_2_and_writes_nothing(tmp_path):
+    out = tmp_path / "m.glb"
+    result = runner.invoke(app, ["fit", str(tmp_path / "nope.bundle"), "--out", str(out)])
+    assert result.exit_code == 2
+    assert not out.exists() and list(tmp_path.iterdir()) == []
+
+
+def test_fit_rejects_an_output_that_is_not_glb(tmp_path):
+    result = runner.invoke(app, ["fit", str(tmp_path), "--out", str(tmp_path / "m.gltf")])
+    assert result.exit_code == 2 and ".glb" in result.output
+
+
+def test_scan_of_an_unknown_object_lists_the_allowed_names(tmp_path):
+    result = runner.invoke(app, ["scan", "teapot", "--out", str(tmp_path / "o")])
+    assert result.exit_code == 2
+    assert "tiger" in result.output and "pot" in result.output
+    assert not (tmp_path / "o").exists()

@@ -1,0 +1,56 @@
+"""The scan pipeline end to end on a small virtual object: plan → acquire → bundle → fit → .glb."""
+import hashlib
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from physcan.bundle import read_bundle
+from physcan.facility.objects.block import make_block
+from physcan.modelfile import read_model
+from physcan.scan import scan_object
+
+#: small plans so the whole pipeline runs in seconds
+SMALL = {"deformation": {"repeats": 6}, "contact_texture": {}, "sound": {"repeats": 2}}
+
+
+def _scan(tmp_path: Path, seed: int, name: str):
+    obj = make_block(material="rubber")
+    return scan_object(obj, tmp_path / name, seed=seed, levels=1, base_vertices=40, plan_options=SMALL)
+
+
+def _digest_tree(root: Path) -> dict:
+    return {str(p.relative_to(root)): hashlib.sha256(p.read_bytes()).hexdigest()
+            for p in sorted(root.rglob("*")) if p.is_file()}
+
+
+@pytest.fixture(scope="module")
+def two_scans(tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("scan")
+    return _scan(tmp, 7, "a"), _scan(tmp, 7, "b"), tmp
+
+
+def test_scan_writes_a_model_with_every_behavior(two_scans):
+    result, _, _ = two_scans
+    model = read_model(result.model_path)
+    assert model.deformation is not None and model.contact_texture is not None and model.sound is not None
+    assert model.mesh.source == "simplified-truth"
+    bundle = read_bundle(result.bundle_path)
+    assert bundle.geometry.level_vertices.shape[0] == model.mesh.level_vertex_counts[-1]
+    assert model.provenance["bundle"]["sha256"]
+
+
+def test_same_seed_gives_bit_identical_bundle_and_model(two_scans):
+    a, b, _ = two_scans
+    assert _digest_tree(a.bundle_path) == _digest_tree(b.bundle_path)
+    assert a.model_path.read_bytes() == b.model_path.read_bytes()
+
+
+def test_different_seed_gives_different_measurements(two_scans, tmp_path):
+    a, _, _ = two_scans
+    c = _scan(tmp_path, 8, "c")
+    da, dc = _digest_tree(a.bundle_path), _digest_tree(c.bundle_path)
+    assert da.keys() == dc.keys()
+    changed = [k for k in da if da[k] != dc[k]]
+    assert any(k.startswith("sound/") for k in changed)
+    assert any(k.startswith("deformation/") for k in changed)
