@@ -1,0 +1,112 @@
+"""The paper's Fig. 3: reference (raw) mesh, base level and finest level, side by side.
+
+Off-screen matplotlib (Agg canvas, no pyplot state): each mesh is drawn as a
+``Poly3DCollection`` of its front-facing triangles (back faces culled: the meshes are
+closed), flat shaded by one directional light, with equal axis scales. Per-vertex colours,
+when the model has them, are averaged per face and shaded the same way.
+"""
+from __future__ import annotations
+
+import os
+import tempfile
+from pathlib import Path
+
+import numpy as np
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
+from mpl_toolkits.mplot3d.art3d import Poly3DCollection
+
+from physcan.geometry.model import MultiresMesh
+
+_ELEV, _AZIM = 20.0, -60.0
+_AMBIENT = 0.3
+_BASE_RGB = {"reference": (0.80, 0.62, 0.45), "model": (0.60, 0.70, 0.85)}
+
+
+def figure_geometry(
+    mesh: MultiresMesh,
+    path: str | os.PathLike,
+    reference: tuple[np.ndarray, np.ndarray] | None = None,
+    dpi: int = 110,
+) -> Path:
+    """Write a PNG of the reference mesh (if given), level 0 and the finest level.
+
+    Parameters
+    ----------
+    mesh : MultiresMesh
+        The geometric model.
+    path : str or PathLike
+        Output PNG; written atomically (temporary file, then rename).
+    reference : ((V, 3) float m, (F, 3) int), optional
+        The reference or raw scan mesh, drawn first.
+    dpi : int
+        Resolution; each panel is 4 × 4 inches.
+
+    Returns
+    -------
+    Path
+        The written file.
+
+    Raises
+    ------
+    ValueError
+        If ``reference`` is not a (vertices (V, 3), faces (F, 3)) pair.
+    """
+    panels = []
+    if reference is not None:
+        if len(reference) != 2:
+            raise ValueError("reference must be a (vertices, faces) pair")
+        rv, rf = np.asarray(reference[0], dtype=np.float64), np.asarray(reference[1], dtype=np.int64)
+        if rv.ndim != 2 or rv.shape[1] != 3 or rf.ndim != 2 or rf.shape[1] != 3:
+            raise ValueError(f"reference must be ((V, 3), (F, 3)); got {rv.shape}, {rf.shape}")
+        panels.append(("reference mesh", rv, rf, None, _BASE_RGB["reference"]))
+    levels = [0, mesh.levels - 1] if mesh.levels > 1 else [0]
+    for l in levels:
+        v, f = mesh.level(l)
+        colors = None if mesh.vertex_colors is None else mesh.vertex_colors[: len(v)]
+        panels.append((f"level {l}", v.astype(np.float64), f.astype(np.int64), colors, _BASE_RGB["model"]))
+
+    fig = Figure(figsize=(4.0 * len(panels), 4.3), dpi=dpi)
+    FigureCanvasAgg(fig)
+    for k, (name, v, f, colors, rgb) in enumerate(panels):
+        ax = fig.add_subplot(1, len(panels), k + 1, projection="3d")
+        _draw(ax, v, f, colors, rgb)
+        ax.set_title(f"{name}\n{len(v):,} vertices, {len(f):,} faces", fontsize=10)
+    fig.subplots_adjust(left=0.0, right=1.0, bottom=0.0, top=0.9, wspace=0.0)
+    out = Path(path)
+    fd, tmp = tempfile.mkstemp(suffix=".png", dir=out.parent if str(out.parent) else ".")
+    os.close(fd)
+    try:
+        fig.savefig(tmp, format="png")
+        os.replace(tmp, out)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.remove(tmp)
+        raise
+    return out
+
+
+def _draw(ax, v, f, colors, rgb):
+    """Front-facing, flat-shaded triangles of one mesh on a 3-D axis with equal scales."""
+    e, a = np.radians(_ELEV), np.radians(_AZIM)
+    eye = np.array([np.cos(e) * np.cos(a), np.cos(e) * np.sin(a), np.sin(e)])
+    light = eye + np.array([0.0, 0.0, 0.8]) + 0.5 * np.cross([0.0, 0.0, 1.0], eye)
+    light /= np.linalg.norm(light)
+    tri = v[f]
+    n = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
+    n /= np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-30)
+    front = n @ eye > 0
+    shade = _AMBIENT + (1 - _AMBIENT) * np.clip(n[front] @ light, 0.0, 1.0)
+    base = np.broadcast_to(np.asarray(rgb, dtype=np.float64), (int(front.sum()), 3))
+    if colors is not None:
+        base = np.asarray(colors, dtype=np.float64)[f[front]].mean(axis=1)
+    face_rgb = np.clip(base * shade[:, None], 0.0, 1.0)
+    ax.add_collection3d(Poly3DCollection(tri[front], facecolors=face_rgb, edgecolors=face_rgb, linewidths=0.3))
+    lo, hi = v.min(axis=0), v.max(axis=0)
+    centre, half = 0.5 * (lo + hi), 0.5 * float(np.max(hi - lo))
+    ax.set_xlim(centre[0] - half, centre[0] + half)
+    ax.set_ylim(centre[1] - half, centre[1] + half)
+    ax.set_zlim(centre[2] - half, centre[2] + half)
+    ax.set_box_aspect((1, 1, 1))
+    ax.view_init(elev=_ELEV, azim=_AZIM)
+    ax.set_axis_off()

@@ -1,0 +1,69 @@
+"""Sampled distances between two surfaces, for tests and benchmarks.
+
+Points are sampled uniformly by area on each surface (trimesh, seeded) and their exact
+closest points found on the other (``trimesh.proximity.closest_point``); the statistics
+are taken over both directions together, so the measure is symmetric.
+"""
+from __future__ import annotations
+
+import numpy as np
+import trimesh
+
+
+def surface_distance(
+    v: np.ndarray,
+    f: np.ndarray,
+    ref_v: np.ndarray,
+    ref_f: np.ndarray,
+    samples: int = 20000,
+    seed: int = 0,
+) -> dict:
+    """Symmetric sampled distance between surface (v, f) and a reference (ref_v, ref_f).
+
+    Parameters
+    ----------
+    v, ref_v : (V, 3) float, m
+        Vertices of the two surfaces.
+    f, ref_f : (F, 3) int
+        Their triangles.
+    samples : int
+        Points sampled on each surface (≥ 1).
+    seed : int
+        Seed of the sampling; the same seed gives the same numbers.
+
+    Returns
+    -------
+    dict
+        ``rms_m``, ``mean_m``: root-mean-square and mean of the 2 × ``samples`` point
+        distances, m; ``hausdorff_m``: their maximum (a sampled, one-sided-per-point
+        estimate of the Hausdorff distance, a lower bound of the true one), m.
+
+    Raises
+    ------
+    ValueError
+        On empty meshes or ``samples`` < 1.
+    """
+    if int(samples) < 1:
+        raise ValueError(f"samples must be ≥ 1; got {samples!r}")
+    a = _mesh(v, f, "v, f")
+    b = _mesh(ref_v, ref_f, "ref_v, ref_f")
+    rng = np.random.default_rng(seed)
+    seeds = rng.integers(0, 2**31 - 1, size=2)
+    pa, _ = trimesh.sample.sample_surface(a, int(samples), seed=int(seeds[0]))
+    pb, _ = trimesh.sample.sample_surface(b, int(samples), seed=int(seeds[1]))
+    _, da, _ = trimesh.proximity.closest_point(b, pa)
+    _, db, _ = trimesh.proximity.closest_point(a, pb)
+    d = np.concatenate([da, db])
+    return {
+        "rms_m": float(np.sqrt(np.mean(d**2))),
+        "hausdorff_m": float(d.max()),
+        "mean_m": float(d.mean()),
+    }
+
+
+def _mesh(v, f, name) -> trimesh.Trimesh:
+    v = np.asarray(v, dtype=np.float64)
+    f = np.asarray(f, dtype=np.int64)
+    if v.ndim != 2 or v.shape[1] != 3 or f.ndim != 2 or f.shape[1] != 3 or len(f) == 0:
+        raise ValueError(f"{name} must be (V, 3) vertices and non-empty (F, 3) faces; got {v.shape}, {f.shape}")
+    return trimesh.Trimesh(v, f, process=False, validate=False)
