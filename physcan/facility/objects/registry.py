@@ -1,0 +1,36 @@
+"""Ground-truth objects by name ("tiger", "pot", "block") or by mesh file path."""
+from __future__ import annotations
+
+from pathlib import Path
+
+from physcan.facility.objects.block import make_block
+from physcan.facility.objects.pot import make_pot
+from physcan.facility.objects.tiger import make_tiger
+from physcan.facility.objects.user_mesh import SUFFIXES, load_user_object
+from physcan.facility.objects.virtual_object import VirtualObject
+
+OBJECTS = {"tiger": make_tiger, "pot": make_pot, "block": make_block}
+
+
+def get_object(name_or_path, material=None, **params) -> VirtualObject:
+    """The named built-in object (``params`` go to its maker, e.g. ``resolution``), or a user
+    mesh file loaded with ``material`` (default "plastic"). Deterministic.
+
+    Raises
+    ------
+    ValueError
+        For an unknown name (the message lists the allowed names), or a ``material`` given
+        for the tiger or pot (their materials are part of the truth).
+    """
+    key = str(name_or_path)
+    if key in OBJECTS:
+        if material is not None:
+            if key != "block":
+                raise ValueError(f"material={material!r} cannot be set for {key!r}; "
+                                 "its material is fixed (use a mesh path or 'block')")
+            params["material"] = material
+        return OBJECTS[key](**params)
+    if Path(key).suffix.lower() in SUFFIXES:
+        return load_user_object(key, "plastic" if material is None else material)
+    raise ValueError(f"unknown object {key!r}; allowed: {', '.join(OBJECTS)} or a mesh file "
+                     f"path ending in {', '.join(SUFFIXES)}")
