@@ -47,7 +47,7 @@ def test_force_follows_coulomb_model_on_flat_top(setup):
     plan = plan_rubs_at(mesh, [v, v], seed=3, normal_force=0.8)
     recs, inst = acquire_rubs(obj, mesh, plan, seed=1)
     r = recs.rubs[0]
-    f = calibrate_force(r.force_raw, {"instruments": inst})[:, :3]
+    f = -calibrate_force(r.force_raw, {"instruments": inst})[:, :3]  # reaction on the probe (bundle records the force on the object)
     assert abs(np.median(f[:, 2]) - 0.8) < 0.03          # normal force held near nominal
     d = r.path[-1] - r.path[0]
     d /= np.linalg.norm(d)

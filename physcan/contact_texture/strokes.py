@@ -1,0 +1,111 @@
+"""Split one rub record into its forward and reverse strokes and match them point by point.
+
+A rub's samples are calibrated (``calibrate_force``), checked, and given an arc coordinate
+s (m) along the planned path's axis. Matched points are the bins [kΔ, (k+1)Δ) of s (Δ the
+spatial step, k integer, s = 0 at the planned start) over the stretch both strokes covered; each bin holds the mean forward force f⁺, the
+mean reverse force f⁻ and the mean position (paper §6: "at any point along the path, we then
+have a force value f⁺ … and another value f⁻").
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from physcan.bundle.calibration import calibrate_force
+
+MIN_OVERLAP_FRACTION = 0.5     # of the planned path length
+MIN_SAMPLES_PER_BIN = 1
+
+
+@dataclass(frozen=True, eq=False)
+class RubSignals:
+    """rub_id, vertex; direction (3,) unit planned path axis; origin (3,) m path start;
+    per sample: s (T,) m, position (T, 3) m, force (T, 3) N, stroke (T,) ±1;
+    matched bins: s_bin (K,) m bin centres, x_bin (K, 3) m, f_plus (K, 3) N, f_minus (K, 3) N."""
+
+    rub_id: int
+    vertex: int
+    direction: np.ndarray
+    origin: np.ndarray
+    s: np.ndarray
+    position: np.ndarray
+    force: np.ndarray
+    stroke: np.ndarray
+    s_bin: np.ndarray
+    x_bin: np.ndarray
+    f_plus: np.ndarray
+    f_minus: np.ndarray
+
+
+def _bin_mean(values, idx, n):
+    out = np.zeros((n,) + values.shape[1:])
+    cnt = np.bincount(idx, minlength=n).astype(np.float64)
+    for j in range(values.shape[1]):
+        out[:, j] = np.bincount(idx, weights=values[:, j], minlength=n)
+    return out / np.maximum(cnt, 1)[:, None], cnt
+
+
+def split_rub(rub, manifest: dict, step: float) -> RubSignals:
+    """Calibrate and match one RubRecord on bins of width ``step`` (m).
+
+    Raises
+    ------
+    ValueError
+        Naming the rub: NaN/inf in forces or positions, a non-positive normal force, a
+        missing stroke, or forward and reverse strokes that do not overlap.
+    """
+    rid = f"rub {rub.rub_id} (vertex {rub.vertex})"
+    if not (np.isfinite(rub.normal_force) and rub.normal_force > 0):
+        raise ValueError(f"{rid}: normal_force={rub.normal_force!r} N; must be > 0")
+    raw = np.asarray(rub.force_raw, dtype=np.float64)
+    pos = np.asarray(rub.position, dtype=np.float64)
+    stroke = np.asarray(rub.stroke)
+    if raw.ndim != 2 or raw.shape[1] != 6 or len(pos) != len(raw) or len(stroke) != len(raw):
+        raise ValueError(f"{rid}: force_raw {raw.shape}, position {pos.shape}, stroke "
+                         f"{stroke.shape}; need (T, 6), (T, 3), (T,)")
+    if not np.all(np.isfinite(raw)):
+        raise ValueError(f"{rid}: force_raw contains NaN or inf at "
+                         f"{int(np.sum(~np.isfinite(raw)))} entries; allowed: finite values")
+    if not np.all(np.isfinite(pos)):
+        raise ValueError(f"{rid}: position contains NaN or inf; allowed: finite values")
+    # the bundle records the force on the object; the paper's f is the reaction on the probe
+    f = -calibrate_force(raw, manifest)[:, :3]
+    fwd, rev = stroke == 1, stroke == -1
+    if fwd.sum() < 4 or rev.sum() < 4:
+        raise ValueError(f"{rid}: needs a forward (+1) and a reverse (−1) stroke; got "
+                         f"{int(fwd.sum())} forward and {int(rev.sum())} reverse samples")
+    path = np.asarray(rub.path, dtype=np.float64)
+    d = path[-1] - path[0]
+    length = float(np.linalg.norm(d))
+    if not length > 0:
+        raise ValueError(f"{rid}: planned path has zero length")
+    d /= length
+    s = (pos - path[0]) @ d
+    t = np.asarray(rub.t, dtype=np.float64)
+    for m in (fwd, rev):   # constant controlled speed: a smooth s(t) removes encoder noise, which
+        c = np.polyfit(t[m] - t[m].mean(), s[m], 2)   # would otherwise blur the Δ bins (an MA bias)
+        s[m] = np.polyval(c, t[m] - t[m].mean())
+    if np.median(np.abs(np.linalg.norm(f, axis=1))) < 1e-3 * rub.normal_force:
+        raise ValueError(f"{rid}: measured contact force is ~0 N (no contact?)")
+    lo = max(s[fwd].min(), s[rev].min())
+    hi = min(s[fwd].max(), s[rev].max())
+    if hi - lo < MIN_OVERLAP_FRACTION * length:
+        raise ValueError(f"{rid}: forward and reverse strokes do not overlap: common stretch "
+                         f"{max(hi - lo, 0) * 1e3:.3g} mm of a {length * 1e3:.3g} mm path "
+                         f"(need ≥ {MIN_OVERLAP_FRACTION:.0%})")
+    lo = np.ceil(lo / step) * step   # bins on the plan's grid s = kΔ from the path start
+    nb = max(int(np.floor((hi - lo) / step)), 1)
+    edges_lo = lo
+    keep = (s >= lo) & (s < lo + nb * step)
+    idx = np.clip(((s - edges_lo) / step).astype(np.int64), 0, nb - 1)
+    mf = keep & fwd
+    mr = keep & rev
+    fp, cp = _bin_mean(f[mf], idx[mf], nb)
+    fm, cm = _bin_mean(f[mr], idx[mr], nb)
+    xb, _ = _bin_mean(pos[keep], idx[keep], nb)
+    ok = (cp >= MIN_SAMPLES_PER_BIN) & (cm >= MIN_SAMPLES_PER_BIN)
+    sb = lo + (np.arange(nb) + 0.5) * step
+    return RubSignals(rub_id=int(rub.rub_id), vertex=int(rub.vertex), direction=d,
+                      origin=path[0], s=s, position=pos, force=f, stroke=stroke,
+                      s_bin=sb[ok], x_bin=xb[ok], f_plus=fp[ok], f_minus=fm[ok])

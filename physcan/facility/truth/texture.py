@@ -1,0 +1,118 @@
+"""Ground-truth contact texture: friction μ_e(x) along a path on the true surface (paper §6).
+
+Truth, for grading and for the rubbing instrument only — no ``fit`` may call this module.
+From ``obj.maps``: μ(x) is ``maps.mu``; the roughness row (a1, a2, σ, period_m) at the path's
+middle defines μ̃ on the grid s_k = kΔ (Δ = ``maps.roughness_step``) along the path's arc
+coordinate s:
+
+    μ̃(k) = a1 μ̃(k−1) + a2 μ̃(k−2) + σ ε(k)  +  G σ sin(2π kΔ / period_m + φ)  (period_m > 0)
+
+with the groove amplitude G = ``GROOVE_AMPLITUDE_PER_SIGMA``; μ_e(x) = μ(x) + μ̃(s(x)), μ̃ held
+constant on each cell [kΔ, (k+1)Δ) of the arc coordinate s measured from the rub's planned
+start point (the roughness is defined at the resolution Δ; a linear interpolation would add
+an MA part that no AR(p) on the same step reproduces). The same realisation serves every stroke of one rub, so
+forward and reverse strokes feel the same surface. Also the true surface normal (Phong
+interpolation of crease-aware corner normals) and the true per-vertex model on a mesh.
+"""
+from __future__ import annotations
+
+import numpy as np
+import trimesh
+
+from physcan.contact_texture.ar import ar_to_reflection, stable_reflection
+from physcan.contact_texture.model import ContactTexture
+
+GROOVE_AMPLITUDE_PER_SIGMA = 2.0
+CREASE_ANGLE_DEG = 30.0
+_BURN_IN = 200
+_CACHE: dict = {}
+
+
+def _surface(obj):
+    key = id(obj.surface_faces)
+    if key not in _CACHE:
+        tm = trimesh.Trimesh(obj.surface_vertices, obj.surface_faces, process=False)
+        fn = np.asarray(tm.face_normals, dtype=np.float64)
+        area = np.asarray(tm.area_faces, dtype=np.float64)
+        f = np.asarray(obj.surface_faces)
+        corner = np.zeros((len(f), 3, 3))
+        cos_c = np.cos(np.radians(CREASE_ANGLE_DEG))
+        inc = [[] for _ in range(len(obj.surface_vertices))]
+        for fi, tri in enumerate(f):
+            for v in tri:
+                inc[v].append(fi)
+        for fi, tri in enumerate(f):
+            for c, v in enumerate(tri):
+                g = np.asarray(inc[v])
+                w = area[g] * (fn[g] @ fn[fi] > cos_c)
+                n = w @ fn[g]
+                corner[fi, c] = n / max(np.linalg.norm(n), 1e-30)
+        _CACHE[key] = (tm, corner)
+    return _CACHE[key]
+
+
+def true_surface_frame(obj, points) -> tuple[np.ndarray, np.ndarray]:
+    """Closest points (T, 3) m on the true surface to ``points`` (T, 3) m and the true unit
+    normals (T, 3) there (smooth within faces, sharp across creases > 30°)."""
+    tm, corner = _surface(obj)
+    pts = np.asarray(points, dtype=np.float64).reshape(-1, 3)
+    closest, _, tri = trimesh.proximity.closest_point(tm, pts)
+    bary = trimesh.triangles.points_to_barycentric(tm.triangles[tri], closest)
+    n = np.einsum("tc,tcj->tj", np.clip(bary, 0, 1), corner[tri])
+    n /= np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-30)
+    return closest, n
+
+
+def simulate_roughness(row, step: float, n: int, rng: np.random.Generator) -> np.ndarray:
+    """μ̃ on n grid points of spacing ``step`` m for one roughness row (a1, a2, σ, period_m),
+    started in the stationary regime (burn-in), groove phase random."""
+    a1, a2, sigma, period = (float(v) for v in np.asarray(row, dtype=np.float64).reshape(4))
+    e = rng.standard_normal(n + _BURN_IN) * sigma
+    x = np.zeros(n + _BURN_IN)
+    for k in range(2, n + _BURN_IN):
+        x[k] = a1 * x[k - 1] + a2 * x[k - 2] + e[k]
+    x = x[_BURN_IN:]
+    phase = rng.uniform(0, 2 * np.pi)
+    if period > 0:
+        x = x + GROOVE_AMPLITUDE_PER_SIGMA * sigma * np.sin(2 * np.pi * np.arange(n) * step / period
+                                                            + phase)
+    return x
+
+
+def true_mu_e(obj, points, s, *, seed: int, center=None) -> np.ndarray:
+    """True effective friction μ_e (T,) at surface ``points`` (T, 3) m with arc coordinate
+    ``s`` (T,) m along one path (from the planned start point); ``seed`` fixes the rub's roughness realisation; roughness
+    parameters are taken at ``center`` (3,) (default: mean of the points)."""
+    pts = np.asarray(points, dtype=np.float64).reshape(-1, 3)
+    s = np.asarray(s, dtype=np.float64).ravel()
+    c = pts.mean(axis=0) if center is None else np.asarray(center, dtype=np.float64)
+    step = float(obj.maps.roughness_step)
+    row = np.asarray(obj.maps.roughness(c[None]), dtype=np.float64).reshape(4)
+    s0 = np.floor(s.min() / step) * step
+    n = int(np.ceil((s.max() - s0) / step)) + 2
+    grid = simulate_roughness(row, step, n, np.random.default_rng(seed))
+    tilde = grid[np.clip(np.floor((s - s0) / step).astype(np.int64), 0, n - 1)]
+    return np.asarray(obj.maps.mu(pts), dtype=np.float64) + tilde
+
+
+def true_contact_texture(obj, mesh) -> ContactTexture:
+    """The true per-vertex model on every vertex of ``mesh``'s finest level: μ and the AR(2)
+    part (a1, a2, σ) of the map at the vertex position (the groove is not an AR(2) component
+    and is listed in ``diagnostics['period_m']``)."""
+    v = np.asarray(mesh.vertices, dtype=np.float64)
+    mu = np.asarray(obj.maps.mu(v), dtype=np.float64)
+    rough = np.asarray(obj.maps.roughness(v), dtype=np.float64).reshape(-1, 4)
+    refl = np.zeros((len(v), 2))
+    for i, (a1, a2, _, _) in enumerate(rough):
+        try:
+            refl[i] = ar_to_reflection([a1, a2])
+        except ValueError:
+            refl[i] = stable_reflection([a1, a2])
+    return ContactTexture(
+        vertex_ids=np.arange(len(v), dtype=np.uint32), mu=mu.astype(np.float32),
+        reflection=refl.astype(np.float32), order=np.full(len(v), 2, np.uint8),
+        sigma=rough[:, 2].astype(np.float32), step=float(obj.maps.roughness_step),
+        measured=np.ones(len(v), np.uint8),
+        diagnostics={"source": "truth", "a": rough[:, :2].tolist(),
+                     "period_m": rough[:, 3].tolist(),
+                     "region": np.asarray(obj.maps.region(v)).astype(int).tolist()})

@@ -1,0 +1,135 @@
+"""Round trips on the two-region block: fit, bad rubs, active exploration, validation, figure."""
+import dataclasses
+
+import numpy as np
+import pytest
+
+from conftest import GLAZED, ROUGH, surface_mesh, top_vertices
+from physcan.bundle.records import ContactTextureRecords, ScanBundle
+from physcan.contact_texture.ar import fit_ar_covariance
+from physcan.contact_texture.explore import explore_contact_texture
+from physcan.contact_texture.figure import figure_contact_texture
+from physcan.contact_texture.fit import analyze_rub, fit_contact_texture
+from physcan.contact_texture.validate import validate_contact_texture
+from physcan.facility.instruments.rubber import acquire_rubs, plan_rubs_at
+from physcan.facility.truth.texture import true_contact_texture
+from physcan.geometry.model import MultiresMesh
+from physcan.modelfile.behavior import BehaviorModel
+
+MU_TOL_GLAZED = 0.005
+MU_TOL_ROUGH = 0.03        # one 10 mm rub averages only ~5 independent stretches of μ̃
+SIGMA_REL_TOL = 0.35
+AR_CI_SLACK = 2.0
+
+
+@pytest.fixture(scope="module")
+def scan(block):
+    mesh = surface_mesh(block, tilt_deg=5.0)
+    top = top_vertices(block)
+    plan = plan_rubs_at(mesh, np.repeat(top, 2), seed=0, holdout=list(range(0, 2 * len(top), 10)))
+    recs, inst = acquire_rubs(block, mesh, plan, seed=1)
+    man = {"instruments": inst, "plan": {"contact_texture": plan}, "object": {"name": "block"}}
+    bundle = ScanBundle(manifest=man, geometry=None, contact_texture=recs)
+    return mesh, bundle, fit_contact_texture(bundle, mesh), top
+
+
+def test_fit_round_trip_mu_and_sigma(block, scan):
+    mesh, bundle, model, top = scan
+    truth = true_contact_texture(block, mesh)
+    x = block.surface_vertices[:, 0]
+    glazed = top[x[top] < -0.006]
+    rough = top[x[top] > 0.006]
+    assert np.abs(model.mu[glazed] - GLAZED["mu"]).max() <= MU_TOL_GLAZED
+    assert np.abs(model.mu[rough] - ROUGH["mu"]).max() <= MU_TOL_ROUGH
+    assert abs(np.median(model.mu[rough]) - ROUGH["mu"]) <= 0.01
+    assert abs(np.median(model.sigma[rough]) / truth.sigma[rough[0]] - 1) < SIGMA_REL_TOL
+    assert np.all(np.abs(model.reflection) < 1) and np.all(model.mu >= 0)
+    assert model.measured.sum() == len(top) and len(model.mu) == len(mesh.vertices)
+
+
+def test_rough_ar_within_own_confidence_intervals(scan):
+    """AR(2) on all rough-region rubs pooled (one segment each): the truth inside the 95 % CIs
+    widened by AR_CI_SLACK — sensor noise and per-rub mean removal bias a2 low by ~0.05,
+    which the least-squares interval does not cover (known gap, see the report)."""
+    mesh, bundle, model, _ = scan
+    est = [analyze_rub(r, bundle.manifest) for r in bundle.contact_texture.rubs
+           if mesh.vertices[r.vertex, 0] > 0.006]
+    fit = fit_ar_covariance([e.mu_e - e.mu for e in est], 2)
+    a_true = np.array(ROUGH["rough"][:2])
+    half = (fit.ci[:, 1] - fit.ci[:, 0]) / 2
+    assert np.all(np.abs(fit.a - a_true) <= AR_CI_SLACK * half), (fit.a, fit.ci)
+    assert fit.sigma_ci[0] * 0.9 <= ROUGH["rough"][2] <= fit.sigma_ci[1] * 1.1, (fit.sigma, fit.sigma_ci)
+
+
+def test_validation_predicts_held_out_rubs(scan):
+    mesh, bundle, model, _ = scan
+    rep = validate_contact_texture(BehaviorModel(name="block", mesh=mesh, contact_texture=model), bundle)
+    assert rep["n_holdout"] > 0 and rep["mu_abs_err_mean"] < 0.02 and rep["lsd_db_median"] < 8
+
+
+def test_figure_written(scan, tmp_path):
+    mesh, bundle, model, _ = scan
+    p = figure_contact_texture(BehaviorModel(name="block", mesh=mesh, contact_texture=model), bundle,
+                               tmp_path / "ct.png")
+    assert p.exists() and p.stat().st_size > 10000
+
+
+def _one_rub(scan, **changes):
+    mesh, bundle, _, _ = scan
+    return dataclasses.replace(bundle.contact_texture.rubs[1], **changes), bundle.manifest
+
+
+def test_nan_force_names_the_rub(scan):
+    r, man = _one_rub(scan)
+    raw = r.force_raw.copy()
+    raw[10, 2] = np.nan
+    with pytest.raises(ValueError, match=f"rub {r.rub_id} .*NaN"):
+        analyze_rub(dataclasses.replace(r, force_raw=raw), man)
+
+
+def test_zero_normal_force_names_the_rub(scan):
+    r, man = _one_rub(scan)
+    with pytest.raises(ValueError, match=f"rub {r.rub_id} .*normal_force"):
+        analyze_rub(dataclasses.replace(r, normal_force=0.0), man)
+
+
+def test_non_overlapping_strokes_name_the_rub(scan):
+    r, man = _one_rub(scan)
+    pos = r.position.copy()
+    d = r.path[-1] - r.path[0]
+    pos[r.stroke == -1] += 1.2 * d
+    with pytest.raises(ValueError, match=f"rub {r.rub_id} .*do not overlap"):
+        analyze_rub(dataclasses.replace(r, position=pos), man)
+
+
+def test_fit_rejects_bundle_without_rubs(scan):
+    mesh, bundle, _, _ = scan
+    with pytest.raises(ValueError, match="no contact_texture"):
+        fit_contact_texture(dataclasses.replace(bundle, contact_texture=ContactTextureRecords(())), mesh)
+
+
+def top_face_mesh(obj):
+    """The block's top face alone (an open sheet): no edges to rub across."""
+    v = np.asarray(obj.surface_vertices, float)
+    f = np.asarray(obj.surface_faces)
+    keep = f[np.all(v[f][:, :, 2] > v[:, 2].max() - 1e-9, axis=1)]
+    used, inv = np.unique(keep, return_inverse=True)
+    return MultiresMesh(vertices=v[used].astype(np.float32),
+                        level_faces=(inv.reshape(-1, 3).astype(np.uint32),), source="simplified-truth")
+
+
+def test_active_exploration_refines_at_the_boundary(block):
+    mesh = top_face_mesh(block)
+    calls = []
+
+    def instrument(plan):
+        calls.append(plan["vertices"])
+        return acquire_rubs(block, mesh, plan, seed=9)
+
+    budget = 40
+    recs = explore_contact_texture(None, mesh, seed=0, budget=budget, instrument=instrument,
+                                   plan_options={"path_length": 0.006})
+    assert len(recs.rubs) <= budget and len(calls) >= 2
+    assert [r.rub_id for r in recs.rubs] == list(range(len(recs.rubs)))
+    x = np.asarray(mesh.vertices)[np.asarray(calls[1]), 0]
+    assert np.mean(np.abs(x) < 0.012) >= 0.75, x   # the first refinement goes to the μ step at x = 0
