@@ -97,7 +97,9 @@ def fit_contact_texture(bundle, mesh, *, progress=None, step: float = DEFAULT_ST
     Raises
     ------
     ValueError
-        No contact-texture records, no usable rub, or a bad rub (the message names it).
+        No contact-texture records or no usable rub. A rub that cannot be analysed (strokes
+        that do not overlap, too few matched points) is skipped and its reason recorded in
+        ``diagnostics["rejected_rubs"]``.
     """
     if bundle.contact_texture is None or not bundle.contact_texture.rubs:
         raise ValueError("bundle has no contact_texture rubs to fit")
@@ -109,11 +111,20 @@ def fit_contact_texture(bundle, mesh, *, progress=None, step: float = DEFAULT_ST
         raise ValueError("every rub is held out; nothing to fit")
     normals = mesh.vertex_normals(-1)
     by_vertex: dict[int, list] = {}
+    rejected = {}
     for i, r in enumerate(rubs):
-        e = analyze_rub(r, bundle.manifest, step, normals[int(r.vertex)])
+        # A real rig spoils some rubs (a stroke across an edge, too short to match): skip
+        # them with the reason recorded, as the paper's robot would re-plan them.
+        try:
+            e = analyze_rub(r, bundle.manifest, step, normals[int(r.vertex)])
+        except ValueError as err:
+            rejected[str(int(r.rub_id))] = str(err)
+            continue
         by_vertex.setdefault(e.vertex, []).append(e)
         if progress is not None and i % 20 == 0:
             progress(0.8 * (i + 1) / len(rubs), f"contact texture: rub {i + 1}/{len(rubs)}")
+    if not by_vertex:
+        raise ValueError(f"no usable rub among {len(rubs)}: " + "; ".join(list(rejected.values())[:3]))
     ids = np.array(sorted(by_vertex), dtype=np.int64)
     fits = [fit_vertex(by_vertex[v], max_order=max_order, criterion=criterion) for v in ids]
     P = max(f.order for f in fits)
@@ -130,7 +141,7 @@ def fit_contact_texture(bundle, mesh, *, progress=None, step: float = DEFAULT_ST
     refl = np.clip(full[:, 2:], -0.999, 0.999)
     if progress is not None:
         progress(1.0, f"contact texture: {len(ids)} vertices rubbed, {V - len(ids)} interpolated")
-    diag = {"n_rubs": len(rubs), "n_holdout": len(hold), "n_measured": int(len(ids)),
+    diag = {"n_rubs": len(rubs), "n_holdout": len(hold), "rejected_rubs": rejected, "n_measured": int(len(ids)),
             "n_interpolated": int(V - len(ids)), "criterion": criterion,
             "measured_vertex": ids.tolist(),
             "mu_naive": [float(np.mean([e.mu_naive for e in by_vertex[v]])) for v in ids],

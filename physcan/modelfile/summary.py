@@ -131,5 +131,10 @@ def format_summary(summary: dict) -> str:
     other = {k: v for k, v in prov.items() if k != "residuals"}
     lines.append("provenance " + (json.dumps(other, ensure_ascii=False) if other else "—"))
     if s.get("residuals") is not None:
-        lines.append("residuals  " + json.dumps(s["residuals"], ensure_ascii=False))
+        # scalars only: per-vertex arrays belong in --json, not in a terminal summary
+        for part, figures in s["residuals"].items():
+            if not isinstance(figures, dict):
+                figures = {"value": figures}
+            flat = {k: v for k, v in figures.items() if isinstance(v, (int, float, str, bool))}
+            lines.append(f"residuals  {part}: " + (json.dumps(flat, ensure_ascii=False) if flat else "—"))
     return "\n".join(lines)

@@ -133,3 +133,15 @@ def test_active_exploration_refines_at_the_boundary(block):
     assert [r.rub_id for r in recs.rubs] == list(range(len(recs.rubs)))
     x = np.asarray(mesh.vertices)[np.asarray(calls[1]), 0]
     assert np.mean(np.abs(x) < 0.012) >= 0.75, x   # the first refinement goes to the μ step at x = 0
+
+
+def test_fit_skips_a_spoiled_rub_and_records_why(scan):
+    mesh, bundle, _, _ = scan
+    rubs = list(bundle.contact_texture.rubs)
+    r = rubs[1]
+    pos = r.position.copy()
+    pos[r.stroke == -1] += 1.2 * (r.path[-1] - r.path[0])
+    rubs[1] = dataclasses.replace(r, position=pos)
+    model = fit_contact_texture(dataclasses.replace(bundle, contact_texture=ContactTextureRecords(tuple(rubs))), mesh)
+    assert "do not overlap" in model.diagnostics["rejected_rubs"][str(int(r.rub_id))]
+    assert len(model.diagnostics["rejected_rubs"]) == 1
