@@ -4,9 +4,11 @@ VENV    := .venv
 VPY     := $(VENV)/bin/python
 STAMP   := $(VENV)/.installed
 NODEDIR := tools/gltf-validator
+VIEWER  := viewer
+CHROMIUM := /usr/bin/chromium
 SEED    ?= 1
 
-.PHONY: all install demo test bench clean node
+.PHONY: all install demo test bench clean node viewer browser
 
 all: demo
 
@@ -24,7 +26,22 @@ $(NODEDIR)/node_modules/.installed: $(NODEDIR)/package.json $(NODEDIR)/package-l
 
 node: $(NODEDIR)/node_modules/.installed
 
-install: $(STAMP) node
+$(VIEWER)/node_modules/.installed: $(VIEWER)/package.json $(VIEWER)/package-lock.json
+	cd $(VIEWER) && npm ci --no-audit --no-fund --loglevel=error
+	touch $@
+
+# The built viewer is committed under physcan/viewer/static/ (an installed physcan needs no
+# Node); this rebuilds it from viewer/src and type-checks it.
+viewer: $(VIEWER)/node_modules/.installed
+	cd $(VIEWER) && npm run typecheck && npm run build
+
+# Debian's Chromium for the browser tests (Playwright drives it; no browser download).
+$(CHROMIUM):
+	apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium
+
+browser: $(CHROMIUM)
+
+install: $(STAMP) node viewer
 
 demo: install
 	$(VENV)/bin/physcan scan tiger --out models --seed $(SEED)
@@ -36,11 +53,11 @@ demo: install
 	@echo "Inspect:  $(VENV)/bin/physcan info models/pot.glb --json"
 	@echo "Report:   $(VENV)/bin/physcan report models/pot.glb models/pot.bundle --out models/pot-report  (open models/pot-report/index.html)"
 
-test: install
+test: install browser
 	$(VENV)/bin/python -m pytest -q
 
 bench: install
 	@for b in benchmarks/*/run.py; do echo "== $$b"; $(VPY) $$b || exit 1; done
 
 clean:
-	rm -rf $(VENV) $(NODEDIR)/node_modules models build *.egg-info
+	rm -rf $(VENV) $(NODEDIR)/node_modules $(VIEWER)/node_modules models build *.egg-info

@@ -170,6 +170,24 @@ def report(model: Path = typer.Argument(..., help="behavior model (.glb)"),
     typer.echo(f"wrote {page}")
 
 
+@app.command()
+def view(model: Path = typer.Argument(..., help="behavior model (.glb) to open"),
+         port: int = typer.Option(0, "--port", min=0, max=65535, help="port on 127.0.0.1 (0: any free port)"),
+         no_browser: bool = typer.Option(False, "--no-browser", help="only print the URL")):
+    """Serve the interactive viewer on localhost: tap, poke and rub the model, hear and see it."""
+    from .viewer import serve_viewer
+    try:
+        url, server = serve_viewer(model, port=port, open_browser=not no_browser)
+    except (PhyscanError, ValueError, FileNotFoundError, OSError) as err:
+        _fail(err)
+    typer.echo("press Ctrl-C to stop")
+    try:
+        server.thread.join()
+    except KeyboardInterrupt:
+        server.shutdown()
+        server.server_close()
+
+
 def main() -> None:  # pragma: no cover - console entry
     app()
 

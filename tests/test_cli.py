@@ -37,7 +37,7 @@ def sound_only_model(tmp_path):
 
 
 @pytest.mark.parametrize("command", [[], ["scan"], ["fit"], ["info"], ["validate"], ["report"],
-                                     ["bundle"], ["bundle", "validate"]])
+                                     ["bundle"], ["bundle", "validate"], ["view"]])
 def test_every_command_has_help(command):
     result = runner.invoke(app, command + ["--help"])
     assert result.exit_code == 0, result.output

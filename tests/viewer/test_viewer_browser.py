@@ -1,0 +1,172 @@
+"""The web viewer in a real browser (headless Debian Chromium, Playwright).
+
+Checks: the page loads each test model with no console error and shows its mode and
+figures; a model lacking behaviors says which; a tap rendered by the AudioWorklet through an
+OfflineAudioContext equals physcan.sound.synth.render_impact; a scripted poke equals
+physcan.deformation.contact.step_contact; a scripted rub gives physcan.contact_texture.render's
+μ_e sequence for the same seed; screenshots of each mode and overlay go to artifacts/.
+"""
+from __future__ import annotations
+
+import base64
+import shutil
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+sys.path.insert(0, str(Path(__file__).parent))
+import make_viewer_golden as mg  # noqa: E402
+import viewer_models  # noqa: E402
+
+#: Tolerances, in one place. The worklet runs the complex one-pole per sample in float64 and
+#: outputs float32; Python's block form keeps the state in complex64: differences ~1e-7 of peak.
+TAP_REL_TOL = 1e-4       # max |y_ts − y_py| / max |y_py|
+POKE_REL_TOL = 1e-5      # the issue's bound, relative to the largest force / displacement
+RUB_ABS_TOL = 1e-12      # μ_e: the same float64 arithmetic in the same order
+DOCS_IMG = Path(__file__).parents[2] / "docs" / "img"
+
+
+def f64(b64: str) -> np.ndarray:
+    return np.frombuffer(base64.b64decode(b64), dtype=np.float64)
+
+
+def test_viewer_golden_is_current():
+    """The Python renderers still produce the stored golden files."""
+    model = viewer_models.make_model()
+    for name, data in mg.all_golden(model).items():
+        stored = np.load(mg.GOLDEN / f"{name}.npz")
+        for k, v in data.items():
+            np.testing.assert_allclose(stored[k], v, rtol=1e-6, atol=1e-12, err_msg=f"{name}.{k}")
+
+
+def test_page_loads_model_with_mode_and_figures(full_viewer, artifacts):
+    page = full_viewer.page
+    assert page.evaluate("document.body.dataset.state") == "ready"
+    assert full_viewer.errors == []
+    assert page.inner_text("#mode") == "tap"
+    figures = page.inner_text("#figures")
+    assert "642 vertices" in figures and "8 modes" in figures and "35 free" in figures
+    assert page.inner_text("#missing").strip() == ""
+    page.screenshot(path=str(artifacts / "tap.png"))
+
+
+def test_missing_behaviors_are_named_not_fatal(open_viewer, models, artifacts):
+    v = open_viewer(models["nosound"])
+    assert v.page.evaluate("document.body.dataset.state") == "ready"
+    assert v.errors == []
+    assert v.page.inner_text("#missing").strip() == "no sound in this model (tap and rub are silent)"
+    bare = open_viewer(models["geometry"])
+    lacks = bare.page.inner_text("#missing")
+    assert "no deformation in this model" in lacks and "no contact texture" in lacks and "no sound" in lacks
+    bare.page.click("button[data-mode=poke]")
+    assert bare.page.inner_text("#mode") == "poke"
+    assert bare.page.inner_text("#readout") == "no deformation in this model"
+    assert bare.errors == []
+    bare.page.screenshot(path=str(artifacts / "missing-behaviors.png"))
+
+
+def test_modes_switch_and_stay_visible(full_viewer):
+    page = full_viewer.page
+    for m in ("poke", "rub", "tap"):
+        page.click(f"button[data-mode={m}]")
+        assert page.inner_text("#mode") == m
+        assert page.get_attribute(f"button[data-mode={m}]", "class") == "active"
+
+
+def test_tap_offline_matches_python_renderer(full_viewer):
+    g = np.load(mg.GOLDEN / "viewer_tap.npz")
+    b64 = full_viewer.page.evaluate(
+        "([f, b, J, w, T, fs]) => physcan.tapOffline(f, b, J, w, T, fs)",
+        [g["face"].tolist(), g["bary"].tolist(), mg.TAP["impulse_n_s"], mg.TAP["contact_time_s"],
+         mg.TAP["duration_s"], mg.TAP["fs"]])
+    y = np.frombuffer(base64.b64decode(b64), dtype=np.float32).astype(np.float64)
+    ref = g["y"].astype(np.float64)
+    assert y.shape == ref.shape
+    peak = np.abs(ref).max()
+    assert peak > 0
+    err = np.abs(y - ref).max() / peak
+    assert err <= TAP_REL_TOL, f"tap differs by {err:.2e} of peak (allowed {TAP_REL_TOL})"
+
+
+def test_poke_matches_python_contact_solver(full_viewer):
+    g = np.load(mg.GOLDEN / "viewer_poke.npz")
+    out = full_viewer.page.evaluate("([c, r]) => physcan.poke(c, r, 64)", [g["centres"].ravel().tolist(), float(g["radius"])])
+    force = np.array(out["force"]).reshape(-1, 3)
+    u = f64(out["u"]).reshape(len(force), -1)
+    np.testing.assert_array_equal(out["active"], g["active"])
+    assert np.abs(g["force"]).max() > 0 and np.abs(g["u"]).max() > 0
+    assert np.abs(force - g["force"]).max() <= POKE_REL_TOL * np.abs(g["force"]).max()
+    assert np.abs(u - g["u"]).max() <= POKE_REL_TOL * np.abs(g["u"]).max()
+
+
+def test_poke_default_radius_matches_python(full_viewer):
+    """The viewer's own probe (default radius) is the Python default: 1.5 × mean edge."""
+    g = np.load(mg.GOLDEN / "viewer_poke.npz")
+    r = full_viewer.page.evaluate("physcan.viewer.solver.radius")
+    assert abs(r - float(g["radius"])) <= 1e-12 * float(g["radius"])
+
+
+def test_rub_gives_python_mu_sequence_for_same_seed(full_viewer):
+    g = np.load(mg.GOLDEN / "viewer_rub.npz")
+    # numpy's Generator cannot run in the browser: hand the viewer the same seeded stream
+    noise = np.random.default_rng(int(g["seed"])).standard_normal(3 * 4096)
+    mu = full_viewer.page.evaluate(
+        "([n, f, b, d]) => physcan.rub(n, f, b, d)",
+        [base64.b64encode(noise.astype("<f8").tobytes()).decode(), g["faces"].tolist(), g["bary"].tolist(),
+         g["distances"].tolist()])
+    assert np.abs(np.array(mu) - g["mu_e"]).max() <= RUB_ABS_TOL
+    # and the sequence really varies (glazed top to unglazed side)
+    assert np.ptp(g["mu_e"]) > 0.05
+
+
+@pytest.mark.parametrize("overlay", ["friction", "stiffness", "timbre", "measured"])
+def test_overlay_screenshots(full_viewer, artifacts, overlay):
+    page = full_viewer.page
+    page.evaluate(f"physcan.setOverlay('{overlay}')")
+    assert page.evaluate("physcan.state().overlay") == overlay
+    page.wait_for_timeout(150)
+    page.screenshot(path=str(artifacts / f"overlay-{overlay}.png"))
+    assert full_viewer.errors == []
+
+
+def test_poke_and_rub_screens(full_viewer, artifacts):
+    page = full_viewer.page
+    page.evaluate("physcan.setOverlay('stiffness')")
+    page.evaluate("physcan.showPoke(20, 0.01)")
+    page.wait_for_function("document.querySelector('#readout').textContent.includes('force')", timeout=10_000)
+    text = page.inner_text("#readout")
+    assert "N" in text and "mm" in text
+    page.screenshot(path=str(artifacts / "poke.png"))
+    page.click("button[data-mode=rub]")
+    page.evaluate("physcan.setOverlay('friction')")
+    box = page.locator("#view").bounding_box()
+    cx, cy = box["x"] + box["width"] * 0.5, box["y"] + box["height"] * 0.45
+    page.mouse.move(cx, cy)
+    page.mouse.down()
+    for k in range(12):
+        page.mouse.move(cx + 6 * k, cy + 3 * k)
+        page.wait_for_timeout(20)
+    page.wait_for_timeout(150)
+    text = page.inner_text("#readout")
+    page.screenshot(path=str(artifacts / "rub.png"))
+    page.mouse.up()
+    assert "μ_e" in text and "friction" in text
+    assert full_viewer.errors == []
+    DOCS_IMG.mkdir(parents=True, exist_ok=True)
+    for name in ("poke.png", "overlay-friction.png"):
+        if (artifacts / name).exists():
+            shutil.copyfile(artifacts / name, DOCS_IMG / f"viewer-{name}")
+
+
+def test_portable_rng_is_identical_in_browser_and_python(full_viewer):
+    """The proposed shared generator: integers bit-identical, normals to the libm ulp."""
+    from physcan.viewer.portable_rng import PortableRng
+
+    got = full_viewer.page.evaluate("physcan.rngSample(12345, 64)")
+    r = PortableRng(12345)
+    ints = [r.next_uint32() for _ in range(64)]
+    normals = [r.normal() for _ in range(64)]
+    assert got["ints"] == ints
+    assert np.abs(np.array(got["normals"]) - normals).max() <= 1e-14

@@ -1,0 +1,111 @@
+"""Small synthetic behavior models for the viewer's browser tests (fast: a 642-vertex sphere).
+
+An icosphere of radius 0.1 m resting on the support (z = 0), subdivided to 4 levels
+(12 → 42 → 162 → 642 vertices) with subdivision connectivity; behaviors are synthetic but
+physically shaped: a Gaussian-kernel Green's function (symmetric positive definite) on
+level 1, a friction map glazed on top (μ ≈ 0.2) and unglazed below (μ ≈ 0.6) with an AR(2)
+roughness, and 8 damped modes with smooth gain patterns. Everything is seeded.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from physcan.contact_texture.model import ContactTexture
+from physcan.deformation.model import GreensFunction
+from physcan.geometry.model import MultiresMesh
+from physcan.geometry.subdivide import subdivide_midpoint
+from physcan.modelfile import BehaviorModel, write_model
+from physcan.sound.model import ModalModel
+
+RADIUS = 0.1
+DEFORMATION_LEVEL = 1
+
+
+def icosphere_levels(levels: int = 4):
+    t = (1 + 5 ** 0.5) / 2
+    v = np.array([[-1, t, 0], [1, t, 0], [-1, -t, 0], [1, -t, 0], [0, -1, t], [0, 1, t], [0, -1, -t],
+                  [0, 1, -t], [t, 0, -1], [t, 0, 1], [-t, 0, -1], [-t, 0, 1]], dtype=np.float64)
+    f = np.array([[0, 11, 5], [0, 5, 1], [0, 1, 7], [0, 7, 10], [0, 10, 11], [1, 5, 9], [5, 11, 4],
+                  [11, 10, 2], [10, 7, 6], [7, 1, 8], [3, 9, 4], [3, 4, 2], [3, 2, 6], [3, 6, 8],
+                  [3, 8, 9], [4, 9, 5], [2, 4, 11], [6, 2, 10], [8, 6, 7], [9, 8, 1]], dtype=np.int64)
+    v /= np.linalg.norm(v, axis=1, keepdims=True)
+    faces = [f]
+    for _ in range(levels - 1):
+        v, f = subdivide_midpoint(v, f)
+        v /= np.linalg.norm(v, axis=1, keepdims=True)
+        faces.append(f)
+    verts = (v * RADIUS + np.array([0, 0, RADIUS])).astype(np.float32)
+    return verts, tuple(fc.astype(np.uint32) for fc in faces)
+
+
+def make_mesh(levels: int = 4) -> MultiresMesh:
+    verts, faces = icosphere_levels(levels)
+    colors = np.clip(0.55 + 0.35 * (verts - verts.mean(0)) / RADIUS, 0, 1).astype(np.float32)
+    return MultiresMesh(vertices=verts, level_faces=faces, source="user-mesh", vertex_colors=colors)
+
+
+def make_deformation(mesh: MultiresMesh, level: int = DEFORMATION_LEVEL) -> GreensFunction:
+    v, _ = mesh.level(level)
+    fixed = np.flatnonzero(v[:, 2] < 0.25 * RADIUS).astype(np.uint32)
+    free = np.setdiff1d(np.arange(len(v)), fixed).astype(np.uint32)
+    x = v[free].astype(np.float64)
+    d2 = ((x[:, None] - x[None]) ** 2).sum(-1)
+    K = np.exp(-d2 / (0.8 * RADIUS) ** 2)
+    height = (x[:, 2] / (2 * RADIUS))[:, None] * (x[:, 2] / (2 * RADIUS))[None]   # stiffer near the fixture
+    K = K * (0.3 + height)
+    U = np.kron(K, np.eye(3)) * 4e-6                                     # m/Pa
+    areas = mesh.vertex_areas(level)[free].astype(np.float32)
+    measured = np.where(np.arange(len(free)) % 3 == 0, 2, 1).astype(np.uint8)
+    return GreensFunction(level=level, free_ids=free, fixed_ids=fixed, vertex_areas=areas,
+                          U=U.astype(np.float32), measured=measured, diagnostics={"synthetic": True})
+
+
+def make_texture(mesh: MultiresMesh, rng) -> ContactTexture:
+    v = mesh.vertices
+    K = len(v)
+    top = v[:, 2] > RADIUS
+    mu = np.where(top, 0.2, 0.6) + 0.02 * rng.standard_normal(K)
+    refl = np.stack([np.where(top, -0.5, -0.9), np.where(top, 0.2, 0.4)], axis=1) + 0.01 * rng.standard_normal((K, 2))
+    sigma = np.where(top, 0.005, 0.03)
+    return ContactTexture(vertex_ids=np.arange(K, dtype=np.uint32), mu=mu.astype(np.float32),
+                          reflection=refl.astype(np.float32), order=np.full(K, 2, np.uint8),
+                          sigma=sigma.astype(np.float32), step=5e-4,
+                          measured=(np.arange(K) % 5 == 0).astype(np.uint8), diagnostics={"synthetic": True})
+
+
+def make_sound(mesh: MultiresMesh, rng) -> ModalModel:
+    v = mesh.vertices.astype(np.float64)
+    N = 8
+    f = np.sort(rng.uniform(300, 4000, N))
+    d = rng.uniform(8, 40, N)
+    phase = rng.uniform(0, 2 * np.pi, (N, 3))
+    k = np.arange(1, N + 1)[:, None] * 12.0
+    gains = np.cos(k * v[None, :, 0] + phase[:, :1]) * np.cos(k * v[None, :, 1] + phase[:, 1:2]) \
+        * (0.5 + v[None, :, 2] / (2 * RADIUS))
+    return ModalModel(frequencies=f.astype(np.float32), decay_rates=d.astype(np.float32),
+                      gains=(50.0 * gains).astype(np.float32), vertex_ids=np.arange(len(v), dtype=np.uint32),
+                      sample_rate=44100.0, diagnostics={"synthetic": True})
+
+
+def make_model(name: str = "testball", *, deformation=True, texture=True, sound=True, seed: int = 3,
+               levels: int = 4, deformation_level: int = DEFORMATION_LEVEL) -> BehaviorModel:
+    rng = np.random.default_rng(seed)
+    mesh = make_mesh(levels)
+    return BehaviorModel(name=name, mesh=mesh,
+                         deformation=make_deformation(mesh, deformation_level) if deformation else None,
+                         contact_texture=make_texture(mesh, rng) if texture else None,
+                         sound=make_sound(mesh, np.random.default_rng(seed + 1)) if sound else None,
+                         provenance={"created_by": "tests/viewer/viewer_models.py", "seed": seed})
+
+
+def write_test_models(folder: Path) -> dict[str, Path]:
+    """Write the test models into ``folder``; returns name → path."""
+    folder.mkdir(parents=True, exist_ok=True)
+    out = {
+        "full": write_model(make_model(), folder / "testball.glb"),
+        "nosound": write_model(make_model("nosound", sound=False), folder / "nosound.glb"),
+        "geometry": write_model(make_model("bare", deformation=False, texture=False, sound=False), folder / "bare.glb"),
+    }
+    return out

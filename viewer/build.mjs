@@ -1,0 +1,17 @@
+// Bundle the viewer into physcan/viewer/static/ (committed, so an installed physcan needs no Node).
+import { build } from 'esbuild';
+import { copyFileSync, mkdirSync } from 'node:fs';
+import { dirname, join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+const here = dirname(fileURLToPath(import.meta.url));
+const out = join(here, '..', 'physcan', 'viewer', 'static');
+mkdirSync(out, { recursive: true });
+
+const common = { bundle: true, format: 'esm', target: 'es2022', minify: true, sourcemap: false,
+  legalComments: 'eof', logLevel: 'warning' };
+await build({ ...common, entryPoints: [join(here, 'src', 'main.ts')], outfile: join(out, 'viewer.js') });
+await build({ ...common, entryPoints: [join(here, 'src', 'audio', 'ModalSynthProcessor.ts')],
+  outfile: join(out, 'modal-synth-processor.js') });
+for (const f of ['index.html', 'viewer.css']) copyFileSync(join(here, 'src', f), join(out, f));
+console.log(`built ${out}`);

@@ -1,0 +1,320 @@
+import {
+  AmbientLight, ArrowHelper, BufferAttribute, BufferGeometry, Color, DirectionalLight, Mesh, MeshStandardMaterial,
+  Object3D, PerspectiveCamera, Ray, Raycaster, Scene, SphereGeometry, Sphere, Vector2, Vector3, WebGLRenderer,
+  MeshBasicMaterial, MeshLambertMaterial, Material,
+} from 'three';
+import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
+import { AudioEngine } from './audio/AudioEngine';
+import { BehaviorData } from './model/BehaviorData';
+import { BehaviorPlugin } from './model/BehaviorPlugin';
+import { GainField } from './model/GainField';
+import { VertexGraph } from './model/VertexGraph';
+import { Mode, ModeHandler, SurfaceHit } from './modes/Mode';
+import { PokeMode } from './modes/PokeMode';
+import { RubMode } from './modes/RubMode';
+import { TapMode } from './modes/TapMode';
+import { ContactSolver } from './physics/ContactSolver';
+import { DisplacementField } from './physics/DisplacementField';
+import { RngNoise } from './physics/NoiseSource';
+import { TextureRenderer } from './physics/TextureRenderer';
+import { FpsMeter } from './ui/FpsMeter';
+import { Overlay, OverlayColors } from './ui/OverlayColors';
+import { Panel } from './ui/Panel';
+import { Spectrum } from './ui/Spectrum';
+
+/** Seed of the live rub's noise (the tests pass their own noise stream). */
+export const RUB_SEED = 1;
+
+/**
+ * The viewer: a three.js scene with one physcan model, the three modes, overlays, panel,
+ * audio and frame-rate meter. The frame loop (`frame`) allocates nothing: deformation goes
+ * through preallocated solver and field arrays into the existing position/normal buffers.
+ */
+export class Viewer {
+  readonly renderer: WebGLRenderer;
+  readonly scene = new Scene();
+  readonly camera = new PerspectiveCamera(40, 1, 0.001, 100);
+  readonly controls: OrbitControls;
+  readonly panel: Panel;
+  readonly fps: FpsMeter;
+  readonly audio: AudioEngine;
+  readonly spectrum: Spectrum;
+  readonly arrow = new ArrowHelper(new Vector3(0, 0, 1), new Vector3(), 0.05, 0xff5533);
+  readonly marker = new Mesh(new SphereGeometry(1, 12, 8), new MeshBasicMaterial({ color: 0xff3322 }));
+  readonly flatAr = new Float64Array(32);
+  readonly handlers: Record<Mode, ModeHandler>;
+  mode: Mode = 'tap';
+  overlay: Overlay = 'surface';
+  model: BehaviorData | null = null;
+  fileName = '';
+  mesh: Mesh | null = null;
+  geometry: BufferGeometry | null = null;
+  rest = new Float32Array(0);
+  positions = new Float32Array(0);
+  private normals = new Float32Array(0);
+  private faces = new Uint32Array(0);
+  diameter = 1;
+  overlays: OverlayColors | null = null;
+  gainField: GainField | null = null;
+  solver: ContactSolver | null = null;
+  field: DisplacementField | null = null;
+  texture: TextureRenderer | null = null;
+  // Lambert on a software rasteriser (a fraction of PBR's per-pixel cost), PBR on a GPU
+  private vertexMaterial: Material = Viewer.softwareGl() ? new MeshLambertMaterial({ vertexColors: true })
+    : new MeshStandardMaterial({ vertexColors: true, roughness: 0.8, metalness: 0 });
+  private originalMaterial: Material | null = null;
+  private readonly raycaster = new Raycaster();
+  private readonly ndc = new Vector2();
+  private readonly hitList: { point: Vector3; face?: { a: number; b: number; c: number } | null; barycoord?: Vector3 }[] = [];
+  private capturing = false;
+  private readoutAt = 0;
+  private pendingReadout = '';
+  /** Called after each frame (tests and the benchmark). */
+  onFrame: ((now: number) => void) | null = null;
+
+  constructor(readonly canvas: HTMLCanvasElement, panelRoot: HTMLElement, readonly processorUrl: string) {
+    this.renderer = new WebGLRenderer({ canvas, antialias: !Viewer.softwareGl(), powerPreference: "high-performance" });
+    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
+    this.scene.background = new Color(0x20242a);
+    this.camera.up.set(0, 0, 1);
+    this.scene.add(new AmbientLight(0xffffff, 0.7));
+    const sun = new DirectionalLight(0xffffff, 2.2);
+    sun.position.set(1, -1.5, 2);
+    this.scene.add(sun);
+    this.arrow.visible = false;
+    this.marker.visible = false;
+    this.scene.add(this.arrow, this.marker);
+    this.controls = new OrbitControls(this.camera, canvas);
+    this.panel = new Panel(panelRoot);
+    this.fps = new FpsMeter(this.panel.fps);
+    this.audio = new AudioEngine(processorUrl);
+    this.spectrum = new Spectrum(this.panel.spectrum);
+    this.handlers = { tap: new TapMode(this), poke: new PokeMode(this), rub: new RubMode(this) };
+    this.panel.onMode = (m) => this.setMode(m);
+    this.panel.onOverlay = (o) => this.setOverlay(o);
+    this.panel.setMode(this.mode);
+    canvas.addEventListener('pointerdown', (e) => this.pointerDown(e));
+    canvas.addEventListener('pointermove', (e) => this.capturing && this.handlers[this.mode].move(e));
+    window.addEventListener('pointerup', (e) => this.pointerUp(e));
+    window.addEventListener('resize', () => this.resize());
+    this.resize();
+    this.renderer.setAnimationLoop((t) => this.frame(t));
+  }
+
+  /** True on a software rasteriser (SwiftShader: headless Chromium), where MSAA costs most of a frame. */
+  static softwareGl(): boolean {
+    const gl = document.createElement('canvas').getContext('webgl2');
+    const info = gl?.getExtension('WEBGL_debug_renderer_info');
+    const name = info ? String(gl!.getParameter(info.UNMASKED_RENDERER_WEBGL)) : '';
+    return /swiftshader|llvmpipe|software/i.test(name);
+  }
+
+  resize(): void {
+    const w = this.canvas.clientWidth || 800, h = this.canvas.clientHeight || 600;
+    this.renderer.setSize(w, h, false);
+    this.camera.aspect = w / h;
+    this.camera.updateProjectionMatrix();
+  }
+
+  /** Load a .glb from a URL or from bytes (drag-and-drop). */
+  async load(source: string | ArrayBuffer, name: string): Promise<BehaviorData> {
+    this.panel.setStatus(`loading ${name}…`);
+    const loader = new GLTFLoader();
+    loader.register((parser) => new BehaviorPlugin(parser));
+    const gltf = typeof source === 'string' ? await loader.loadAsync(source) : await loader.parseAsync(source, '');
+    let found: Mesh | null = null;
+    gltf.scene.traverse((o: Object3D) => { if (!found && (o as Mesh).isMesh) found = o as Mesh; });
+    if (!found) throw new Error(`${name}: the file holds no triangle mesh`);
+    this.install(found, gltf.userData.physcan as BehaviorData, name);
+    return this.model!;
+  }
+
+  private install(mesh: Mesh, model: BehaviorData, name: string): void {
+    this.handlers[this.mode].exit();
+    if (this.mesh) this.scene.remove(this.mesh);
+    mesh.removeFromParent();
+    mesh.updateMatrixWorld();
+    const geom = mesh.geometry as BufferGeometry;
+    if (!geom.index) throw new Error(`${name}: the mesh is not indexed`);
+    const pos = geom.getAttribute('position') as BufferAttribute;
+    this.rest = new Float32Array(pos.array as Float32Array);
+    this.positions = new Float32Array(this.rest);          // own copy: the loader shares accessor arrays
+    geom.setAttribute('position', new BufferAttribute(this.positions, 3));
+    this.normals = new Float32Array(3 * pos.count);
+    this.faces = Uint32Array.from(geom.index.array as ArrayLike<number>);
+    VertexGraph.normalsInto(this.positions, this.faces, pos.count, this.normals);
+    geom.setAttribute('normal', new BufferAttribute(this.normals, 3));
+    const base = geom.getAttribute('color') ? new Float32Array((geom.getAttribute('color') as BufferAttribute).array as Float32Array) : null;
+    geom.setAttribute('color', new BufferAttribute(new Float32Array(3 * pos.count).fill(0.75), 3));
+    this.originalMaterial = mesh.material as Material;
+    this.mesh = mesh;
+    this.geometry = geom;
+    this.model = model;
+    this.fileName = name;
+    this.scene.add(mesh);
+    geom.computeBoundingSphere();
+    const bs = geom.boundingSphere as Sphere;
+    this.diameter = 2 * bs.radius;
+    this.marker.scale.setScalar(0.012 * this.diameter);
+    this.frameCamera(bs);
+    const g = new VertexGraph(this.faces, pos.count);
+    this.gainField = model.sound && model.sound.vertexCount > 0 ? new GainField(model.sound, g) : null;
+    this.solver = model.deformation && model.mesh && model.deformation.freeCount > 0 ? new ContactSolver(model.deformation, model.mesh!) : null;
+    this.field = this.solver ? new DisplacementField(model.mesh!, model.deformation!) : null;
+    this.texture = model.contactTexture && model.contactTexture.vertexIds.length > 0
+      ? new TextureRenderer(model.contactTexture, new RngNoise(RUB_SEED)) : null;
+    this.overlays = new OverlayColors(model, this.faces, pos.count, base);
+    if (this.gainField) {
+      const J1 = 2 * 0.01 * 1.0;  // the loudest 1 m/s tap maps to about a quarter of full scale
+      this.audio.setModel(model.sound, 0.25 / Math.max(this.gainField.peakBound() * J1, 1e-12));
+    } else this.audio.setModel(null, 1);
+    this.setOverlay('surface');
+    this.panel.showModel(model, name);
+    this.panel.setStatus(`${name} loaded`);
+    this.setMode(this.mode);
+  }
+
+  private frameCamera(bs: Sphere): void {
+    const c = bs.center, r = bs.radius;
+    this.camera.near = r / 100;
+    this.camera.far = r * 100;
+    this.camera.position.set(c.x + 1.6 * r, c.y - 2.4 * r, c.z + 1.3 * r);
+    this.controls.target.copy(c);
+    this.camera.updateProjectionMatrix();
+    this.controls.update();
+  }
+
+  setMode(m: Mode): void {
+    if (m !== this.mode) this.handlers[this.mode].exit();
+    this.mode = m;
+    this.panel.setMode(m);
+    const lacks = m === 'poke' ? (!this.solver ? 'no deformation in this model' : 'poke: drag the surface')
+      : m === 'rub' ? (!this.texture ? 'no contact texture in this model' + (this.gainField ? ' (scraping sound only)' : '') : 'rub: drag along the surface')
+      : (!this.gainField ? 'no sound in this model' : 'tap: click the surface');
+    this.panel.readout.textContent = lacks;
+  }
+
+  setOverlay(o: Overlay): void {
+    if (!this.overlays || !this.mesh || !this.geometry) return;
+    const info = this.overlays.info.get(o);
+    if (!info?.available) o = 'surface';
+    this.overlay = o;
+    const colors = this.overlays.colors.get(o)!;
+    const attr = this.geometry.getAttribute('color') as BufferAttribute;
+    (attr.array as Float32Array).set(colors);
+    attr.needsUpdate = true;
+    const textured = o === 'surface' && (this.originalMaterial as MeshStandardMaterial | null)?.map;
+    this.mesh.material = textured ? this.originalMaterial! : this.vertexMaterial;
+    this.panel.setOverlayInfo(this.overlays.info, o);
+  }
+
+  rayAt(clientX: number, clientY: number): Ray {
+    const r = this.canvas.getBoundingClientRect();
+    this.ndc.set(((clientX - r.left) / r.width) * 2 - 1, -((clientY - r.top) / r.height) * 2 + 1);
+    this.raycaster.setFromCamera(this.ndc, this.camera);
+    return this.raycaster.ray;
+  }
+
+  /** Surface point under the pointer into `out`; false on a miss. */
+  pick(clientX: number, clientY: number, out: SurfaceHit): boolean {
+    if (!this.mesh) return false;
+    this.rayAt(clientX, clientY);
+    this.hitList.length = 0;
+    this.raycaster.intersectObject(this.mesh, false, this.hitList as never);
+    const h = this.hitList[0];
+    if (!h || !h.face || !h.barycoord) return false;
+    out.x = h.point.x; out.y = h.point.y; out.z = h.point.z;
+    out.i0 = h.face.a; out.i1 = h.face.b; out.i2 = h.face.c;
+    out.b0 = h.barycoord.x; out.b1 = h.barycoord.y; out.b2 = h.barycoord.z;
+    return true;
+  }
+
+  private readonly downHit: SurfaceHit = { x: 0, y: 0, z: 0, i0: 0, i1: 0, i2: 0, b0: 1, b1: 0, b2: 0 };
+
+  private pointerDown(e: PointerEvent): void {
+    if (e.button !== 0 || !this.pick(e.clientX, e.clientY, this.downHit)) return;
+    this.capturing = this.handlers[this.mode].down(this.downHit, e);
+    if (this.capturing) this.controls.enabled = false;
+  }
+
+  private pointerUp(e: PointerEvent): void {
+    if (!this.capturing) return;
+    this.capturing = false;
+    this.controls.enabled = true;
+    this.handlers[this.mode].up(e);
+  }
+
+  /** Index of the free vertex (deformation level) nearest to a point. */
+  nearestFreeVertex(x: number, y: number, z: number): number {
+    const d = this.model!.deformation!;
+    let best = 0, bd = Infinity;
+    for (let j = 0; j < d.freeCount; j++) {
+      const v = 3 * d.freeIds[j];
+      const dx = this.rest[v] - x, dy = this.rest[v + 1] - y, dz = this.rest[v + 2] - z;
+      const q = dx * dx + dy * dy + dz * dz;
+      if (q < bd) { bd = q; best = j; }
+    }
+    return best;
+  }
+
+  /** Deform the display mesh by free-vertex displacements (3n,); returns max |u| (m). */
+  showDeformation(uFree: Float64Array): number {
+    const field = this.field!, geom = this.geometry!;
+    field.prolong(uFree);
+    const maxU = field.apply(this.rest, this.positions);
+    VertexGraph.normalsInto(this.positions, this.faces, this.positions.length / 3, this.normals);
+    geom.getAttribute('position').needsUpdate = true;
+    geom.getAttribute('normal').needsUpdate = true;
+    return maxU;
+  }
+
+  restoreRest(): void {
+    if (!this.geometry) return;
+    this.positions.set(this.rest);
+    VertexGraph.normalsInto(this.positions, this.faces, this.positions.length / 3, this.normals);
+    this.geometry.getAttribute('position').needsUpdate = true;
+    this.geometry.getAttribute('normal').needsUpdate = true;
+  }
+
+  private readonly arrowDir = new Vector3();
+
+  /** Force arrow at a point (m) along (fx, fy, fz), length ∝ |f| (0.1 diameter per newton, capped). */
+  showArrow(x: number, y: number, z: number, fx: number, fy: number, fz: number, mag: number): void {
+    if (!(mag > 0)) { this.arrow.visible = false; return; }
+    const len = Math.min(0.1 * this.diameter * mag, 0.6 * this.diameter);
+    this.arrowDir.set(fx / mag, fy / mag, fz / mag);
+    this.arrow.position.set(x - this.arrowDir.x * len, y - this.arrowDir.y * len, z - this.arrowDir.z * len);
+    this.arrow.setDirection(this.arrowDir);
+    this.arrow.setLength(len, 0.25 * len, 0.12 * len);
+    this.arrow.visible = true;
+  }
+
+  /** True when the readout may be rewritten (ten times a second), so callers skip building text. */
+  readoutDue(): boolean {
+    return performance.now() - this.readoutAt > 100;
+  }
+
+  /** Live readout, written at most ten times a second. */
+  readoutText(text: string): void {
+    this.pendingReadout = text;
+  }
+
+  /** Time (ms) the last frame's own work took: mode update, deformation and render. */
+  lastWorkMs = 0;
+
+  private frame(now: number): void {
+    const w0 = performance.now();
+    this.handlers[this.mode].frame(now);
+    this.renderer.render(this.scene, this.camera);
+    this.lastWorkMs = performance.now() - w0;
+    if (this.pendingReadout && now - this.readoutAt > 100) {
+      this.panel.readout.textContent = this.pendingReadout;
+      this.pendingReadout = '';
+      this.readoutAt = now;
+    }
+    if (this.audio.analyser) this.spectrum.draw(this.audio.analyser);
+    this.fps.tick(now);
+    if (this.onFrame) this.onFrame(now);
+  }
+}

@@ -1,0 +1,99 @@
+import type { SoundData } from '../model/BehaviorData';
+import { PROCESSOR_NAME, ScrapeMessage, StrikeMessage, SynthOptions } from './SynthMessages';
+
+/**
+ * Main-thread side of the modal synth: an AudioContext (made on the first gesture), the
+ * AudioWorklet node, a gain and an AnalyserNode for the live spectrum. Message objects are
+ * preallocated and reused; the browser copies them on `postMessage`.
+ */
+export class AudioEngine {
+  ctx: AudioContext | null = null;
+  analyser: AnalyserNode | null = null;
+  private node: AudioWorkletNode | null = null;
+  private starting: Promise<void> | null = null;
+  private sound: SoundData | null = null;
+  private scale = 1;
+  private readonly strikeMsg: StrikeMessage = { type: 'strike', gains: new Float32Array(0), widthS: 0, impulseNs: 0 };
+  private readonly scrapeMsg: ScrapeMessage = {
+    type: 'scrape', gains: null, speed: 0, force: 0, a: new Float64Array(32), order: 0, sigma: 0, step: 1e-4,
+  };
+
+  constructor(private readonly processorUrl: string) {}
+
+  /** Use this model from now on; `scale` maps pascal to the output's full scale. */
+  setModel(sound: SoundData | null, scale: number): void {
+    this.sound = sound;
+    this.scale = scale;
+    if (this.node && sound) {
+      this.node.port.postMessage({ type: 'model', frequencies: sound.frequencies, decayRates: sound.decayRates });
+      this.node.port.postMessage({ type: 'scale', value: scale });
+    }
+  }
+
+  /** Start audio (call from a user gesture); resolves when the worklet runs. */
+  start(): Promise<void> {
+    if (this.starting) return this.starting;
+    this.starting = (async () => {
+      const ctx = new AudioContext({ latencyHint: 'interactive' });
+      await ctx.audioWorklet.addModule(this.processorUrl);
+      const opts: SynthOptions = { scale: this.scale, seed: 1 };
+      if (this.sound) opts.model = { type: 'model', frequencies: this.sound.frequencies, decayRates: this.sound.decayRates };
+      const node = new AudioWorkletNode(ctx, PROCESSOR_NAME, { numberOfInputs: 0, outputChannelCount: [1], processorOptions: opts });
+      const analyser = ctx.createAnalyser();
+      analyser.fftSize = 2048;
+      analyser.smoothingTimeConstant = 0.6;
+      node.connect(analyser);
+      analyser.connect(ctx.destination);
+      this.ctx = ctx;
+      this.node = node;
+      this.analyser = analyser;
+      if (ctx.state !== 'running') await ctx.resume();
+    })();
+    return this.starting;
+  }
+
+  /** An impact: contact gains (N,), raised-cosine width τ (s), impulse J (N·s). */
+  strike(gains: Float32Array, widthS: number, impulseNs: number): void {
+    if (!this.node) return;
+    const m = this.strikeMsg;
+    m.gains = gains;
+    m.widthS = widthS;
+    m.impulseNs = impulseNs;
+    this.node.port.postMessage(m);
+  }
+
+  /** Scraping: gains (or null to keep), speed m/s, normal force N, AR a (p,), σ, Δ m. Speed 0 stops. */
+  scrape(gains: Float32Array | null, speed: number, force: number, a: Float64Array, order: number,
+    sigma: number, step: number): void {
+    if (!this.node) return;
+    const m = this.scrapeMsg;
+    m.gains = gains;
+    m.speed = speed;
+    m.force = force;
+    m.a.set(a.subarray(0, Math.min(order, 32)));
+    m.order = Math.min(order, 32);
+    m.sigma = sigma;
+    m.step = step;
+    this.node.port.postMessage(m);
+  }
+
+  /**
+   * Render one strike offline (OfflineAudioContext, the same worklet): (T,) float32 Pa.
+   * Used by the browser tests against physcan.sound.synth.render_impact.
+   */
+  static async renderStrikeOffline(processorUrl: string, sound: SoundData, gains: Float32Array, widthS: number,
+    impulseNs: number, durationS: number, fs: number): Promise<Float32Array> {
+    const frames = Math.round(durationS * fs);
+    const ctx = new OfflineAudioContext(1, frames, fs);
+    await ctx.audioWorklet.addModule(processorUrl);
+    const opts: SynthOptions = {
+      scale: 1, seed: 1,
+      model: { type: 'model', frequencies: sound.frequencies, decayRates: sound.decayRates },
+      strike: { type: 'strike', gains, widthS, impulseNs },
+    };
+    const node = new AudioWorkletNode(ctx, PROCESSOR_NAME, { numberOfInputs: 0, outputChannelCount: [1], processorOptions: opts });
+    node.connect(ctx.destination);
+    const buf = await ctx.startRendering();
+    return buf.getChannelData(0);
+  }
+}

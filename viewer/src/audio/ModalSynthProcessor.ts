@@ -1,0 +1,72 @@
+import { ImpactPulse } from './ImpactPulse';
+import { ModalBank } from './ModalBank';
+import { ScrapeExciter } from './ScrapeExciter';
+import { MAX_MODES, PROCESSOR_NAME, SynthMessage, SynthOptions } from './SynthMessages';
+
+const BLOCK = 128;
+
+/**
+ * AudioWorklet modal synthesizer: one {@link ModalBank} driven by impact pulses and the
+ * scraping exciter. The model arrives in `processorOptions` (or a 'model' message), strikes
+ * and scrape updates through `port.postMessage`; messages are copied into preallocated
+ * storage, and `process` (128-frame blocks) allocates nothing and never throws.
+ */
+class ModalSynthProcessor extends AudioWorkletProcessor {
+  private readonly bank = new ModalBank(MAX_MODES);
+  private readonly pulse = new ImpactPulse(8192);
+  private pulsePos = 0;
+  private readonly scrape: ScrapeExciter;
+  private readonly exc = new Float64Array(BLOCK);
+  private readonly scr = new Float64Array(BLOCK);
+  private scale = 1;
+
+  constructor(options: AudioWorkletNodeOptions) {
+    super(options);
+    const opts = (options.processorOptions ?? {}) as SynthOptions;
+    this.scrape = new ScrapeExciter(opts.seed ?? 1);
+    if (opts.scale !== undefined) this.scale = opts.scale;
+    if (opts.model) this.handle(opts.model);
+    if (opts.strike) this.handle(opts.strike);
+    this.port.onmessage = (e: MessageEvent<SynthMessage>) => this.handle(e.data);
+  }
+
+  private handle(m: SynthMessage): void {
+    switch (m.type) {
+      case 'model':
+        this.bank.setModes(m.frequencies, m.decayRates, sampleRate);
+        this.pulse.length = 0;
+        break;
+      case 'strike':
+        this.bank.setGains(m.gains);
+        this.pulse.set(m.widthS, m.impulseNs, sampleRate);
+        this.pulsePos = 0;
+        break;
+      case 'scrape':
+        if (m.gains) this.bank.setGains(m.gains);
+        this.scrape.speed = m.speed;
+        this.scrape.force = m.force;
+        this.scrape.setTexture(m.a, m.order, m.sigma, m.step);
+        break;
+      case 'scale':
+        this.scale = m.value;
+        break;
+    }
+  }
+
+  process(_inputs: Float32Array[][], outputs: Float32Array[][]): boolean {
+    const channels = outputs[0];
+    if (!channels || channels.length === 0) return true;
+    const out = channels[0];
+    const B = Math.min(out.length, BLOCK);
+    const exc = this.exc;
+    const p = this.pulse;
+    for (let k = 0; k < B; k++) exc[k] = this.pulsePos < p.length ? p.samples[this.pulsePos++] : 0;
+    if (this.scrape.fill(this.scr, B, sampleRate)) for (let k = 0; k < B; k++) exc[k] += this.scr[k];
+    out.fill(0);
+    this.bank.process(exc, out, this.scale);
+    for (let c = 1; c < channels.length; c++) channels[c].set(out);
+    return true;
+  }
+}
+
+registerProcessor(PROCESSOR_NAME, ModalSynthProcessor);

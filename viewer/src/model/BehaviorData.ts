@@ -1,0 +1,69 @@
+/**
+ * The behavior model as the viewer holds it: typed arrays straight from the .glb's
+ * `PHYSCAN_behavior` extension (docs/format.md). Matrices are numpy C order (row-major):
+ * `gains[n * K + k]`, `U[(3i + a) * 3n + 3j + b]`, `reflection[k * P + i]`.
+ * Units are SI as in the Python dataclasses (the model.py of each physcan modality).
+ */
+
+export interface MeshLevel {
+  /** (F, 3) triangle vertex ids, flattened. */
+  faces: Uint32Array;
+  vertexCount: number;
+}
+
+export interface MeshData {
+  source: string;
+  /** (V_L, 3) positions of the finest level, m, flattened. */
+  vertices: Float32Array;
+  levels: MeshLevel[];
+}
+
+export interface SoundData {
+  /** (N,) Hz */ frequencies: Float32Array;
+  /** (N,) 1/s */ decayRates: Float32Array;
+  /** (N, K) Pa/(N·s), row-major */ gains: Float32Array;
+  /** (K,) sampled vertex ids */ vertexIds: Uint32Array;
+  modeCount: number;
+  vertexCount: number;
+  sampleRate: number;
+  diagnostics: Record<string, unknown>;
+}
+
+export interface DeformationData {
+  level: number;
+  /** (n,) free vertex ids at `level` */ freeIds: Uint32Array;
+  /** (n_f,) fixed vertex ids */ fixedIds: Uint32Array;
+  /** (n,) m² */ vertexAreas: Float32Array;
+  /** (3n, 3n) m/Pa, row-major */ U: Float32Array;
+  /** (n,) 2 measured, 1 inferred, 0 filled */ measured: Uint8Array;
+  freeCount: number;
+  diagnostics: Record<string, unknown>;
+}
+
+export interface ContactTextureData {
+  /** (K,) vertex ids */ vertexIds: Uint32Array;
+  /** (K,) Coulomb μ */ mu: Float32Array;
+  /** (K, P) reflection coefficients in (−1, 1), row-major */ reflection: Float32Array;
+  maxOrder: number;
+  /** (K,) AR order */ order: Uint8Array;
+  /** (K,) innovation std of μ̃ */ sigma: Float32Array;
+  /** spatial step Δ, m */ step: number;
+  /** (K,) 1 rubbed, 0 interpolated */ measured: Uint8Array;
+  diagnostics: Record<string, unknown>;
+}
+
+/** Names of the behaviors a physcan model may hold, as in the extension. */
+export const BEHAVIOR_NAMES = ['deformation', 'contact_texture', 'sound'] as const;
+export type BehaviorName = (typeof BEHAVIOR_NAMES)[number];
+
+export interface BehaviorData {
+  version: string;
+  name: string;
+  mesh: MeshData | null;
+  deformation: DeformationData | null;
+  contactTexture: ContactTextureData | null;
+  sound: SoundData | null;
+  provenance: Record<string, unknown>;
+  /** Behaviors this file lacks (shown instead of failing). */
+  missing: BehaviorName[];
+}

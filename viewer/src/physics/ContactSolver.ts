@@ -1,0 +1,247 @@
+import type { DeformationData, MeshData } from '../model/BehaviorData';
+
+/**
+ * Capacitance-matrix contact over the Green's function (paper §5; James & Pai 1999): a
+ * line-by-line port of physcan/deformation/contact.py (`init_contact` / `step_contact`).
+ * A spherical probe (the pressure mask) presses the free surface; contact vertices S get
+ * frictionless normal constraints n_iᵀu_i = t_i; the capacitance system C λ = t,
+ * C_ij = n_iᵀ U_ij n_j, is kept as C⁻¹ grown by a bordered update and shrunk by the matching
+ * downdate as S changes one vertex at a time; u = U_:S (nλ)_S, force on the probe
+ * −Σ A_i λ_i n_i (N). Columns of C and of U·n are formed from U only for vertices entering
+ * S, so memory is O(n·smax), not O(n²). Float64 throughout; `step` never allocates or throws.
+ * Valid for displacements under ~15 % of the object's diameter.
+ */
+export class ContactSolver {
+  readonly n: number;
+  readonly smax: number;
+  readonly radius: number;
+  /** (3n,) positions, outward unit normals of the free vertices (level `def.level`). */
+  readonly X: Float64Array;
+  readonly N: Float64Array;
+  readonly A: Float64Array;
+  /** (3n,) displacement of every free vertex, m. */
+  readonly u: Float64Array;
+  /** Force on the probe (3,), N. */
+  readonly force = new Float64Array(3);
+  /** Active vertices (first `s`), their normal tractions λ (Pa). */
+  readonly S: Int32Array;
+  readonly lam: Float64Array;
+  s = 0;
+  saturated = false;
+  private readonly U: Float32Array;
+  private readonly Cdiag: Float64Array;
+  private readonly Cinv: Float64Array;
+  private readonly Gn: Float64Array;
+  private readonly Gu: Float64Array;
+  private readonly target: Float64Array;
+  private readonly w: Float64Array;
+  private readonly r2: Float64Array;
+  private readonly b: Float64Array;
+  private readonly disc: Float64Array;
+  private readonly tlo: Float64Array;
+  private readonly thi: Float64Array;
+  private readonly z: Float64Array;
+  private readonly pen: Float64Array;
+  private readonly inS: Uint8Array;
+
+  constructor(def: DeformationData, mesh: MeshData, radius?: number, maxContacts = 64) {
+    const n = def.freeCount;
+    this.n = n;
+    this.U = def.U;
+    const lv = mesh.levels[def.level];
+    const V = mesh.vertices, F = lv.faces;
+    const normals = ContactSolver.levelNormals(V, F, lv.vertexCount);
+    this.X = new Float64Array(3 * n);
+    this.N = new Float64Array(3 * n);
+    this.A = Float64Array.from(def.vertexAreas);
+    for (let j = 0; j < n; j++) {
+      const v = def.freeIds[j];
+      for (let c = 0; c < 3; c++) { this.X[3 * j + c] = V[3 * v + c]; this.N[3 * j + c] = normals[3 * v + c]; }
+    }
+    if (radius === undefined) {
+      let sum = 0;
+      for (let f = 0; f < F.length; f += 3) {
+        const a = 3 * F[f], b = 3 * F[f + 1];
+        const dx = V[a] - V[b], dy = V[a + 1] - V[b + 1], dz = V[a + 2] - V[b + 2];
+        sum += Math.sqrt(dx * dx + dy * dy + dz * dz);
+      }
+      radius = 1.5 * (sum / (F.length / 3));
+    }
+    this.radius = radius;
+    const smax = Math.min(maxContacts, n);
+    this.smax = smax;
+    this.S = new Int32Array(smax);
+    this.lam = new Float64Array(smax);
+    this.target = new Float64Array(smax);
+    this.w = new Float64Array(smax);
+    this.Cinv = new Float64Array(smax * smax);
+    this.Gn = new Float64Array(n * smax);
+    this.Gu = new Float64Array(3 * n * smax);
+    this.u = new Float64Array(3 * n);
+    this.r2 = new Float64Array(n); this.b = new Float64Array(n); this.disc = new Float64Array(n);
+    this.tlo = new Float64Array(n); this.thi = new Float64Array(n); this.z = new Float64Array(n); this.pen = new Float64Array(n);
+    this.inS = new Uint8Array(n);
+    // C_ii = Σ_c N_ic W[3i+c, i], W[r, i] = Σ_d U[r, 3i+d] N_id (contact.py's einsums)
+    this.Cdiag = new Float64Array(n);
+    const N3 = 3 * n;
+    for (let i = 0; i < n; i++) {
+      let c2 = 0;
+      for (let c = 0; c < 3; c++) {
+        const row = (3 * i + c) * N3 + 3 * i;
+        const wv = this.U[row] * this.N[3 * i] + this.U[row + 1] * this.N[3 * i + 1] + this.U[row + 2] * this.N[3 * i + 2];
+        c2 += wv * this.N[3 * i + c];
+      }
+      this.Cdiag[i] = c2;
+    }
+  }
+
+  /** Area-weighted unit normals (float64) of a level, as MultiresMesh.vertex_normals. */
+  static levelNormals(V: Float32Array, F: Uint32Array, count: number): Float64Array {
+    const n = new Float64Array(3 * count);
+    for (let f = 0; f < F.length; f += 3) {
+      const a = 3 * F[f], b = 3 * F[f + 1], c = 3 * F[f + 2];
+      const ux = V[b] - V[a], uy = V[b + 1] - V[a + 1], uz = V[b + 2] - V[a + 2];
+      const vx = V[c] - V[a], vy = V[c + 1] - V[a + 1], vz = V[c + 2] - V[a + 2];
+      const x = uy * vz - uz * vy, y = uz * vx - ux * vz, z = ux * vy - uy * vx;
+      n[a] += x; n[a + 1] += y; n[a + 2] += z;
+      n[b] += x; n[b + 1] += y; n[b + 2] += z;
+      n[c] += x; n[c + 1] += y; n[c + 2] += z;
+    }
+    for (let v = 0; v < 3 * count; v += 3) {
+      const l = Math.max(Math.sqrt(n[v] * n[v] + n[v + 1] * n[v + 1] + n[v + 2] * n[v + 2]), 1e-30);
+      n[v] /= l; n[v + 1] /= l; n[v + 2] /= l;
+    }
+    return n;
+  }
+
+  /** Forget every contact. */
+  reset(): void {
+    while (this.s > 0) this.remove(this.s - 1);
+    this.saturated = false;
+    this.u.fill(0);
+    this.force.fill(0);
+  }
+
+  /** Bordered growth of C⁻¹ by vertex i (Schur complement of the new diagonal). */
+  private add(i: number): void {
+    const s = this.s, n = this.n, N3 = 3 * n, sm = this.smax;
+    if (s >= sm) { this.saturated = true; return; }
+    const { Cinv, Gn, Gu, w } = this;
+    let bw = 0;
+    for (let a = 0; a < s; a++) {
+      let t = 0;
+      for (let q = 0; q < s; q++) t += Cinv[a * sm + q] * Gn[q * n + i];
+      w[a] = t;
+    }
+    for (let a = 0; a < s; a++) bw += Gn[a * n + i] * w[a];
+    const sch = this.Cdiag[i] - (s ? bw : 0);
+    if (!(sch > 0)) return;
+    for (let a = 0; a < s; a++) for (let q = 0; q < s; q++) Cinv[a * sm + q] += (w[a] * w[q]) / sch;
+    for (let a = 0; a < s; a++) {
+      const v = w[a] / -sch;
+      Cinv[a * sm + s] = v;
+      Cinv[s * sm + a] = v;
+    }
+    Cinv[s * sm + s] = 1.0 / sch;
+    this.S[s] = i;
+    // Gu[:, s] = W[:, i] = U[:, 3i:3i+3] n_i ;  Gn[:, s] = Cn[:, i] = (n_j · W[3j:3j+3, i])_j
+    const U = this.U, N = this.N, gu = s * N3, gn = s * n;
+    const n0 = N[3 * i], n1 = N[3 * i + 1], n2 = N[3 * i + 2];
+    for (let r = 0; r < N3; r++) {
+      const o = r * N3 + 3 * i;
+      Gu[gu + r] = U[o] * n0 + U[o + 1] * n1 + U[o + 2] * n2;
+    }
+    for (let j = 0; j < n; j++) {
+      Gn[gn + j] = Gu[gu + 3 * j] * N[3 * j] + Gu[gu + 3 * j + 1] * N[3 * j + 1] + Gu[gu + 3 * j + 2] * N[3 * j + 2];
+    }
+    this.inS[i] = 1;
+    this.s = s + 1;
+  }
+
+  /** Drop the k-th active vertex: swap it last, then C⁻¹ ← A − e eᵀ / g. */
+  private remove(k: number): void {
+    const last = this.s - 1, n = this.n, N3 = 3 * n, sm = this.smax;
+    const { Cinv, Gn, Gu, S } = this;
+    if (k !== last) {
+      let t = S[k]; S[k] = S[last]; S[last] = t;
+      for (let j = 0; j < n; j++) { t = Gn[k * n + j]; Gn[k * n + j] = Gn[last * n + j]; Gn[last * n + j] = t; }
+      for (let r = 0; r < N3; r++) { t = Gu[k * N3 + r]; Gu[k * N3 + r] = Gu[last * N3 + r]; Gu[last * N3 + r] = t; }
+      for (let q = 0; q < sm; q++) { t = Cinv[k * sm + q]; Cinv[k * sm + q] = Cinv[last * sm + q]; Cinv[last * sm + q] = t; }
+      for (let q = 0; q < sm; q++) { t = Cinv[q * sm + k]; Cinv[q * sm + k] = Cinv[q * sm + last]; Cinv[q * sm + last] = t; }
+    }
+    const g = Cinv[last * sm + last];
+    for (let a = 0; a < last; a++) {
+      const ea = Cinv[a * sm + last];
+      for (let q = 0; q < last; q++) Cinv[a * sm + q] -= (ea * Cinv[q * sm + last]) / g;
+    }
+    this.inS[S[last]] = 0;
+    this.s = last;
+  }
+
+  private solveLam(): void {
+    const s = this.s, sm = this.smax;
+    for (let k = 0; k < s; k++) this.target[k] = this.tlo[this.S[k]];
+    for (let a = 0; a < s; a++) {
+      let t = 0;
+      for (let q = 0; q < s; q++) t += this.Cinv[a * sm + q] * this.target[q];
+      this.lam[a] = t;
+    }
+  }
+
+  /**
+   * One haptic step: probe centre (m) → force on the probe (N) in `force`; with
+   * `displacement`, u = U_:S p_S into `u`. At most `maxChanges` single-vertex changes of S.
+   */
+  step(px: number, py: number, pz: number, displacement = true, maxChanges = 8): Float64Array {
+    const n = this.n, { X, N, r2, b, disc, tlo, thi, z, pen, inS, lam, S, Gn } = this;
+    const R2 = this.radius * this.radius;
+    for (let j = 0; j < n; j++) {
+      const dx = X[3 * j] - px, dy = X[3 * j + 1] - py, dz = X[3 * j + 2] - pz;
+      r2[j] = dx * dx + dy * dy + dz * dz;
+      b[j] = dx * N[3 * j] + dy * N[3 * j + 1] + dz * N[3 * j + 2];
+      disc[j] = b[j] * b[j] - r2[j] + R2;
+      const sq = Math.sqrt(Math.max(disc[j], 0));
+      thi[j] = sq - b[j];
+      tlo[j] = -b[j] - sq;
+    }
+    const eps = 1e-9 * this.radius;
+    for (let it = 0; it < maxChanges; it++) {
+      const s = this.s;
+      this.solveLam();
+      if (s) {
+        let k = 0;
+        for (let q = 1; q < s; q++) if (lam[q] > lam[k]) k = q;
+        if (lam[k] > 0 || disc[S[k]] <= 0) { this.remove(k); continue; }
+        for (let j = 0; j < n; j++) {
+          let t = 0;
+          for (let q = 0; q < s; q++) t += Gn[q * n + j] * lam[q];
+          z[j] = t;
+        }
+      } else z.fill(0);
+      let best = 0;
+      for (let j = 0; j < n; j++) {
+        const p = disc[j] <= 0 || z[j] >= thi[j] || inS[j] ? 0 : z[j] - tlo[j];
+        pen[j] = p;
+        if (p > pen[best]) best = j;
+      }
+      if (pen[best] <= eps || this.saturated) break;
+      this.add(best);
+    }
+    const s = this.s;
+    this.solveLam();
+    this.force[0] = 0; this.force[1] = 0; this.force[2] = 0;
+    for (let k = 0; k < s; k++) {
+      const i = S[k], f = this.A[i] * lam[k];
+      this.force[0] -= f * N[3 * i]; this.force[1] -= f * N[3 * i + 1]; this.force[2] -= f * N[3 * i + 2];
+    }
+    if (displacement) {
+      const N3 = 3 * n, u = this.u, Gu = this.Gu;
+      for (let r = 0; r < N3; r++) {
+        let t = 0;
+        for (let q = 0; q < s; q++) t += Gu[q * N3 + r] * lam[q];
+        u[r] = t;
+      }
+    }
+    return this.force;
+  }
+}

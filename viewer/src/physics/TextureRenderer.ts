@@ -1,0 +1,117 @@
+import type { ContactTextureData } from '../model/BehaviorData';
+import type { NoiseSource } from './NoiseSource';
+
+const MAX_VALUES_PER_STEP = 4096;
+const BURN_IN = 64;
+const NOISE_BLOCK = 4096;
+
+/**
+ * μ_e at a moving contact point (paper §6 "Rendering"): a line-by-line port of
+ * physcan/contact_texture/render.py (`init_texture` / `step_texture`), so that for the
+ * same noise stream the two give the same μ_e sequence to float64 rounding. The three
+ * vertex models of the contact triangle are mixed barycentrically in the reflection
+ * domain (always stable), turned into AR coefficients by the step-up recursion, and the
+ * AR process runs on the spatial step Δ, advanced by distance; μ_e = μ + μ̃ (≥ 0).
+ * State and scratch are preallocated; `step` never allocates and never throws.
+ */
+export class TextureRenderer {
+  readonly P: number;
+  readonly step: number;
+  /** AR coefficients (P,) of the current contact (a_i, x(k) = Σ a_i x(k−i) + σε). */
+  readonly a: Float64Array;
+  /** Interpolated μ and σ of the current contact. */
+  mu = 0;
+  sigma = 0;
+  private readonly k: Float64Array;
+  private readonly tmp: Float64Array;
+  private readonly row: Int32Array;
+  private readonly ring: Float64Array;
+  private readonly noise = new Float64Array(NOISE_BLOCK);
+  private noiseI = 0;
+  private head = 0;
+  private nGen = 0;
+  private pos = 0;
+  private started = false;
+
+  constructor(private readonly tex: ContactTextureData, private readonly source: NoiseSource) {
+    this.P = tex.maxOrder;
+    this.step = tex.step;
+    this.a = new Float64Array(this.P);
+    this.k = new Float64Array(this.P);
+    this.tmp = new Float64Array(this.P);
+    let maxId = 0;
+    for (let i = 0; i < tex.vertexIds.length; i++) maxId = Math.max(maxId, tex.vertexIds[i]);
+    this.row = new Int32Array(maxId + 1).fill(-1);
+    for (let i = 0; i < tex.vertexIds.length; i++) this.row[tex.vertexIds[i]] = i;
+    this.ring = new Float64Array(Math.max(this.P, 2));
+    source.fill(this.noise);
+  }
+
+  private rowOf(vid: number): number {
+    const r = vid >= 0 && vid < this.row.length ? this.row[vid] : -1;
+    return r < 0 ? 0 : r;
+  }
+
+  /** Mix the contact triangle's models into `a`, `mu`, `sigma`. */
+  contact(v0: number, v1: number, v2: number, b0: number, b1: number, b2: number): void {
+    let w0 = b0, w1 = b1, w2 = b2;
+    if (!(w0 >= 0 && w1 >= 0 && w2 >= 0) || !(w0 + w1 + w2 > 0)) {
+      w0 = w0 > 0 ? w0 : 0; w1 = w1 > 0 ? w1 : 0; w2 = w2 > 0 ? w2 : 0;
+      if (!(w0 + w1 + w2 > 0)) { w0 = 1; w1 = 1; w2 = 1; }
+    }
+    const tot = w0 + w1 + w2;
+    const r0 = this.rowOf(v0), r1 = this.rowOf(v1), r2 = this.rowOf(v2);
+    const { k, a, tmp, P } = this;
+    const R = this.tex.reflection;
+    for (let i = 0; i < P; i++) k[i] = (w0 * R[r0 * P + i] + w1 * R[r1 * P + i] + w2 * R[r2 * P + i]) / tot;
+    for (let m = 0; m < P; m++) {
+      const km = k[m];
+      for (let i = 0; i < m; i++) tmp[i] = a[i] + km * a[m - 1 - i];
+      for (let i = 0; i < m; i++) a[i] = tmp[i];
+      a[m] = km;
+    }
+    for (let i = 0; i < P; i++) a[i] = -a[i];
+    const mu = this.tex.mu, sg = this.tex.sigma;
+    this.mu = (w0 * mu[r0] + w1 * mu[r1] + w2 * mu[r2]) / tot;
+    this.sigma = (w0 * sg[r0] + w1 * sg[r1] + w2 * sg[r2]) / tot;
+  }
+
+  private generate(count: number): void {
+    const ring = this.ring, a = this.a, R = ring.length, P = this.P, sigma = this.sigma;
+    for (let c = 0; c < count; c++) {
+      if (this.noiseI >= NOISE_BLOCK) {
+        this.source.fill(this.noise);
+        this.noiseI = 0;
+      }
+      let v = sigma * this.noise[this.noiseI++];
+      const h = this.head;
+      for (let i = 0; i < P; i++) v += a[i] * ring[(((h - i) % R) + R) % R];
+      this.head = (h + 1) % R;
+      ring[this.head] = v;
+    }
+    this.nGen += count;
+  }
+
+  /** Advance `distance` m at the contact (face vertex ids, barycentric weights); return μ_e. */
+  stepTexture(v0: number, v1: number, v2: number, b0: number, b1: number, b2: number, distance: number): number {
+    this.contact(v0, v1, v2, b0, b1, b2);
+    if (!this.started) {
+      this.generate(BURN_IN);
+      this.nGen = 1;
+      this.started = true;
+    }
+    const d = distance >= 0 ? distance : 0;
+    this.pos += d / this.step;
+    let need = Math.floor(this.pos) + 1 - this.nGen;
+    if (need > MAX_VALUES_PER_STEP) {
+      this.nGen += need - MAX_VALUES_PER_STEP;
+      need = MAX_VALUES_PER_STEP;
+    }
+    if (need > 0) this.generate(need);
+    const frac = this.pos - Math.floor(this.pos);
+    const R = this.ring.length;
+    const last = this.ring[this.head], prev = this.ring[(((this.head - 1) % R) + R) % R];
+    const muE = this.mu + (1.0 - frac) * prev + frac * last;
+    return muE > 0 ? muE : 0;
+  }
+}
