@@ -21,25 +21,24 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from physcan.portable_rng import PortableRng
+
 MAX_VALUES_PER_STEP = 4096   # a jump longer than this many Δ restarts the sequence from there
 BURN_IN = 64                 # values generated at the first contact (stationary start)
-_NOISE_BLOCK = 4096
 
 
 @dataclass(eq=False)
 class TextureState:
     """Mutable renderer state. Model arrays (float64): mu (K,), refl (K, P), sigma (K,),
     row (max id + 1,) vertex id → row; step Δ m. Process: ring (R,) past μ̃ values, head index,
-    n_gen index of the newest value, pos position in units of Δ; noise buffer; scratch."""
+    n_gen index of the newest value, pos position in units of Δ; rng the portable generator; scratch."""
 
     mu: np.ndarray
     refl: np.ndarray
     sigma: np.ndarray
     row: np.ndarray
     step: float
-    rng: np.random.Generator
-    noise: np.ndarray
-    noise_i: int
+    rng: PortableRng
     ring: np.ndarray
     head: int = 0
     n_gen: int = 0
@@ -84,11 +83,9 @@ def init_texture(model, seed: int) -> TextureState:
     row = np.full(ids.max() + 1, -1, dtype=np.int64)
     row[ids] = np.arange(K)
     P = refl.shape[1]
-    rng = np.random.default_rng(seed)
-    noise = np.empty(_NOISE_BLOCK)
-    rng.standard_normal(out=noise)
-    return TextureState(mu=mu, refl=refl, sigma=sigma, row=row, step=float(model.step), rng=rng,
-                        noise=noise, noise_i=0, ring=np.zeros(max(P, 2)), k=np.zeros(P),
+    # PortableRng, not numpy's Generator: the TypeScript viewer draws the identical stream
+    return TextureState(mu=mu, refl=refl, sigma=sigma, row=row, step=float(model.step),
+                        rng=PortableRng(seed), ring=np.zeros(max(P, 2)), k=np.zeros(P),
                         a=np.zeros(P), tmp=np.zeros(P))
 
 
@@ -142,11 +139,7 @@ def _generate(state, sigma: float, P: int, count: int) -> None:
     ring, a = state.ring, state.a
     R = len(ring)
     for _ in range(count):
-        if state.noise_i >= len(state.noise):
-            state.rng.standard_normal(out=state.noise)
-            state.noise_i = 0
-        v = sigma * state.noise[state.noise_i]
-        state.noise_i += 1
+        v = sigma * state.rng.normal()
         h = state.head
         for i in range(P):
             v += a[i] * ring[(h - i) % R]

@@ -110,12 +110,10 @@ def test_poke_default_radius_matches_python(full_viewer):
 
 def test_rub_gives_python_mu_sequence_for_same_seed(full_viewer):
     g = np.load(mg.GOLDEN / "viewer_rub.npz")
-    # numpy's Generator cannot run in the browser: hand the viewer the same seeded stream
-    noise = np.random.default_rng(int(g["seed"])).standard_normal(3 * 4096)
+    # both sides draw from PortableRng(seed): nothing is handed over but the seed
     mu = full_viewer.page.evaluate(
-        "([n, f, b, d]) => physcan.rub(n, f, b, d)",
-        [base64.b64encode(noise.astype("<f8").tobytes()).decode(), g["faces"].tolist(), g["bary"].tolist(),
-         g["distances"].tolist()])
+        "([s, f, b, d]) => physcan.rub(s, f, b, d)",
+        [int(g["seed"]), g["faces"].tolist(), g["bary"].tolist(), g["distances"].tolist()])
     assert np.abs(np.array(mu) - g["mu_e"]).max() <= RUB_ABS_TOL
     # and the sequence really varies (glazed top to unglazed side)
     assert np.ptp(g["mu_e"]) > 0.05
@@ -162,7 +160,7 @@ def test_poke_and_rub_screens(full_viewer, artifacts):
 
 def test_portable_rng_is_identical_in_browser_and_python(full_viewer):
     """The proposed shared generator: integers bit-identical, normals to the libm ulp."""
-    from physcan.viewer.portable_rng import PortableRng
+    from physcan.portable_rng import PortableRng
 
     got = full_viewer.page.evaluate("physcan.rngSample(12345, 64)")
     r = PortableRng(12345)

@@ -3,7 +3,7 @@ import type { Mode } from './modes/Mode';
 import type { PokeMode } from './modes/PokeMode';
 import { ContactSolver } from './physics/ContactSolver';
 import { PortableRng } from './physics/PortableRng';
-import { RecordedNoise } from './physics/NoiseSource';
+import { RngNoise } from './physics/NoiseSource';
 import { TextureRenderer } from './physics/TextureRenderer';
 import type { Overlay } from './ui/OverlayColors';
 import type { Viewer } from './Viewer';
@@ -13,13 +13,6 @@ function toBase64(a: Float32Array | Float64Array): string {
   let s = '';
   for (let i = 0; i < b.length; i += 0x8000) s += String.fromCharCode(...b.subarray(i, i + 0x8000));
   return btoa(s);
-}
-
-function fromBase64(s: string): Float64Array {
-  const bin = atob(s);
-  const b = new Uint8Array(bin.length);
-  for (let i = 0; i < bin.length; i++) b[i] = bin.charCodeAt(i);
-  return new Float64Array(b.buffer);
 }
 
 /**
@@ -77,11 +70,12 @@ export class TestApi {
     p.push(depth);
   }
 
-  /** The μ_e sequence for a contact path, with a recorded noise stream (f64 base64). */
-  rub(noise: string, faces: number[][], bary: number[][], distances: number[]): number[] {
+  /** The μ_e sequence for a contact path from the portable generator seeded with `seed`
+   * (the same stream physcan.contact_texture.render draws for that seed). */
+  rub(seed: number, faces: number[][], bary: number[][], distances: number[]): number[] {
     const tex = this.viewer.model?.contactTexture;
     if (!tex) throw new Error('no contact texture in this model');
-    const r = new TextureRenderer(tex, new RecordedNoise(fromBase64(noise)));
+    const r = new TextureRenderer(tex, new RngNoise(seed));
     const out: number[] = [];
     for (let t = 0; t < distances.length; t++) {
       const f = faces[t], b = bary[t];

@@ -1,6 +1,6 @@
 /**
  * A seeded generator that TypeScript and Python compute identically
- * (physcan/viewer/portable_rng.py is the twin): xoshiro128** (Blackman & Vigna 2018,
+ * (physcan/portable_rng.py is the twin): xoshiro128** (Blackman & Vigna 2018,
  * 32-bit words, so only `Math.imul`, shifts and xors), seeded by four rounds of
  * murmur3's fmix32 over a Weyl sequence, uniform doubles from 53 random bits, and
  * normal deviates by Box–Muller (one deviate per pair of uniforms, the sine is dropped).

@@ -1,4 +1,4 @@
-"""The viewer's portable seeded generator, bit-identical with viewer/src/physics/PortableRng.ts.
+"""A portable seeded generator shared by the Python renderers and the viewer, bit-identical with viewer/src/physics/PortableRng.ts.
 
 xoshiro128** (Blackman & Vigna 2018) on 32-bit words, seeded by murmur3's fmix32 over a Weyl
 sequence; uniform doubles from 53 bits; normals by Box–Muller (cosine branch only). numpy's
