@@ -1,0 +1,157 @@
+"""Estimate the modal sound model M = {f, d, A} from ping recordings (paper §7).
+
+``fit_sound`` reads only the bundle: the calibrated recordings (Pa), the background
+recording, the pinger's nominal pulse and trigger. Repeats at one vertex are averaged
+(their poles are identical), poles are estimated by ``method``:
+- ``"pencil"`` (default, see benchmarks/sound_fit): banded matrix pencil, poles shared by
+  all vertices (``pencil.py``);
+- ``"paper"``: peak picking + Steiglitz–McBride trajectories, as in the paper (``paper.py``);
+then the gains by linear least squares of all recordings on those poles, corrected for the
+nominal pulse shape and impulse (``gains.py``). The number of modes comes from the data:
+only modes whose matched-filter SNR clears ``snr_min_db`` at some vertex are kept, and
+poles at the background's spectral lines (mains hum) are dropped.
+"""
+from __future__ import annotations
+
+import numpy as np
+from scipy.signal import welch
+
+from ..bundle.calibration import calibrate_audio
+from ..errors import BundleError
+from .gains import amplitudes_to_gains, fit_amplitudes, modal_snr
+from .model import ModalModel
+from .paper import paper_poles
+from .peaks import noise_lines
+from .pencil import pencil_poles
+
+METHODS = {"pencil": pencil_poles, "paper": paper_poles}
+
+
+def _noise_psd_fn(background, fs, repeats, floor):
+    """Callable f → one-sided PSD (Pa²/Hz) of the noise left in a repeat-average."""
+    if background is None or len(background) < 64 or not np.any(background):
+        return lambda f: np.full(np.shape(f), floor)
+    nper = min(len(background), int(round(0.1 * fs)))
+    fw, Pw = welch(background, fs=fs, window="hann", nperseg=nper, noverlap=nper // 2)
+    Pw = Pw / repeats
+    return lambda f: np.maximum(np.interp(f, fw, Pw), floor)
+
+
+def fit_recordings(Y: np.ndarray, fs: float, *, trigger_index: int = 0, background=None,
+                   repeats: int = 1, pulse_width_s: float | None = None, impulse_n_s: float = 1.0,
+                   width_jitter: float = 0.0, method: str = "pencil", f_range=(20.0, 20000.0),
+                   snr_min_db: float = 15.0, progress=None) -> dict:
+    """Fit Eq. 3 to recordings Y (K, T) in Pa (row k: the mean of ``repeats`` pings at vertex k).
+
+    Parameters
+    ----------
+    fs : Hz; trigger_index : sample at which the pulse starts
+    background : (T_b,) Pa noise recording or None (noise-free data)
+    pulse_width_s, impulse_n_s : the nominal pulse (None: ideal impulse) and its area, N·s
+    method : "pencil" | "paper"; f_range : (lo, hi) Hz; snr_min_db : mode acceptance
+
+    Returns
+    -------
+    dict with frequencies (N,) Hz, decay_rates (N,) 1/s, gains (N, K) Pa/(N·s), float64,
+    and diagnostics (JSON-serialisable).
+
+    Raises
+    ------
+    ValueError
+        On an unknown method, f_range outside (0, fs/2), or too few samples after the pulse.
+    """
+    if method not in METHODS:
+        raise ValueError(f"method={method!r}; allowed: {', '.join(sorted(METHODS))}")
+    f_range = (float(f_range[0]), float(min(f_range[1], 0.49 * fs)))
+    if not 0 < f_range[0] < f_range[1]:
+        raise ValueError(f"f_range={f_range!r} Hz; need 0 < lo < hi < fs/2 = {fs / 2}")
+    Y = np.atleast_2d(np.asarray(Y, dtype=np.float64))
+    skip = 0 if not pulse_width_s else int(np.ceil(pulse_width_s * (1 + width_jitter) * fs)) + 1
+    start = int(trigger_index) + skip
+    if Y.shape[1] - start < 256:
+        raise ValueError(f"recordings have {Y.shape[1]} samples; need ≥ 256 after the pulse "
+                         f"(trigger at sample {trigger_index})")
+    Yv = Y[:, start:]
+    t = (np.arange(Yv.shape[1]) + start - trigger_index) / fs
+    sig_floor = 1e-10 * float(np.max(np.mean(np.abs(np.fft.rfft(Yv, axis=1)) ** 2, axis=0)) * 2 / (fs * Yv.shape[1]))
+    noise_psd = _noise_psd_fn(background, fs, repeats, max(sig_floor, 1e-300))
+    lines, line_res = noise_lines(background, fs) if background is not None else (np.zeros(0), 0.0)
+    poles, diag = METHODS[method](Yv, fs, noise_psd, f_range=f_range, progress=progress)
+    if lines.size and poles.size:
+        near = np.min(np.abs(poles.imag[:, None] / (2 * np.pi) - lines[None, :]), axis=1) < max(2.0, line_res)
+        poles = poles[~near]
+    c, _ = fit_amplitudes(Yv, t, poles, lines)
+    snr = modal_snr(c, poles, noise_psd)
+    keep = np.max(snr, axis=0, initial=0.0) >= 10 ** (snr_min_db / 10) if poles.size else np.zeros(0, bool)
+    poles = poles[keep]
+    c, resid = fit_amplitudes(Yv, t, poles, lines)
+    A = amplitudes_to_gains(c, poles, pulse_width_s, impulse_n_s)
+    rel = float(np.linalg.norm(resid) / max(np.linalg.norm(Yv), 1e-300))
+    diag = {**diag, "method": method, "n_modes": int(len(poles)), "relative_residual": rel,
+            "noise_lines_hz": [float(x) for x in lines], "snr_min_db": float(snr_min_db)}
+    return {"frequencies": poles.imag / (2 * np.pi), "decay_rates": -poles.real, "gains": A,
+            "diagnostics": diag}
+
+
+def ping_matrix(bundle, *, skip_holdout: bool = True):
+    """Calibrated per-vertex mean recordings: (vertex ids (K,), Y (K, T) Pa, repeats (K,))."""
+    snd = bundle.sound
+    if snd is None:
+        raise BundleError("bundle.json", "sound", None, "a bundle with ping recordings")
+    man = bundle.manifest
+    mic = man.get("instruments", {}).get("microphone")
+    if mic is None:
+        raise BundleError("bundle.json", "instruments.microphone", None, "microphone calibration")
+    if abs(float(mic.get("sample_rate", snd.sample_rate)) - float(snd.sample_rate)) > 1e-6:
+        raise BundleError("bundle.json", "instruments.microphone.sample_rate", mic.get("sample_rate"),
+                          f"the recordings' rate {snd.sample_rate} Hz")
+    hold = set(man.get("plan", {}).get("sound", {}).get("holdout", [])) if skip_holdout else set()
+    groups: dict = {}
+    for p in snd.pings:
+        a = np.asarray(p.audio, dtype=np.float64)
+        if a.ndim != 1 or a.size == 0:
+            raise BundleError(f"ping {p.ping_id}", "audio", f"shape {a.shape}", "a non-empty mono recording")
+        if np.mean(np.abs(a) >= 0.999) > 1e-4:
+            raise BundleError(f"ping {p.ping_id}", "audio", "clipped samples at full scale",
+                              "an unclipped recording", hint="lower the microphone gain")
+        if p.vertex in hold:
+            continue
+        groups.setdefault(int(p.vertex), []).append(calibrate_audio(a, man))
+    if not groups:
+        raise BundleError("bundle.json", "sound.pings", 0, "at least one ping outside the holdout")
+    T = min(min(len(x) for x in g) for g in groups.values())
+    ids = np.array(sorted(groups), dtype=np.int64)
+    Y = np.stack([np.mean([x[:T] for x in groups[v]], axis=0) for v in ids])
+    reps = np.array([len(groups[v]) for v in ids])
+    return ids, Y, reps
+
+
+def fit_sound(bundle, mesh, *, method: str = "pencil", progress=None, snr_min_db: float = 15.0,
+              f_range=(20.0, 20000.0)) -> ModalModel:
+    """The modal model of the pinged vertices from a scan bundle (never reads the truth).
+
+    Raises
+    ------
+    BundleError
+        If the bundle has no sound, no microphone calibration, a mismatched sample rate,
+        or empty / clipped recordings.
+    ValueError
+        On an unknown method or a ping at a vertex outside ``mesh``.
+    """
+    ids, Y, reps = ping_matrix(bundle)
+    if mesh is not None and ids.max() >= len(mesh.vertices):
+        raise ValueError(f"ping at vertex {ids.max()} but the mesh has {len(mesh.vertices)} vertices")
+    fs = float(bundle.sound.sample_rate)
+    pinger = bundle.manifest.get("instruments", {}).get("pinger", {})
+    trig = int(pinger.get("trigger_sample", round(float(pinger.get("trigger_s", 0.0)) * fs)))
+    bg = calibrate_audio(bundle.sound.background, bundle.manifest) if bundle.sound.background is not None \
+        and len(bundle.sound.background) else None
+    J = float(pinger.get("impulse_n_s", bundle.sound.pings[0].impulse))
+    res = fit_recordings(Y, fs, trigger_index=trig, background=bg, repeats=int(np.min(reps)),
+                         pulse_width_s=pinger.get("pulse_width_s"), impulse_n_s=J,
+                         width_jitter=float(pinger.get("width_jitter", 0.1)), method=method,
+                         f_range=f_range, snr_min_db=snr_min_db, progress=progress)
+    return ModalModel(frequencies=res["frequencies"].astype(np.float32),
+                      decay_rates=res["decay_rates"].astype(np.float32),
+                      gains=res["gains"].astype(np.float32), vertex_ids=ids.astype(np.uint32),
+                      sample_rate=fs, diagnostics=res["diagnostics"])

@@ -1,0 +1,47 @@
+"""Gains from known poles: linear least squares, pulse correction and mode selection (§7).
+
+With the poles fixed, every recording is linear in the complex amplitudes c_n:
+y(t) = Σ_n Im(c_n e^{s_n t}) (+ background lines). After a pulse with transfer P(s)
+(``pulse.py``), c_n = a_n P(s_n), so a_n = ±|c_n / P(s_n)| (sign of Re(c/P)) in Pa/(N·s)
+once the microphone calibration has turned samples into Pa. A mode is kept if its
+matched-filter SNR, energy / noise density = |c|² / (2 d S(f)), clears ``snr_min_db`` at
+some vertex (it stands above the noise floor).
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from .pulse import pulse_transfer
+
+
+def fit_amplitudes(Y: np.ndarray, t: np.ndarray, poles: np.ndarray,
+                   lines_hz: np.ndarray = np.zeros(0)) -> tuple[np.ndarray, np.ndarray]:
+    """Complex amplitudes (K, N) and the residual (K, T) of y ≈ Σ Im(c e^{s t}) plus lines.
+
+    Y : (K, T) Pa; t : (T,) s since the onset; poles : (N,) 1/s; lines_hz : (Lh,) undamped
+    nuisance sinusoids (hum) fitted and dropped.
+    """
+    Y = np.atleast_2d(Y)
+    s = np.concatenate([poles, 2j * np.pi * np.asarray(lines_hz, dtype=np.float64)])
+    E = np.exp(np.outer(t, s))
+    A = np.concatenate([E.imag, E.real], axis=1)
+    scale = np.maximum(np.linalg.norm(A, axis=0), 1e-300)
+    sol = np.linalg.lstsq(A / scale, Y.T, rcond=None)[0] / scale[:, None]
+    n = len(s)
+    c = (sol[:n] + 1j * sol[n:]).T
+    resid = Y - (A @ sol).T
+    return c[:, :len(poles)], resid
+
+
+def modal_snr(c: np.ndarray, poles: np.ndarray, noise_psd) -> np.ndarray:
+    """Matched-filter SNR (K, N) of each mode at each vertex (linear power ratio)."""
+    d = np.maximum(-poles.real, 1e-12)
+    S = np.maximum(noise_psd(poles.imag / (2 * np.pi)), 1e-300)
+    return np.abs(c) ** 2 / (2 * d * S)[None, :]
+
+
+def amplitudes_to_gains(c: np.ndarray, poles: np.ndarray, width_s: float | None,
+                        impulse_n_s: float) -> np.ndarray:
+    """Signed gains (N, K) Pa/(N·s) from complex amplitudes (K, N) Pa of a nominal pulse."""
+    q = c / pulse_transfer(poles, width_s, impulse_n_s)[None, :]
+    return (np.abs(q) * np.where(q.real >= 0, 1.0, -1.0)).T

@@ -1,0 +1,251 @@
+"""Real-time modal synthesis: a bank of complex one-pole resonators (paper §7 "Rendering", [39]).
+
+Each mode n is z_n[k] = p_n z_n[k−1] + a_n x[k], output y[k] = Σ_n Im z_n[k], with
+p_n = e^{(−d_n + 2πi f_n)/fs} computed in float64 and the state z in complex64
+(FIELD-NOTES: a float32 complex one-pole keeps f to ~1e-8; a float32 biquad does not).
+x[k] is the excitation in N·s per sample (an impulse J is one sample of value J), so
+an impulse at vertex k gives exactly Eq. 3: y = J Σ a_nk e^{−d_n t} sin(2π f_n t).
+
+The gains a_n weight the *input* (the contact location), so moving a contact changes
+only what is injected from then on: no clicks.
+
+Blocks are computed in closed form from a table of powers p^j (j ≤ max_block):
+free response Im(p^{j+1}·z), forced response x ⋆ h with h[j] = Im Σ a_n p_n^j (a lower
+triangular Toeplitz product), and the state update z ← p^B z + a·Σ_m p^{B−1−m} x[m].
+Cost O(B·N + B²) per block and no allocation; block output equals one-shot output to
+float32 rounding. Interface after STK / JAX-MD: ``state = init_synth(model, fs)``,
+``synth_block(state, x, out)``, ``set_gains(state, a)``, ``clear_synth(state)``.
+
+Limits: the power table holds (max_block+1)·N complex64 values (8 bytes each). Modes whose
+state falls below ``gate_pa`` are set to exactly zero and table entries below 1e-20 are
+flushed, so no subnormal float32 ever appears (FIELD-NOTES: denormal CPU spikes).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.lib.stride_tricks import as_strided
+
+from .model import ModalModel
+from .pulse import pulse_samples
+
+_FLUSH = 1e-20
+
+
+@dataclass(eq=False)
+class SynthState:
+    """Explicit resonator-bank state; the arrays are owned here and reused every block.
+
+    fs Hz; poles (N,) complex128; gains (N,) complex64, Pa/(N·s) of the current contact;
+    z (N,) complex64, Pa; max_block int; gate_pa float.
+    """
+
+    fs: float
+    poles: np.ndarray
+    gains: np.ndarray
+    z: np.ndarray
+    max_block: int
+    gate_pa: float
+    _pow: np.ndarray
+    _buf: np.ndarray
+    _toep: np.ndarray
+    _hc: np.ndarray
+    _xc: np.ndarray
+    _zacc: np.ndarray
+    _free: np.ndarray
+    _yconv: np.ndarray
+    _absz: np.ndarray
+    _mask: np.ndarray
+
+
+def check_modal_model(model: ModalModel, fs: float | None = None) -> None:
+    """Validate a model for rendering.
+
+    Raises
+    ------
+    ValueError
+        On non-finite or non-positive frequencies or decay rates, mismatched shapes, or
+        (if ``fs`` is given) a mode at or above the Nyquist frequency fs/2.
+    """
+    f = np.asarray(model.frequencies, dtype=np.float64)
+    d = np.asarray(model.decay_rates, dtype=np.float64)
+    g = np.asarray(model.gains)
+    if f.ndim != 1 or d.shape != f.shape or g.ndim != 2 or g.shape[0] != len(f):
+        raise ValueError(f"ModalModel shapes: frequencies {f.shape}, decay_rates {d.shape}, "
+                         f"gains {g.shape}; need (N,), (N,), (N, K)")
+    if g.shape[1] != len(np.asarray(model.vertex_ids)):
+        raise ValueError(f"ModalModel gains have {g.shape[1]} columns but {len(model.vertex_ids)} vertex_ids")
+    if not np.all(np.isfinite(f)) or np.any(f <= 0):
+        raise ValueError(f"frequencies must be finite and > 0 Hz; got min {f.min() if f.size else None}")
+    if not np.all(np.isfinite(d)) or np.any(d <= 0):
+        raise ValueError(f"decay_rates must be finite and > 0 (1/s); got min {d.min() if d.size else None}"
+                         " (hint: decay rates are in 1/s, not dB/s; negative means unstable)")
+    if not np.all(np.isfinite(g)):
+        raise ValueError("gains must be finite")
+    if fs is not None:
+        if not fs > 0:
+            raise ValueError(f"fs={fs!r} Hz; must be > 0")
+        if f.size and not fs > 2.0 * f.max():
+            raise ValueError(f"fs={fs} Hz must exceed 2·f_max = {2.0 * f.max():.1f} Hz "
+                             "(a mode at or above Nyquist cannot be rendered)")
+
+
+def init_synth(model: ModalModel, fs: float = 44100.0, *, max_block: int = 512,
+               gate_pa: float = 1e-12) -> SynthState:
+    """A silent resonator bank for ``model`` at rate ``fs`` (Hz), gains all zero.
+
+    Raises
+    ------
+    ValueError
+        See ``check_modal_model``; also on max_block < 1.
+    """
+    check_modal_model(model, fs)
+    if int(max_block) < 1:
+        raise ValueError(f"max_block={max_block!r}; must be an integer ≥ 1")
+    B = int(max_block)
+    f = np.asarray(model.frequencies, dtype=np.float64)
+    d = np.asarray(model.decay_rates, dtype=np.float64)
+    poles = np.exp((-d + 2j * np.pi * f) / fs)
+    j = np.arange(B + 1, dtype=np.float64)[:, None]
+    pw = np.exp(j * ((-d + 2j * np.pi * f) / fs)[None, :])
+    pw[np.abs(pw) < _FLUSH] = 0.0
+    n = len(f)
+    buf = np.zeros(2 * B - 1, dtype=np.float32)
+    base = buf[B - 1:]
+    st = buf.strides[0]
+    toep = as_strided(base, shape=(B, B), strides=(st, -st), writeable=True)  # toep[k,m]=buf[B-1+k-m]
+    return SynthState(fs=float(fs), poles=poles, gains=np.zeros(n, np.complex64),
+                      z=np.zeros(n, np.complex64), max_block=B, gate_pa=float(gate_pa),
+                      _pow=pw.astype(np.complex64), _buf=buf, _toep=toep,
+                      _hc=np.zeros(B, np.complex64), _xc=np.zeros(B, np.complex64),
+                      _zacc=np.zeros(n, np.complex64), _free=np.zeros(B, np.complex64),
+                      _yconv=np.zeros(B, np.float32), _absz=np.zeros(n, np.float32),
+                      _mask=np.zeros(n, bool))
+
+
+def set_gains(state: SynthState, gains: np.ndarray) -> None:
+    """Set the contact's gain vector (N,) in Pa/(N·s); tiny gains are flushed to zero."""
+    np.copyto(state.gains, gains, casting="unsafe")
+    np.abs(state.gains, out=state._absz)
+    np.less(state._absz, _FLUSH, out=state._mask)
+    np.copyto(state.gains, 0, where=state._mask)
+
+
+def clear_synth(state: SynthState) -> None:
+    """Silence the bank (state z ← 0)."""
+    state.z[:] = 0
+
+
+def _block(state: SynthState, x, out) -> None:
+    B = len(out)
+    pw = state._pow
+    free = state._free[:B]
+    np.matmul(pw[1:B + 1], state.z, out=free)                 # Σ_n p_n^{k+1} z_n
+    np.copyto(out, free.imag, casting="unsafe")
+    if x is not None:
+        hc = state._hc[:B]
+        np.matmul(pw[:B], state.gains, out=hc)               # h[j] = Σ_n a_n p_n^j
+        Bm = state.max_block
+        np.copyto(state._buf[Bm - 1:Bm - 1 + B], hc.imag)
+        yc = state._yconv[:B]
+        np.matmul(state._toep[:B, :B], x, out=yc)
+        np.add(out, yc, out=out, casting="unsafe")
+        xc = state._xc[:B]
+        np.copyto(xc, x[::-1], casting="unsafe")
+        np.matmul(xc, pw[:B], out=state._zacc)
+        np.multiply(state._zacc, state.gains, out=state._zacc)
+    np.multiply(state.z, pw[B], out=state.z)
+    if x is not None:
+        np.add(state.z, state._zacc, out=state.z)
+    np.abs(state.z, out=state._absz)
+    np.less(state._absz, state.gate_pa, out=state._mask)
+    np.copyto(state.z, 0, where=state._mask)
+
+
+def synth_block(state: SynthState, excitation: np.ndarray | None, out: np.ndarray,
+                gains: np.ndarray | None = None) -> np.ndarray:
+    """Advance the bank by ``len(out)`` samples, writing the pressure into ``out``.
+
+    Parameters
+    ----------
+    state : SynthState, updated in place
+    excitation : (B,) float32 N·s per sample (force × 1/fs), or None for no input. Any
+        force signal works: impacts, the contact texture's scraping noise, wave-tables.
+    out : (B,) float32, Pa, caller-supplied; overwritten
+    gains : optional (N,) new contact gains, applied from this block on (``set_gains``)
+
+    Returns ``out``. Blocks longer than ``state.max_block`` are processed in chunks; the
+    call never allocates new arrays of its own and never raises.
+    """
+    if gains is not None:
+        set_gains(state, gains)
+    B, Bm = len(out), state.max_block
+    for s in range(0, B, Bm):
+        e = min(s + Bm, B)
+        _block(state, None if excitation is None else excitation[s:e], out[s:e])
+    return out
+
+
+def contact_gains(model: ModalModel, where) -> np.ndarray:
+    """Gains (N,) float64 at a sampled vertex id, or barycentrically interpolated over a triangle.
+
+    Parameters
+    ----------
+    where : int vertex id (one of ``model.vertex_ids``), or a pair
+        ((3,) vertex ids, (3,) barycentric weights summing to 1)
+
+    Raises
+    ------
+    ValueError
+        On a vertex id the model has no gains for, or bad barycentric weights.
+    """
+    ids = np.asarray(model.vertex_ids, dtype=np.int64)
+    col = {int(v): i for i, v in enumerate(ids)}
+    G = np.asarray(model.gains, dtype=np.float64)
+
+    def column(v):
+        if int(v) not in col:
+            raise ValueError(f"vertex {v!r} has no measured gains; sampled vertices: "
+                             f"{ids.min() if ids.size else None}…{ids.max() if ids.size else None} "
+                             f"({len(ids)} ids, see model.vertex_ids)")
+        return G[:, col[int(v)]]
+
+    if np.ndim(where) == 0:
+        return column(where)
+    verts, bary = where
+    verts, bary = np.asarray(verts).reshape(-1), np.asarray(bary, dtype=np.float64).reshape(-1)
+    if len(verts) != 3 or len(bary) != 3 or not np.all(np.isfinite(bary)) \
+            or np.any(bary < -1e-9) or abs(bary.sum() - 1.0) > 1e-6:
+        raise ValueError(f"barycentric contact needs 3 vertex ids and 3 weights ≥ 0 summing to 1; "
+                         f"got ids {verts!r}, weights {bary!r}")
+    return sum(b * column(v) for v, b in zip(verts, bary))
+
+
+def render_impact(model: ModalModel, where, *, impulse_n_s: float = 1e-3, duration_s: float = 1.0,
+                  fs: float = 44100.0, contact_time_s: float | None = None,
+                  block: int = 512) -> np.ndarray:
+    """Render a strike at ``where`` (see ``contact_gains``): (T,) float32 sound pressure, Pa.
+
+    The contact force is an ideal impulse of ``impulse_n_s`` N·s (contact_time_s None), or a
+    raised-cosine pulse of that area lasting ``contact_time_s`` s (harder surfaces: shorter;
+    its area is integrated exactly per sample).
+
+    Raises
+    ------
+    ValueError
+        On a bad model (negative decay, fs ≤ 2 f_max), unknown vertex, or non-positive
+        duration / impulse.
+    """
+    if not duration_s > 0 or not impulse_n_s > 0:
+        raise ValueError(f"duration_s={duration_s!r} s and impulse_n_s={impulse_n_s!r} N·s must be > 0")
+    if contact_time_s is not None and not contact_time_s >= 0:
+        raise ValueError(f"contact_time_s={contact_time_s!r} s; must be ≥ 0 or None")
+    state = init_synth(model, fs, max_block=block)
+    set_gains(state, contact_gains(model, where))
+    T = int(round(duration_s * fs))
+    x = np.zeros(T, np.float32)
+    p = pulse_samples(contact_time_s, impulse_n_s, fs)[:T]
+    x[:len(p)] = p
+    out = np.zeros(T, np.float32)
+    return synth_block(state, x, out)
