@@ -102,8 +102,8 @@ def ping_matrix(bundle, *, skip_holdout: bool = True):
     mic = man.get("instruments", {}).get("microphone")
     if mic is None:
         raise BundleError("bundle.json", "instruments.microphone", None, "microphone calibration")
-    if abs(float(mic.get("sample_rate", snd.sample_rate)) - float(snd.sample_rate)) > 1e-6:
-        raise BundleError("bundle.json", "instruments.microphone.sample_rate", mic.get("sample_rate"),
+    if abs(float(mic.get("sample_rate_hz", snd.sample_rate)) - float(snd.sample_rate)) > 1e-6:
+        raise BundleError("bundle.json", "instruments.microphone.sample_rate_hz", mic.get("sample_rate_hz"),
                           f"the recordings' rate {snd.sample_rate} Hz")
     hold = set(man.get("plan", {}).get("sound", {}).get("holdout", [])) if skip_holdout else set()
     groups: dict = {}

@@ -28,7 +28,7 @@ class Microphone:
 
     def calibration(self) -> dict:
         """The manifest ``instruments.microphone`` entry (JSON-serialisable)."""
-        return {"sample_rate": float(self.sample_rate),
+        return {"sample_rate_hz": float(self.sample_rate),
                 "gain_pa_per_full_scale": float(self.gain_pa_per_full_scale),
                 "bits": int(self.bits), "model": "omnidirectional, 16-bit PCM",
                 "room_noise": {"rms_pa": float(self.noise_rms_pa), "alpha": float(self.noise_alpha),
