@@ -33,7 +33,7 @@ def _print_json(obj) -> None:
 def _modalities(only: Optional[str]):
     from .scan import MODALITIES
     if only is None:
-        return MODALITIES
+        return None
     chosen = tuple(m.strip().replace("-", "_") for m in only.split(",") if m.strip())
     bad = [m for m in chosen if m not in MODALITIES]
     if bad:
@@ -49,7 +49,7 @@ def scan(obj: str = typer.Argument(..., metavar="OBJECT", help="tiger, pot, or a
          young: Optional[float] = typer.Option(None, "--young", help="Young's modulus in Pa (overrides the material)"),
          poisson: Optional[float] = typer.Option(None, "--poisson", help="Poisson ratio (overrides the material)"),
          density: Optional[float] = typer.Option(None, "--density", help="density in kg/m³ (overrides the material)"),
-         only: Optional[str] = typer.Option(None, "--only", help="comma-separated modalities: deformation,contact_texture,sound"),
+         only: Optional[str] = typer.Option(None, "--only", help="comma-separated modalities: deformation,contact_texture,sound (default: tiger deformation+texture, pot texture+sound, others all)"),
          levels: int = typer.Option(2, "--levels", min=1, max=4, help="subdivision levels above the base mesh"),
          base_vertices: int = typer.Option(150, "--base-vertices", min=20, help="vertices of the base (level-0) mesh"),
          as_json: bool = typer.Option(False, "--json", help="print a JSON summary instead of progress bars")):

@@ -22,9 +22,20 @@ from .progress import Progress, null_progress
 
 MODALITIES = ("deformation", "contact_texture", "sound")
 
-#: The default modalities and mesh settings per demo object (DESIGN.md: the tiger is the
-#: deformation object, the pot the texture and sound object; both get everything).
+#: Default mesh settings (levels above the base mesh, base vertex count).
 DEFAULTS = {"levels": 2, "base_vertices": 150}
+
+#: What each demo object is scanned for (paper §5–7): the soft tiger deforms but sounds
+#: dull (its modes sit at 20–100 Hz with Q ≈ 2, under the room noise); the clay pot rings
+#: but is too stiff for the probe to deform measurably (nm under a few N). Any other
+#: object gets every modality. ``--only`` overrides.
+OBJECT_MODALITIES = {"tiger": ("deformation", "contact_texture"),
+                     "pot": ("contact_texture", "sound")}
+
+
+def default_modalities(obj) -> tuple:
+    """The modalities scanned for ``obj`` when the caller does not choose."""
+    return OBJECT_MODALITIES.get(obj.name, MODALITIES)
 
 
 def stage_seed(seed: int, stage: str) -> int:
@@ -61,7 +72,7 @@ def build_geometric_model(obj, *, levels: int = DEFAULTS["levels"],
                           levels=levels, source="simplified-truth", vertex_color_fn=obj.maps.albedo)
 
 
-def acquire_bundle(obj, *, seed: int = 0, modalities=MODALITIES, levels: int = DEFAULTS["levels"],
+def acquire_bundle(obj, *, seed: int = 0, modalities=None, levels: int = DEFAULTS["levels"],
                    base_vertices: int = DEFAULTS["base_vertices"], plan_options: dict | None = None,
                    stage=None) -> ScanBundle:
     """Plan and acquire every modality on the virtual facility.
@@ -70,13 +81,15 @@ def acquire_bundle(obj, *, seed: int = 0, modalities=MODALITIES, levels: int = D
     ----------
     obj : VirtualObject
     seed : int, the scan's seed; each stage derives its own (``stage_seed``)
-    modalities : iterable of "deformation", "contact_texture", "sound"
+    modalities : iterable of "deformation", "contact_texture", "sound", or None for
+        ``default_modalities(obj)``
     levels, base_vertices : the geometric model's subdivision levels and base vertex count
     plan_options : dict mapping a modality to keyword arguments of its plan function
         (e.g. ``{"sound": {"repeats": 2}}``)
     stage : callable ``stage(name) -> Progress`` or None
     """
     stage = stage or (lambda name: null_progress)
+    modalities = default_modalities(obj) if modalities is None else tuple(modalities)
     unknown = sorted(set(modalities) - set(MODALITIES))
     if unknown:
         raise ValueError(f"modalities {unknown} unknown; allowed: {list(MODALITIES)}")
@@ -145,7 +158,7 @@ class ScanResult:
     seconds: dict
 
 
-def scan_object(obj, out_dir, *, seed: int = 0, modalities=MODALITIES, levels: int = DEFAULTS["levels"],
+def scan_object(obj, out_dir, *, seed: int = 0, modalities=None, levels: int = DEFAULTS["levels"],
                 base_vertices: int = DEFAULTS["base_vertices"], plan_options: dict | None = None,
                 stage=None) -> ScanResult:
     """Scan ``obj`` into ``out_dir/NAME.bundle/`` and ``out_dir/NAME.glb``.
