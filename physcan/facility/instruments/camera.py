@@ -1,0 +1,115 @@
+"""Calibrated color camera of the virtual facility (paper §4, texture).
+
+A pinhole camera (intrinsics K, extrinsics camera ← world) renders the object's albedo
+under the facility's lights by ray casting the true surface (Embree via trimesh):
+radiance = albedo · (ambient + headlight · cos(view, normal)), times a per-image exposure
+gain (auto exposure: the images differ in global brightness), plus pixel noise; stored
+as 8-bit sRGB. The support shows as a grey disc.
+"""
+from __future__ import annotations
+
+import io
+from dataclasses import dataclass
+
+import numpy as np
+import trimesh
+from PIL import Image
+
+from ..objects.virtual_object import VirtualObject
+from .sensor_pose import check_intrinsics, check_pose, pixel_rays
+
+
+@dataclass(frozen=True, eq=False)
+class Camera:
+    """id int; intrinsics (3, 3) K; extrinsics (4, 4) camera ← world (OpenCV frame: x right,
+    y down, z forward); width, height px. Matches the bundle's ``instruments.cameras`` entries."""
+
+    id: int
+    intrinsics: np.ndarray
+    extrinsics: np.ndarray
+    width: int
+    height: int
+
+    def project(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """World points (P, 3) m → pixel coordinates (P, 2) (col, row) and depth (P,) m."""
+        E = np.asarray(self.extrinsics, dtype=np.float64)
+        pc = np.asarray(points, dtype=np.float64) @ E[:3, :3].T + E[:3, 3]
+        uvw = pc @ np.asarray(self.intrinsics, dtype=np.float64).T
+        with np.errstate(divide="ignore", invalid="ignore"):
+            return uvw[:, :2] / uvw[:, 2:3], pc[:, 2]
+
+    def center(self) -> np.ndarray:
+        """Optical centre (3,) in the world frame, m."""
+        E = np.asarray(self.extrinsics, dtype=np.float64)
+        return -E[:3, :3].T @ E[:3, 3]
+
+    def validate(self, name: str = "camera") -> None:
+        check_pose(self.extrinsics, f"{name}.extrinsics")
+        check_intrinsics(self.intrinsics, int(self.width), int(self.height), f"{name}.intrinsics")
+
+
+@dataclass(frozen=True, eq=False)
+class ColorImage:
+    """camera int (a Camera id); rgb (H, W, 3) uint8 sRGB."""
+
+    camera: int
+    rgb: np.ndarray
+
+    def encode_png(self) -> bytes:
+        buf = io.BytesIO()
+        Image.fromarray(np.asarray(self.rgb, dtype=np.uint8)).save(buf, format="PNG")
+        return buf.getvalue()
+
+
+def cameras_from_plan(plan: dict, width: int = 320, height: int = 240) -> list:
+    """One camera per range-scan view, mounted with the range sensor (same pose), ``width``×``height`` px."""
+    K = np.asarray(plan["intrinsics"], dtype=np.float64).copy()
+    sx, sy = width / plan["width"], height / plan["height"]
+    K[0] *= sx
+    K[1] *= sy
+    K[0, 2], K[1, 2] = (width - 1) / 2.0, (height - 1) / 2.0
+    return [Camera(i, K, np.linalg.inv(np.asarray(v["pose"], dtype=np.float64)), int(width), int(height))
+            for i, v in enumerate(plan["views"])]
+
+
+def capture_images(obj: VirtualObject, cameras: list, *, seed: int, ambient: float = 0.35,
+                   headlight: float = 0.65, exposure_spread: float = 0.1, noise: float = 0.01,
+                   support_radius_m: float = 0.3) -> list:
+    """Render one ColorImage per camera (linear radiance → sRGB uint8)."""
+    mesh = trimesh.Trimesh(obj.surface_vertices, obj.surface_faces, process=False)
+    out = []
+    for cam in cameras:
+        cam.validate(f"camera {cam.id}")
+        rng = np.random.default_rng([int(seed), int(cam.id)])
+        pose = np.linalg.inv(np.asarray(cam.extrinsics, dtype=np.float64))
+        d_s, _ = pixel_rays(np.asarray(cam.intrinsics), cam.width, cam.height)
+        d = d_s @ pose[:3, :3].T
+        o = pose[:3, 3]
+        n = len(d)
+        rgb = np.zeros((n, 3))
+        with np.errstate(divide="ignore", invalid="ignore"):
+            tp = -o[2] / d[:, 2]
+        disc = (d[:, 2] < 0) & (np.linalg.norm((o + tp[:, None] * d)[:, :2], axis=1) <= support_radius_m)
+        rgb[disc] = 0.4 * (ambient + headlight * -d[disc, 2:3])
+        loc, ray, tri = mesh.ray.intersects_location(np.repeat(o[None], n, 0), d, multiple_hits=False)
+        if len(ray):
+            cos = np.clip(-np.einsum("ij,ij->i", mesh.face_normals[tri], d[ray]), 0.0, 1.0)
+            alb = np.clip(np.asarray(obj.maps.albedo(loc), dtype=np.float64), 0.0, 1.0)
+            rgb[ray] = alb * (ambient + headlight * cos)[:, None]
+        rgb *= 1.0 + exposure_spread * rng.uniform(-1.0, 1.0)
+        rgb += noise * rng.standard_normal(rgb.shape)
+        out.append(ColorImage(int(cam.id), to_srgb8(rgb).reshape(cam.height, cam.width, 3)))
+    return out
+
+
+def to_srgb8(linear: np.ndarray) -> np.ndarray:
+    """Linear RGB in [0, 1] → 8-bit sRGB."""
+    c = np.clip(linear, 0.0, 1.0)
+    s = np.where(c <= 0.0031308, 12.92 * c, 1.055 * c ** (1 / 2.4) - 0.055)
+    return np.round(255.0 * s).astype(np.uint8)
+
+
+def from_srgb8(srgb: np.ndarray) -> np.ndarray:
+    """8-bit sRGB → linear RGB float64 in [0, 1]."""
+    s = np.asarray(srgb, dtype=np.float64) / 255.0
+    return np.where(s <= 0.04045, s / 12.92, ((s + 0.055) / 1.055) ** 2.4)

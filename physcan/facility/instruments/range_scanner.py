@@ -1,0 +1,217 @@
+"""Trinocular-stereo-like range scanner of the virtual facility (paper §4, "Measurement").
+
+The paper scans with a Triclops trinocular stereo head on the field measurement system
+while the test station turns the object. Here each pixel's ray is cast (Embree, via
+trimesh) against the true surface and the support plane z = 0 (a disc, the turntable);
+the nearest hit becomes a range sample with
+
+- depth noise along the optical axis, σ(Z) = ``noise_m`` · (Z / ``reference_distance_m``)²
+  (stereo depth error grows with the square of the depth);
+- dropouts, more likely at grazing view angles (no stereo match there), and holes where
+  the surface is not seen (the underside, self-occlusion);
+- outliers: a fraction of samples moved 2–10 cm along their ray;
+- stray points: isolated returns in background pixels and small 3×3 patches of
+  consistent wrong depth floating in front of the object.
+
+Poses are world ← sensor in the object (turntable) frame, see ``sensor_pose``.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import trimesh
+
+from ..objects.virtual_object import VirtualObject
+from .sensor_pose import check_intrinsics, check_pose, intrinsics_for, look_at_pose, pixel_rays
+
+
+@dataclass(frozen=True, eq=False)
+class RangeScan:
+    """One range image as a point list.
+
+    Attributes
+    ----------
+    points : (N, 3) float64, m, in the sensor frame (x right, y down, z forward)
+    confidence : (N,) float64 in [0, 1], the scanner's match score
+    pose : (4, 4) float64, world ← sensor rigid transform
+    intrinsics : (3, 3) float64, pinhole K of the range image
+    image_shape : (height, width) px
+    pixels : (N, 2) int32, (row, col) of each point in the range image
+    noise_m : float, m, the scanner's stated depth σ at ``reference_distance_m``
+    reference_distance_m : float, m
+    """
+
+    points: np.ndarray
+    confidence: np.ndarray
+    pose: np.ndarray
+    intrinsics: np.ndarray
+    image_shape: tuple
+    pixels: np.ndarray
+    noise_m: float = 0.0025
+    reference_distance_m: float = 0.8
+
+    def world_points(self) -> np.ndarray:
+        """Points (N, 3) float64 m in the world frame."""
+        return self.points @ self.pose[:3, :3].T + self.pose[:3, 3]
+
+    def validate(self, name: str = "scan") -> None:
+        """Raise ValueError naming ``name`` on an empty scan, a non-rigid pose, bad shapes,
+        or pixels outside the image."""
+        p = np.asarray(self.points)
+        if p.ndim != 2 or p.shape[1] != 3:
+            raise ValueError(f"{name}.points must have shape (N, 3); got {p.shape}")
+        if len(p) == 0:
+            raise ValueError(f"{name} has no points; a range scan needs at least one sample")
+        if not np.all(np.isfinite(p)):
+            raise ValueError(f"{name}.points has non-finite values")
+        check_pose(self.pose, f"{name}.pose")
+        h, w = (int(s) for s in self.image_shape)
+        check_intrinsics(self.intrinsics, w, h, f"{name}.intrinsics")
+        for field, shape in (("confidence", (len(p),)), ("pixels", (len(p), 2))):
+            if np.shape(getattr(self, field)) != shape:
+                raise ValueError(f"{name}.{field} must have shape {shape}; got {np.shape(getattr(self, field))}")
+        px = np.asarray(self.pixels)
+        if px.min() < 0 or px[:, 0].max() >= h or px[:, 1].max() >= w:
+            raise ValueError(f"{name}.pixels must lie in the {h}×{w} image (row, col)")
+        if not self.noise_m > 0 or not self.reference_distance_m > 0:
+            raise ValueError(f"{name}.noise_m and reference_distance_m must be > 0 m")
+
+
+def plan_range_scans(
+    *,
+    seed: int = 0,
+    n_turntable: int = 8,
+    elevations_deg: tuple = (20.0, 45.0),
+    distance_m: float = 0.8,
+    target_m: tuple = (0.0, 0.0, 0.05),
+    fit_radius_m: float = 0.15,
+    width: int = 240,
+    height: int = 180,
+    noise_m: float = 0.0025,
+    support_radius_m: float | None = None,
+    outlier_fraction: float = 0.005,
+    stray_fraction: float = 0.002,
+    stray_patches: int = 2,
+) -> dict:
+    """Scan plan: the station turns the object ``n_turntable`` times per sensor elevation.
+
+    Parameters
+    ----------
+    seed : int, jitters the turntable angles (±2°; the poses stay known exactly)
+    n_turntable : int ≥ 1; elevations_deg : sensor elevations above the support, degrees
+    distance_m : sensor distance from ``target_m`` (3,) m, the point it looks at
+    fit_radius_m : m, the field of view is chosen so a sphere of this radius fills the image
+    width, height : range image size, px
+    noise_m : depth σ at ``distance_m``, m (the paper's Triclops: 2–3 mm at about 0.8 m)
+    support_radius_m : radius of the visible support disc (default 2 · fit_radius_m)
+    outlier_fraction, stray_fraction : fractions of object / background pixels
+    stray_patches : 3×3 stray blobs per scan
+
+    Returns
+    -------
+    dict (JSON-ready): ``views`` [{"turntable_deg", "elevation_deg", "pose" 4×4}], ``intrinsics``,
+    ``width``, ``height``, ``noise_m``, ``reference_distance_m`` and the other settings.
+    """
+    if not (isinstance(n_turntable, (int, np.integer)) and n_turntable >= 1):
+        raise ValueError(f"n_turntable={n_turntable!r}; allowed: an int ≥ 1")
+    if not (noise_m > 0 and distance_m > 0 and fit_radius_m > 0):
+        raise ValueError(f"noise_m, distance_m, fit_radius_m must be > 0; got {noise_m}, {distance_m}, {fit_radius_m}")
+    if not (16 <= width <= 2048 and 16 <= height <= 2048):
+        raise ValueError(f"width, height = {width}, {height} px; allowed: 16…2048")
+    rng = np.random.default_rng(seed)
+    fov = float(np.degrees(2.0 * np.arctan(1.1 * fit_radius_m / distance_m)))
+    K = intrinsics_for(width, height, fov)
+    target = np.asarray(target_m, dtype=np.float64)
+    views = []
+    for el in elevations_deg:
+        for k in range(n_turntable):
+            theta = 360.0 * k / n_turntable + float(rng.uniform(-2.0, 2.0)) + 22.5 * (el != elevations_deg[0])
+            # the sensor stands at azimuth −90° (in front); turning the object by θ is the
+            # sensor moving by −θ in the object frame
+            az = np.radians(-90.0 - theta)
+            e = np.radians(el)
+            pos = target + distance_m * np.array([np.cos(e) * np.cos(az), np.cos(e) * np.sin(az), np.sin(e)])
+            views.append({"turntable_deg": theta, "elevation_deg": float(el),
+                          "pose": look_at_pose(pos, target).tolist()})
+    return {
+        "views": views, "intrinsics": K.tolist(), "width": int(width), "height": int(height),
+        "noise_m": float(noise_m), "reference_distance_m": float(distance_m),
+        "support_radius_m": float(support_radius_m or 2.0 * fit_radius_m),
+        "outlier_fraction": float(outlier_fraction), "stray_fraction": float(stray_fraction),
+        "stray_patches": int(stray_patches),
+    }
+
+
+def acquire_range_scans(obj: VirtualObject, plan: dict, *, seed: int, progress=None) -> tuple[list, dict]:
+    """Execute a plan against the true surface.
+
+    Returns
+    -------
+    scans : list of RangeScan, one per view
+    instruments : dict, ``{"range_scanner": {...calibration and noise settings}}``
+    """
+    report = progress or (lambda f, msg="": None)
+    mesh = trimesh.Trimesh(obj.surface_vertices, obj.surface_faces, process=False)
+    w, h = plan["width"], plan["height"]
+    K = check_intrinsics(plan["intrinsics"], w, h, "plan.intrinsics")
+    dirs_s, pix = pixel_rays(K, w, h)
+    scans = []
+    for i, view in enumerate(plan["views"]):
+        rng = np.random.default_rng([int(seed), i])
+        pose = check_pose(view["pose"], f"plan.views[{i}].pose")
+        scans.append(_scan_view(mesh, pose, K, (h, w), dirs_s, pix, plan, rng))
+        report((i + 1) / len(plan["views"]), f"range scan {i + 1}/{len(plan['views'])}")
+    inst = {"range_scanner": {
+        "kind": "virtual trinocular stereo", "width": w, "height": h, "intrinsics": K.tolist(),
+        **{k: plan[k] for k in ("noise_m", "reference_distance_m", "outlier_fraction", "stray_fraction")},
+    }}
+    return scans, inst
+
+
+def _scan_view(mesh, pose, K, shape, dirs_s, pix, plan, rng) -> RangeScan:
+    R, o = pose[:3, :3], pose[:3, 3]
+    dirs = dirs_s @ R.T
+    n = len(dirs)
+    t = np.full(n, np.inf)
+    normal = np.zeros((n, 3))
+    loc, ray, tri = mesh.ray.intersects_location(np.repeat(o[None], n, 0), dirs, multiple_hits=False)
+    if len(ray):
+        t[ray] = np.einsum("ij,ij->i", loc - o, dirs[ray])
+        normal[ray] = mesh.face_normals[tri]
+    # the support disc z = 0 (only where it is nearer than the object)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        tp = -o[2] / dirs[:, 2]
+    on_disc = (dirs[:, 2] < 0) & (np.linalg.norm((o + tp[:, None] * dirs)[:, :2], axis=1) <= plan["support_radius_m"])
+    use_plane = on_disc & (tp < t)
+    t[use_plane] = tp[use_plane]
+    normal[use_plane] = [0.0, 0.0, 1.0]
+    seen = np.isfinite(t)
+    cos = np.clip(-np.einsum("ij,ij->i", normal, dirs), 0.0, 1.0)
+    # stereo finds no match at grazing angles; a few dropouts everywhere
+    p_drop = 0.02 + np.clip((0.3 - cos) / 0.2, 0.0, 1.0)
+    keep = seen & (rng.random(n) >= p_drop)
+    z = np.where(seen, t * dirs_s[:, 2], 0.0)  # depth along the optical axis
+    sigma = plan["noise_m"] * (z / plan["reference_distance_m"]) ** 2
+    z_meas = z + sigma * rng.standard_normal(n)
+    conf = np.clip(cos * (0.8 + 0.2 * rng.random(n)), 0.0, 1.0)
+    out = keep & (rng.random(n) < plan["outlier_fraction"])
+    z_meas[out] += rng.choice([-1.0, 1.0], out.sum()) * rng.uniform(0.02, 0.10, out.sum())
+    d_ref = plan["reference_distance_m"]
+    stray = ~seen & (rng.random(n) < plan["stray_fraction"])
+    z_meas[stray] = rng.uniform(0.4 * d_ref, 1.3 * d_ref, stray.sum())
+    conf[stray] = rng.uniform(0.1, 0.9, stray.sum())
+    h, w = shape
+    img_id = np.full((h, w), -1, dtype=np.int64)
+    img_id.ravel()[:] = np.arange(n)
+    for _ in range(int(plan["stray_patches"])):
+        r0, c0 = rng.integers(1, h - 2), rng.integers(1, w - 2)
+        ids = img_id[r0 - 1:r0 + 2, c0 - 1:c0 + 2].ravel()
+        z_meas[ids] = rng.uniform(0.5, 0.85) * d_ref + 1e-3 * rng.standard_normal(len(ids))
+        conf[ids] = rng.uniform(0.3, 0.9)
+        stray[ids] = True
+        keep[ids] = False
+    valid = keep | stray
+    pts = dirs_s[valid] * (z_meas[valid] / dirs_s[valid, 2])[:, None]
+    return RangeScan(points=pts, confidence=conf[valid], pose=pose, intrinsics=K, image_shape=(h, w),
+                     pixels=pix[valid], noise_m=float(plan["noise_m"]), reference_distance_m=float(d_ref))

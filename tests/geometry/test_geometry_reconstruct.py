@@ -1,0 +1,51 @@
+"""Filtering and reconstruction from simulated range scans of a block."""
+import numpy as np
+import pytest
+
+from physcan.facility.instruments.range_scanner import acquire_range_scans, plan_range_scans
+from physcan.facility.objects.block import make_block
+from physcan.geometry.filter import filter_scan, merge_filtered
+from physcan.geometry.measure import surface_distance
+from physcan.geometry.reconstruct import reconstruct_surface
+from physcan.geometry.simplify import is_closed_manifold
+
+NOISE = 0.0025
+RMS_TOL = 0.5 * NOISE       # many overlapping samples average the noise down
+HAUSDORFF_TOL = 4 * NOISE
+
+
+@pytest.fixture(scope="module")
+def block_scans():
+    obj = make_block(size=(0.08, 0.06, 0.05), divisions=(2, 2, 2))
+    plan = plan_range_scans(n_turntable=6, elevations_deg=(25.0, 60.0), fit_radius_m=0.06,
+                            target_m=(0, 0, 0.025), noise_m=NOISE, width=160, height=120)
+    scans, _ = acquire_range_scans(obj, plan, seed=5)
+    return obj, scans
+
+
+def test_filter_removes_support_and_outliers(block_scans):
+    obj, scans = block_scans
+    pts = merge_filtered([filter_scan(s, view=i) for i, s in enumerate(scans)])
+    p = pts.points
+    inside = (np.abs(p[:, 0]) < 0.04 + 0.01) & (np.abs(p[:, 1]) < 0.03 + 0.01) & (p[:, 2] < 0.06)
+    assert inside.mean() > 0.999          # support disc and stray points gone
+    assert np.all(p[:, 2] > -3 * NOISE)   # no support sample survives (noise aside)
+    # remaining samples lie near the true box (outliers gone): distance to the box surface
+    q = np.abs(p - [0, 0, 0.025]) - [0.04, 0.03, 0.025]
+    d = np.where(np.all(q < 0, axis=1), -q.max(axis=1), np.linalg.norm(np.maximum(q, 0), axis=1))
+    assert np.percentile(np.abs(d), 99.9) < 5 * NOISE
+
+
+def test_reconstruction_is_watertight_and_close(block_scans):
+    obj, scans = block_scans
+    v, f = reconstruct_surface(scans)
+    assert is_closed_manifold(v, f)
+    assert v[:, 2].min() >= -1e-9
+    d = surface_distance(v, f, obj.surface_vertices, obj.surface_faces, samples=5000)
+    assert d["rms_m"] < RMS_TOL
+    assert d["hausdorff_m"] < HAUSDORFF_TOL
+
+
+def test_no_scans_is_rejected():
+    with pytest.raises(ValueError, match="empty"):
+        reconstruct_surface([])
