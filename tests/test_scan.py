@@ -54,3 +54,10 @@ def test_different_seed_gives_different_measurements(two_scans, tmp_path):
     changed = [k for k in da if da[k] != dc[k]]
     assert any(k.startswith("sound/") for k in changed)
     assert any(k.startswith("deformation/") for k in changed)
+
+
+def test_scanned_model_passes_the_khronos_gltf_validator(two_scans):
+    from physcan.modelfile.gltf_validator import run_gltf_validator
+    report = run_gltf_validator(two_scans[0].model_path)
+    issues = report["issues"]
+    assert issues["numErrors"] == 0 and issues["numWarnings"] == 0, issues["messages"]

@@ -9,6 +9,7 @@ physcan.deformation.contact.step_contact; a scripted rub gives physcan.contact_t
 from __future__ import annotations
 
 import base64
+import os
 import shutil
 import sys
 from pathlib import Path
@@ -152,10 +153,12 @@ def test_poke_and_rub_screens(full_viewer, artifacts):
     page.mouse.up()
     assert "μ_e" in text and "friction" in text
     assert full_viewer.errors == []
-    DOCS_IMG.mkdir(parents=True, exist_ok=True)
-    for name in ("poke.png", "overlay-friction.png"):
-        if (artifacts / name).exists():
-            shutil.copyfile(artifacts / name, DOCS_IMG / f"viewer-{name}")
+    # refreshing the README's pictures is opt-in, so `make test` leaves the tree clean
+    if os.environ.get("PHYSCAN_UPDATE_DOCS_IMG") == "1":
+        DOCS_IMG.mkdir(parents=True, exist_ok=True)
+        for name in ("poke.png", "overlay-friction.png"):
+            if (artifacts / name).exists():
+                shutil.copyfile(artifacts / name, DOCS_IMG / f"viewer-{name}")
 
 
 def test_portable_rng_is_identical_in_browser_and_python(full_viewer):
