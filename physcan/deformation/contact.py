@@ -1,0 +1,279 @@
+"""Capacitance-matrix contact rendering over the Green's function (James & Pai 1999, 2001).
+
+A spherical probe of radius ``radius`` (the pressure mask: a contact patch of fixed physical
+size, so the force does not depend on the mesh level and is smooth as the probe slides)
+presses the free surface. Contact vertices S get frictionless normal constraints
+n_iᵀ u_i = t_i (t_i < 0: the inward move that puts vertex i on the sphere); with normal
+tractions p_i = λ_i n_i (Pa) the constrained system is the capacitance system
+C λ = t, C_ij = n_iᵀ U_ij n_j, and every displacement is u = U_:S (n λ)_S. S changes by one
+vertex at a time, with the inverse of C grown by a bordered (Sherman–Morrison–Woodbury)
+update and shrunk by the matching downdate, O(|S|²) each, never refactored.
+
+State/step contract (JAX-MD style): ``init_contact`` → ``ContactState``; ``step_contact``
+mutates the state's preallocated buffers only, allocates no arrays and never raises. The
+force (N) is the reaction on the probe, −Σ A_i λ_i n_i. Pin BLAS to one thread around step
+loops (FIELD-NOTES: two threads made the product 10× slower): ``run_haptic`` does.
+Limits: linear elastostatics, valid for displacements under ~15 % of the diameter (§5).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from threadpoolctl import threadpool_limits
+
+from ..geometry.model import MultiresMesh
+from .model import GreensFunction
+
+
+@dataclass(eq=False)
+class ContactState:
+    """Model (read-only): X (n, 3) m, N (n, 3) outward unit normals, A (n,) m², Cn (n, n) m/Pa
+    normal compliance (F-order), W (3n, n) m/Pa responses to unit normal traction (F-order),
+    radius m, smax. Dynamic: S (smax,) int64 active ids (first ``s``), Cinv (smax, smax),
+    lam (smax,) Pa, target (smax,) m, force (3,) N, u (3n,) m, plus scratch buffers."""
+
+    X: np.ndarray
+    N: np.ndarray
+    A: np.ndarray
+    Cn: np.ndarray
+    CnR: np.ndarray
+    W: np.ndarray
+    radius: float
+    smax: int
+    S: np.ndarray
+    s: int
+    Cinv: np.ndarray
+    lam: np.ndarray
+    target: np.ndarray
+    force: np.ndarray
+    u: np.ndarray
+    Gn: np.ndarray
+    GnR: np.ndarray
+    Gu: np.ndarray
+    Xc: np.ndarray
+    Nc: np.ndarray
+    D: np.ndarray
+    tmp: np.ndarray
+    r2: np.ndarray
+    b: np.ndarray
+    disc: np.ndarray
+    tlo: np.ndarray
+    thi: np.ndarray
+    z: np.ndarray
+    pen: np.ndarray
+    w: np.ndarray
+    y: np.ndarray
+    outer: np.ndarray
+    in_S: np.ndarray
+    mask: np.ndarray
+    col_n: np.ndarray
+    col_3n: np.ndarray
+    row: np.ndarray
+    saturated: bool = False
+
+
+def init_contact(gf: GreensFunction, mesh: MultiresMesh, *, radius: float | None = None,
+                 max_contacts: int = 64) -> ContactState:
+    """A contact state for ``gf`` on ``mesh`` with nothing touching.
+
+    Parameters
+    ----------
+    radius : m, probe sphere (pressure mask) radius; default 1.5 × the level's mean edge
+    max_contacts : preallocated largest |S|
+
+    Raises
+    ------
+    ValueError
+        On a non-finite U, a non-positive radius or max_contacts < 1, or a gf level not in mesh.
+    """
+    if not 0 <= gf.level < mesh.levels:
+        raise ValueError(f"gf.level={gf.level}; the mesh has levels 0…{mesh.levels - 1}")
+    U = np.asarray(gf.U, dtype=np.float64)
+    if not np.all(np.isfinite(U)):
+        raise ValueError("gf.U has NaN/inf entries; fill the model before rendering")
+    free = np.asarray(gf.free_ids, dtype=np.int64)
+    v, f = mesh.level(gf.level)
+    X = np.ascontiguousarray(v[free], dtype=np.float64)
+    N = np.ascontiguousarray(mesh.vertex_normals(gf.level)[free])
+    n = len(free)
+    if radius is None:
+        e = np.linalg.norm(v[f[:, 0]].astype(np.float64) - v[f[:, 1]], axis=1)
+        radius = 1.5 * float(e.mean())
+    if not radius > 0:
+        raise ValueError(f"radius={radius!r} m; must be > 0")
+    if not isinstance(max_contacts, (int, np.integer)) or max_contacts < 1:
+        raise ValueError(f"max_contacts={max_contacts!r}; allowed: an int ≥ 1")
+    Ub = U.reshape(3 * n, n, 3)
+    W = np.asfortranarray(np.einsum("rjc,jc->rj", Ub, N))            # U_:j n_j
+    Cn = np.asfortranarray(np.einsum("icj,ic->ij", W.reshape(n, 3, n), N))
+    smax = int(min(max_contacts, n))
+    z = lambda *sh: np.zeros(sh)
+    return ContactState(X=X, N=N, A=np.asarray(gf.vertex_areas, dtype=np.float64), Cn=Cn,
+                        CnR=np.asfortranarray(Cn.T), W=W,
+                        radius=float(radius), smax=smax, S=np.zeros(smax, dtype=np.int64), s=0,
+                        Cinv=z(smax, smax), lam=z(smax), target=z(smax), force=z(3), u=z(3 * n),
+                        Gn=np.zeros((n, smax), order="F"), GnR=np.zeros((n, smax), order="F"), Gu=np.zeros((3 * n, smax), order="F"),
+                        Xc=np.ascontiguousarray(X.T), Nc=np.ascontiguousarray(N.T),
+                        D=z(3, n), tmp=z(n), r2=z(n), b=z(n), disc=z(n), tlo=z(n), thi=z(n),
+                        z=z(n), pen=z(n), w=z(smax), y=z(smax), outer=z(smax, smax),
+                        in_S=np.zeros(n, dtype=bool), mask=np.zeros(n, dtype=bool),
+                        col_n=z(n), col_3n=z(3 * n), row=z(smax))
+
+
+def _add(st: ContactState, i: int) -> None:
+    """Bordered growth of C⁻¹ by vertex i (Schur complement of the new diagonal).
+
+    C is not symmetric in general (C_ij A_i is: reciprocity), so row and column differ:
+    C' = [[C, b], [cᵀ, d]], w = C⁻¹ b, yᵀ = cᵀ C⁻¹, σ = d − cᵀ w,
+    C'⁻¹ = [[C⁻¹ + w yᵀ/σ, −w/σ], [−yᵀ/σ, 1/σ]].
+    """
+    s = st.s
+    if s >= st.smax:
+        st.saturated = True
+        return
+    w, y = st.w[:s], st.y[:s]
+    if s:
+        bcol = st.GnR[i, :s]                      # C[S_k, i]
+        crow = st.Gn[i, :s]                       # C[i, S_k]
+        np.dot(st.Cinv[:s, :s], bcol, out=w)
+        np.dot(crow, st.Cinv[:s, :s], out=y)
+        sch = st.Cn[i, i] - float(np.dot(crow, w))
+    else:
+        sch = st.Cn[i, i]
+    if not sch > 0:
+        return                                    # dependent constraint: skip, never throw
+    if s:
+        o = st.outer[:s, :s]
+        np.outer(w, y, out=o)
+        o /= sch
+        st.Cinv[:s, :s] += o
+        np.multiply(w, -1.0 / sch, out=st.Cinv[:s, s])
+        np.multiply(y, -1.0 / sch, out=st.Cinv[s, :s])
+    st.Cinv[s, s] = 1.0 / sch
+    st.S[s] = i
+    st.Gn[:, s] = st.Cn[:, i]
+    st.GnR[:, s] = st.CnR[:, i]
+    st.Gu[:, s] = st.W[:, i]
+    st.in_S[i] = True
+    st.s = s + 1
+
+
+def _remove(st: ContactState, k: int) -> None:
+    """Drop the k-th active vertex: swap it last, then C⁻¹ ← A − e fᵀ / g with
+    C⁻¹ = [[A, e], [fᵀ, g]]."""
+    last = st.s - 1
+    if k != last:
+        st.S[k], st.S[last] = st.S[last], st.S[k]
+        for M, buf in ((st.Gn, st.col_n), (st.GnR, st.col_n), (st.Gu, st.col_3n)):
+            buf[:] = M[:, k]
+            M[:, k] = M[:, last]
+            M[:, last] = buf
+        r = st.row[: last + 1]
+        r[:] = st.Cinv[k, : last + 1]
+        st.Cinv[k, : last + 1] = st.Cinv[last, : last + 1]
+        st.Cinv[last, : last + 1] = r
+        r[:] = st.Cinv[: last + 1, k]
+        st.Cinv[: last + 1, k] = st.Cinv[: last + 1, last]
+        st.Cinv[: last + 1, last] = r
+    g = st.Cinv[last, last]
+    if last:
+        o = st.outer[:last, :last]
+        np.outer(st.Cinv[:last, last], st.Cinv[last, :last], out=o)
+        o /= g
+        st.Cinv[:last, :last] -= o
+    st.in_S[st.S[last]] = False
+    st.s = last
+
+
+def step_contact(st: ContactState, probe_position, *, displacement: bool = True,
+                 max_changes: int = 8) -> np.ndarray:
+    """One haptic step: probe centre (3,) m → force (3,) N on the probe (``st.force``).
+
+    Updates the active set by at most ``max_changes`` single-vertex changes, solves
+    C λ = t with the maintained inverse, and (if ``displacement``) writes u = U_:S p_S into
+    ``st.u`` (3n,) m. Allocation-free; never raises (a full S sets ``st.saturated``).
+    """
+    q = probe_position
+    for c in range(3):                       # (3, n) layout: contiguous rows, no ufunc buffering
+        np.subtract(st.Xc[c], q[c], out=st.D[c])
+    np.multiply(st.D[0], st.D[0], out=st.r2)
+    np.multiply(st.D[0], st.Nc[0], out=st.b)
+    for c in (1, 2):
+        np.multiply(st.D[c], st.D[c], out=st.tmp)
+        st.r2 += st.tmp
+        np.multiply(st.D[c], st.Nc[c], out=st.tmp)
+        st.b += st.tmp
+    np.multiply(st.b, st.b, out=st.disc)
+    st.disc -= st.r2
+    st.disc += st.radius * st.radius
+    np.maximum(st.disc, 0.0, out=st.tlo)
+    np.sqrt(st.tlo, out=st.tlo)
+    np.subtract(st.tlo, st.b, out=st.thi)
+    np.negative(st.b, out=st.pen)
+    np.subtract(st.pen, st.tlo, out=st.tlo)
+    eps = 1e-9 * st.radius
+    for _ in range(max_changes):
+        s = st.s
+        for k in range(s):
+            st.target[k] = st.tlo[st.S[k]]
+        lam = st.lam[:s]
+        if s:
+            np.dot(st.Cinv[:s, :s], st.target[:s], out=lam)
+            k = int(np.argmax(lam))
+            if lam[k] > 0.0 or st.disc[st.S[k]] <= 0.0:
+                _remove(st, k)
+                continue
+            np.dot(st.Gn[:, :s], lam, out=st.z)
+        else:
+            st.z[:] = 0.0
+        # penetration of the deformed (normal-moved) vertices not yet constrained
+        np.subtract(st.z, st.tlo, out=st.pen)
+        np.less_equal(st.disc, 0.0, out=st.mask)
+        np.copyto(st.pen, 0.0, where=st.mask)
+        np.greater_equal(st.z, st.thi, out=st.mask)
+        np.copyto(st.pen, 0.0, where=st.mask)
+        np.copyto(st.pen, 0.0, where=st.in_S)
+        i = int(np.argmax(st.pen))
+        if st.pen[i] <= eps or st.saturated:
+            break
+        _add(st, i)
+    s = st.s
+    for k in range(s):
+        st.target[k] = st.tlo[st.S[k]]
+    if s:
+        np.dot(st.Cinv[:s, :s], st.target[:s], out=st.lam[:s])
+    st.force[:] = 0.0
+    for k in range(s):
+        i = st.S[k]
+        st.force -= (st.A[i] * st.lam[k]) * st.N[i]
+    if displacement:
+        if s:
+            np.dot(st.Gu[:, :s], st.lam[:s], out=st.u)
+        else:
+            st.u[:] = 0.0
+    return st.force
+
+
+def run_haptic(st: ContactState, positions: np.ndarray, *, displacement_every: int = 16) -> np.ndarray:
+    """Forces (T, 3) N along a probe path (T, 3) m, BLAS pinned to one thread; the global
+    displacement ``st.u`` is refreshed every ``displacement_every`` steps (display rate)."""
+    P = np.asarray(positions, dtype=np.float64).reshape(-1, 3)
+    out = np.zeros((len(P), 3))
+    with threadpool_limits(limits=1, user_api="blas"):
+        for t in range(len(P)):
+            out[t] = step_contact(st, P[t], displacement=(t % displacement_every == 0))
+    return out
+
+
+def solve_contact_direct(gf: GreensFunction, mesh: MultiresMesh, active: np.ndarray,
+                         targets: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Reference: λ (|S|,) Pa and u (3n,) m from a fresh dense solve of C_SS λ = t."""
+    N = mesh.vertex_normals(gf.level)[np.asarray(gf.free_ids, dtype=np.int64)]
+    U = np.asarray(gf.U, dtype=np.float64)
+    S = np.asarray(active, dtype=np.int64)
+    cols = U[:, (3 * S[:, None] + np.arange(3)).ravel()].reshape(len(U), len(S), 3)
+    Wn = np.einsum("rsc,sc->rs", cols, N[S])
+    C = np.einsum("scq,sc->sq", Wn[(3 * S[:, None] + np.arange(3)).ravel()].reshape(len(S), 3, len(S)), N[S])
+    lam = np.linalg.solve(C, np.asarray(targets, dtype=np.float64))
+    return lam, Wn @ lam

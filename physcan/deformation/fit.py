@@ -1,0 +1,210 @@
+"""Estimate the Green's function U from probe and range-flow records (paper §5).
+
+Pipeline: calibrated probes → per probed vertex j, P (m, 3) tractions and Y (m, 3n)
+displacements → FAST-LTS subset shared over all outputs, reweighted
+(``lts.py``) → TSVD per output pattern (``tsvd.py``), with entries far off the fit (flow
+outlier patches) dropped and refitted → reciprocity fill of hidden blocks between measured columns, then Laplace fill of the
+remaining unobserved rows (``laplace.py``) →
+multiresolution inference of odd-vertex columns (``multires.py``). Reads only the bundle.
+"""
+from __future__ import annotations
+
+
+import numpy as np
+
+from ..geometry.model import MultiresMesh
+from .laplace import laplace_fill
+from .lts import lts_subset
+from .measurements import read_probes
+from .model import GreensFunction
+from .multires import infer_odd_columns
+from .tsvd import tsvd_solve
+
+ENTRY_REJECT = 5.0      # robust σ units beyond which a single (probe, output) entry is dropped
+ENTRY_PASSES = 2        # at most this many entries dropped per output
+
+
+def _solve_column(P, Y, sigma_p):
+    """X (3, N) with NaN for outputs observed in fewer than 3 rows, and the rank.
+
+    The rank comes from the fully observed outputs (the identifiability of P does not depend
+    on the output); partially observed outputs reuse it.
+    """
+    N = Y.shape[1]
+    common = np.all(np.isfinite(Y), axis=0)
+    rank = tsvd_solve(P, Y[:, common], sigma_p)[1] if common.any() else None
+    X = np.full((3, N), np.nan)
+    obs = np.isfinite(Y)
+    keys = np.packbits(obs, axis=0).T
+    _, grp = np.unique(keys, axis=0, return_inverse=True)
+    grp = grp.ravel()
+    for g in np.unique(grp):
+        cols = np.flatnonzero(grp == g)
+        rows = np.flatnonzero(obs[:, cols[0]])
+        if len(rows) < 3:
+            continue
+        X[:, cols] = tsvd_solve(P[rows], Y[np.ix_(rows, cols)], sigma_p, rank=rank)[0]
+    return X, 3 if rank is None else rank
+
+
+def fit_block_column(P: np.ndarray, Y: np.ndarray, sigma_p: float, *, seed: int = 0,
+                     noise_floor: float = 0.0, robust: bool = True) -> tuple:
+    """(U_:j)ᵀ as X (3, N) from the m probes of one vertex; NaN where not estimable.
+
+    P (m, 3) Pa, Y (m, N) m (NaN = unobserved), sigma_p Pa: traction noise; noise_floor m: the
+    smallest residual scale used to reject single entries (the flow's own noise), so model
+    error on clean data is not mistaken for outliers. ``robust=False``: plain TSVD least
+    squares over every probe and entry (for comparison).
+
+    Returns X, kept (m,) bool probes, rank, n_entries_rejected.
+    """
+    m = len(P)
+    common = np.all(np.isfinite(Y), axis=0)
+    keep = np.ones(m, dtype=bool)
+    # always LTS: a poor plain fit can hide its outliers (masking); reweighting readmits
+    # every good probe, so clean data loses nothing
+    if robust and m >= 4 and common.any():
+        keep = lts_subset(P, Y[:, common], seed=seed)
+    Pk, Yk = P[keep], Y[keep].copy()
+    X, rank = _solve_column(Pk, Yk, sigma_p)
+    lev = np.einsum("mi,ij,mj->m", Pk, np.linalg.pinv(Pk.T @ Pk), Pk)
+    n_bad = 0
+    for _ in range(ENTRY_PASSES if robust else 0):
+        # deleted residuals: a single wrong entry shows at full size, not shrunk by its leverage
+        D = (Yk - Pk @ np.nan_to_num(X)) / np.maximum(1.0 - lev, 0.05)[:, None]
+        fin = np.isfinite(D) & np.isfinite(X)[0][None]
+        if not fin.any():
+            break
+        scale = max(1.4826 * np.median(np.abs(D[fin])), noise_floor, 1e-300)
+        A = np.where(fin, np.abs(D), 0.0)
+        worst = np.argmax(A, axis=0)
+        cols = np.flatnonzero(A[worst, np.arange(A.shape[1])] > ENTRY_REJECT * scale)
+        if not len(cols):
+            break
+        Yk[worst[cols], cols] = np.nan
+        n_bad += len(cols)
+        X, rank = _solve_column(Pk, Yk, sigma_p)
+    return X, keep, rank, n_bad
+
+
+def fill_by_reciprocity(U: np.ndarray, have: np.ndarray, areas: np.ndarray) -> int:
+    """Fill unobserved blocks between two measured columns from reciprocity, in place.
+
+    Betti: A_i U_ij = (A_j U_ji)ᵀ, so a block U_ij whose row vertex i was hidden from the
+    cameras is U_jiᵀ A_j / A_i when vertex j was seen under the load at i. Returns the
+    number of blocks filled. (An addition to the paper, which fills by Laplace only.)
+    """
+    n = len(have)
+    B = U.reshape(n, 3, n, 3)
+    M = np.flatnonzero(have)
+    hole = np.isnan(B[np.ix_(M, [0], M, [0])][:, 0, :, 0])            # (|M|, |M|): row i, col j
+    src = hole & ~hole.T
+    ii, jj = np.nonzero(src)
+    for a, b in zip(M[ii], M[jj]):
+        B[a, :, b, :] = B[b, :, a, :].T * (areas[b] / areas[a])
+    return int(len(ii))
+
+
+def fit_deformation(bundle, mesh: MultiresMesh, *, progress=None, symmetrize: bool = False,
+                    infer: str = "shifted", fill: bool = True, robust: bool = True) -> GreensFunction:
+    """The Green's function model at the records' level.
+
+    Parameters
+    ----------
+    bundle : ScanBundle with ``deformation`` records; holdout probes
+        (``manifest["plan"]["deformation"]["holdout"]``) are skipped
+    mesh : MultiresMesh the records' vertex ids refer to
+    symmetrize : bool, enforce reciprocity: diag(A)·U made symmetric
+    infer : "shifted" (paper), "plain", or "none": odd-vertex column inference
+    fill : bool, Laplace fill of unobserved entries (False leaves NaN, for figures/benchmarks)
+    robust : bool, LTS probe selection and outlier-entry rejection (False: plain least
+        squares, for comparison)
+
+    Raises
+    ------
+    ValueError
+        If the bundle has no deformation records, a probe targets a fixed vertex, a force has
+        NaN, or the level is not in ``mesh``.
+    """
+    report = progress or (lambda f, msg: None)
+    rec = bundle.deformation
+    if rec is None:
+        raise ValueError("bundle has no deformation records (bundle.deformation is None)")
+    level = int(rec.level)
+    if not 0 <= level < mesh.levels:
+        raise ValueError(f"deformation records level={level}; the mesh has levels 0…{mesh.levels - 1}")
+    plan = bundle.manifest.get("plan", {}).get("deformation", {})
+    v, f = mesh.level(level)
+    nv = len(v)
+    fixed = np.unique(np.asarray(rec.fixed_vertices, dtype=np.int64))
+    free = np.setdiff1d(np.arange(nv), fixed)
+    pos = np.full(nv, -1, dtype=np.int64)
+    pos[free] = np.arange(len(free))
+    areas = mesh.vertex_areas(level)
+    bad = [p.vertex for p in rec.probes if p.vertex in set(fixed.tolist()) or not 0 <= p.vertex < nv]
+    if bad:
+        raise ValueError(f"probe vertices {sorted(set(bad))[:5]} are fixed or not vertices of level "
+                         f"{level}; allowed: free vertex ids in [0, {nv})")
+    report(0.0, "deformation: reading probes and range-flow")
+    samples = read_probes(bundle, v.astype(np.float64), f, skip=plan.get("holdout", ()))
+    n = len(free)
+    floor = 0.5 * float(bundle.manifest.get("instruments", {}).get("range_flow", {}).get("noise_std", 0.0))
+    U = np.full((3 * n, 3 * n), np.nan)
+    have = np.zeros(n, dtype=bool)
+    by_vertex: dict[int, list] = {}
+    for s in samples:
+        by_vertex.setdefault(s.vertex, []).append(s)
+    n_spoiled, n_rejected, deficient = 0, 0, []
+    for k, (j, ss) in enumerate(sorted(by_vertex.items())):
+        P = np.array([s.force for s in ss]) / areas[j]
+        Y = np.stack([s.u[free].reshape(-1) for s in ss])
+        sigma_p = float(np.median([s.force_noise / np.sqrt(s.n_hold) for s in ss])) / areas[j]
+        X, keep, rank, rej = fit_block_column(P, Y, sigma_p, seed=j, noise_floor=floor,
+                                              robust=robust)
+        if rank < 3:
+            deficient.append({"vertex": int(j), "rank": int(rank)})
+        n_spoiled += int((~keep).sum())
+        n_rejected += rej
+        U[:, 3 * pos[j]:3 * pos[j] + 3] = X.T
+        have[pos[j]] = True
+        if k % 10 == 0:
+            report(0.1 + 0.7 * k / max(len(by_vertex), 1), f"deformation: column {k}/{len(by_vertex)}")
+    diag = {"probes_used": len(samples), "probes_trimmed": n_spoiled, "entries_rejected": n_rejected,
+            "rank_deficient": deficient}
+    cols = np.flatnonzero(have)
+    unobs = np.isnan(U[:, np.repeat(have, 3)]).reshape(n, 3, -1).any(1)   # (n, 3·|have|)
+    diag["unobserved_fraction"] = float(unobs.mean()) if unobs.size else 0.0
+    if len(cols):
+        counts = unobs[:, ::3].sum(0)           # a typical column: 75th percentile of holes
+        worst = int(np.argmin(np.abs(counts - np.percentile(counts, 75))))
+        diag["fill_example"] = {"vertex": int(free[cols[worst]]),
+                                "unobserved": free[unobs[:, 3 * worst]].tolist()}
+    if fill and len(cols):
+        report(0.8, "deformation: reciprocity and Laplace fill")
+        diag["reciprocity_filled"] = fill_by_reciprocity(U, have, areas[free])
+        dof = np.repeat(have, 3)
+        full = np.full((nv, 3, int(dof.sum()) ), np.nan)
+        full[free] = U[:, dof].reshape(n, 3, -1)
+        full = laplace_fill(full.reshape(nv, -1), f, fixed).reshape(nv, 3, -1)
+        U[:, dof] = full[free].reshape(3 * n, -1)
+    inferred = np.zeros(n, dtype=bool)
+    if infer != "none" and level > rec.probe_level:
+        report(0.9, "deformation: multiresolution inference")
+        inferred = infer_odd_columns(U, free, have, mesh, level, method=infer)
+    missing = ~(have | inferred)
+    diag["unknown_columns"] = free[missing].tolist()
+    U[:, np.repeat(missing, 3)] = 0.0
+    if fill:
+        U = np.nan_to_num(U)
+    A3 = np.repeat(areas[free], 3)
+    AU = A3[:, None] * U
+    diag["asymmetry"] = float(np.linalg.norm(AU - AU.T) / max(np.linalg.norm(AU), 1e-300)) if fill else None
+    if symmetrize:
+        U = 0.5 * (AU + AU.T) / A3[:, None]
+    measured = np.where(have, 2, np.where(inferred, 1, 0)).astype(np.uint8)
+    # no wall-clock times in the diagnostics: the same bundle must give a bit-identical model
+    diag.update(symmetrized=bool(symmetrize), infer=infer, robust=bool(robust))
+    report(1.0, "deformation: fitted")
+    return GreensFunction(level=level, free_ids=free.astype(np.uint32), fixed_ids=fixed.astype(np.uint32),
+                          vertex_areas=areas[free].astype(np.float32), U=U.astype(np.float32),
+                          measured=measured, diagnostics=diag)

@@ -1,0 +1,68 @@
+import numpy as np
+import pytest
+
+from physcan.facility.objects.block import make_block
+from physcan.facility.truth.elasticity import hat_load_matrix, true_greens_function
+from physcan.geometry.model import MultiresMesh
+from physcan.geometry.subdivide import subdivide_midpoint
+
+RECIPROCITY_TOL = 1e-9
+
+
+def _box_mesh():
+    c = make_block(divisions=(4, 3, 2))
+    v, f = subdivide_midpoint(c.surface_vertices, c.surface_faces)
+    return MultiresMesh(vertices=v.astype(np.float32),
+                        level_faces=(c.surface_faces.astype(np.uint32), f.astype(np.uint32)),
+                        source="simplified-truth")
+
+
+@pytest.fixture(scope="module")
+def setup():
+    obj, mesh = make_block(divisions=(8, 6, 4), material="soft-toy"), _box_mesh()
+    return obj, mesh, true_greens_function(obj, mesh, 1)
+
+
+def test_true_greens_function_is_reciprocal_and_positive_definite(setup):
+    _, _, g = setup
+    AU = np.repeat(g.vertex_areas.astype(np.float64), 3)[:, None] * g.U.astype(np.float64)
+    assert g.diagnostics["max_asymmetry"] < RECIPROCITY_TOL          # Betti, in float64
+    S = 0.5 * (AU + AU.T)
+    assert np.abs(AU - AU.T).max() < 1e-6 * np.abs(AU).max()          # after the float32 cast
+    assert np.linalg.eigvalsh(S).min() > 0
+
+
+def test_fixed_vertices_are_the_support(setup):
+    _, mesh, g = setup
+    v = mesh.vertices[: mesh.level_vertex_counts[1]]
+    assert np.all(v[g.fixed_ids, 2] <= 1e-6) and np.all(v[g.free_ids, 2] > 1e-6)
+    assert g.U.shape == (3 * len(g.free_ids),) * 2 and g.U.dtype == np.float32
+
+
+def test_hat_loads_sum_to_vertex_areas(setup):
+    obj, mesh, _ = setup
+    B = hat_load_matrix(obj, mesh, 1)
+    np.testing.assert_allclose(np.asarray(B.sum(0)).ravel(), mesh.vertex_areas(1), rtol=1e-9)
+
+
+def test_selected_columns_equal_the_full_matrix(setup):
+    obj, mesh, g = setup
+    ids = g.free_ids[[0, 7, 30]]
+    part = true_greens_function(obj, mesh, 1, columns=ids)
+    cols = (3 * np.array([0, 7, 30])[:, None] + np.arange(3)).ravel()
+    np.testing.assert_allclose(part.U[:, cols], g.U[:, cols], rtol=1e-5, atol=1e-12)
+    assert np.isnan(part.U[:, 3]).all() and part.measured[[0, 7, 30]].tolist() == [2, 2, 2]
+
+
+def test_push_down_moves_down(setup):
+    _, _, g = setup
+    zz = [g.U[3 * i + 2, 3 * i + 2] for i in range(len(g.free_ids))]
+    assert min(zz) > 0
+
+
+def test_bad_columns_and_level_raise(setup):
+    obj, mesh, g = setup
+    with pytest.raises(ValueError, match="fixed"):
+        true_greens_function(obj, mesh, 1, columns=[int(g.fixed_ids[0])])
+    with pytest.raises(ValueError, match="level"):
+        true_greens_function(obj, mesh, 5)
