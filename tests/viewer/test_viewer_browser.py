@@ -53,6 +53,14 @@ def test_page_loads_model_with_mode_and_figures(full_viewer, artifacts):
     page.screenshot(path=str(artifacts / "tap.png"))
 
 
+def test_model_is_shown_in_the_scan_frame_z_up(full_viewer):
+    """Regression: the file's y-up node rotation must not be applied on top of the z-up camera."""
+    page = full_viewer.page
+    m = page.evaluate("Array.from(physcan.viewer.mesh.matrixWorld.elements)")
+    assert np.allclose(m, np.eye(4).ravel()), m
+    assert page.evaluate("physcan.viewer.camera.up.toArray()") == [0, 0, 1]
+
+
 def test_missing_behaviors_are_named_not_fatal(open_viewer, models, artifacts):
     v = open_viewer(models["nosound"])
     assert v.page.evaluate("document.body.dataset.state") == "ready"

@@ -134,6 +134,11 @@ export class Viewer {
     this.handlers[this.mode].exit();
     if (this.mesh) this.scene.remove(this.mesh);
     mesh.removeFromParent();
+    // The file's node turns the z-up scan upright for y-up glTF viewers; this viewer works
+    // in the scan's own z-up frame (camera.up = z), where every behavior array lives.
+    mesh.position.set(0, 0, 0);
+    mesh.quaternion.identity();
+    mesh.scale.set(1, 1, 1);
     mesh.updateMatrixWorld();
     const geom = mesh.geometry as BufferGeometry;
     if (!geom.index) throw new Error(`${name}: the mesh is not indexed`);
