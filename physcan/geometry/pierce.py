@@ -149,6 +149,10 @@ def _nearest_hits(o, u, reach, cast, mesh) -> np.ndarray:
     t = np.einsum("ij,ij->i", e2, qvec) * inv
     ok &= (bu >= -_BARY_TOL) & (bw >= -_BARY_TOL) & (bu + bw <= 1 + _BARY_TOL)
     ok &= np.abs(t) <= reach[ray]
+    # Only front-facing hits (surface normal along the line's outward normal: det < 0 here,
+    # since det = −u·(e1 × e2)). On a thin wall the nearest hit is often the far side of
+    # the wall, facing the other way; landing there folds the mesh inside out.
+    ok &= det < 0
     if not np.any(ok):
         return t_best
     ray, t = ray[ok], t[ok]
