@@ -5,7 +5,8 @@ higher resolution sampling in areas where the model parameters change significan
 Round 0 rubs the vertices of a coarse mesh level (at most half the budget; a farthest-point
 subset if the level is larger). Each later round scores every unrubbed
 finest-level vertex by how much its nearest rubbed neighbours disagree — |Δμ| / ``tau_mu``
-or the log-spectral distance of their AR roughness spectra / ``tau_lsd_db`` — times its
+or the log-spectral distance of their AR roughness spectra / ``tau_lsd_db``, or the size of a
+friction step found inside a rub within one path length / ``tau_mu`` — times its
 distance to the nearest rub (so the rubs bisect the gaps across a change), and rubs the
 best-scoring, mutually separated candidates. It stops at ``budget`` rubs or when no pair of
 neighbours differs significantly. Only measurements are used: the instrument is a callable.
@@ -25,11 +26,15 @@ NEIGHBOURS = 4
 _FREQS = np.linspace(0.01, 0.5, 64)
 
 
-def log_spectrum(mu_e, mu) -> np.ndarray:
-    """AR roughness spectrum (64,) in dB of one rub's μ_e (K,) about μ (BIC order ≤ 4)."""
-    x = np.asarray(mu_e, float) - mu
-    p = select_order(x, max(1, min(4, len(x) // 8)), "bic")
-    ar = fit_ar_covariance(x, p)
+def log_spectrum(mu_e, mu, pieces=None) -> np.ndarray:
+    """AR roughness spectrum (64,) in dB of one rub's μ_e (K,) about μ (BIC order ≤ 4); with
+    ``pieces`` (the rub's gap-free runs of μ_e) the AR fit never bridges a rejected bin."""
+    segs = [np.asarray(p, float) - mu for p in (pieces or ()) if len(p) >= 12]
+    if not segs:
+        segs = [np.asarray(mu_e, float) - mu]
+    n = sum(len(x) for x in segs)
+    p = select_order(segs, max(1, min(4, n // 8)), "bic")
+    ar = fit_ar_covariance(segs, p)
     return 10 * np.log10(ar_spectrum(ar.a, max(ar.sigma, 1e-12), _FREQS))
 
 
@@ -39,8 +44,13 @@ def explored_plan(records: ContactTextureRecords, *, seed: int = 0, holdout_frac
     rng = np.random.default_rng(seed)
     n_hold = int(round(holdout_fraction * len(ids)))
     hold = sorted(int(h) for h in rng.choice(ids, n_hold, replace=False)) if n_hold else []
-    return {"mode": "active", "rub_ids": ids, "vertices": [int(r.vertex) for r in records.rubs],
-            "holdout": hold}
+    plan = {"mode": "active", "rub_ids": ids, "vertices": [int(r.vertex) for r in records.rubs],
+            "paths": [np.asarray(r.path, float).tolist() for r in records.rubs], "holdout": hold}
+    if records.rubs:
+        r0 = records.rubs[0]
+        plan.update(speed=float(r0.speed), normal_force=float(r0.normal_force),
+                    path_length=float(np.linalg.norm(np.asarray(r0.path)[-1] - np.asarray(r0.path)[0])))
+    return plan
 
 
 def explore_contact_texture(obj, mesh, *, seed: int, budget: int, progress=None, instrument=None,
@@ -88,13 +98,15 @@ def explore_contact_texture(obj, mesh, *, seed: int, budget: int, progress=None,
             d = np.minimum(d, np.linalg.norm(X[:n0] - X[first[-1]], axis=1))
         first = np.array(first)
     rubs, mu, spec, done, failed = [], {}, {}, np.zeros(V, bool), []
+    steps = []    # (point (3,), |Δμ|) of friction steps found inside rubs: re-rub around them
 
     def made():   # every rub costs budget, usable or not
         return len(rubs) + len(failed)
-    manifest = {}
+    manifest, plan_last = {}, {}
 
     def run(vertices, rnd):
         plan = plan_rubs_at(mesh, vertices, seed=seed + 7919 * rnd, first_rub_id=made(), **opts)
+        plan_last.update(plan)
         recs, inst = instrument(plan)
         manifest["instruments"] = inst
         for r in recs.rubs:
@@ -106,7 +118,12 @@ def explore_contact_texture(obj, mesh, *, seed: int, budget: int, progress=None,
                 continue
             rubs.append(dataclasses.replace(r, rub_id=len(rubs)))
             mu.setdefault(e.vertex, []).append(e.mu)
-            spec.setdefault(e.vertex, []).append(log_spectrum(e.mu_e, e.mu))
+            spec.setdefault(e.vertex, []).append(log_spectrum(e.mu_e, e.mu, e.pieces))
+            path = np.asarray(r.path, float)
+            d = (path[-1] - path[0]) / max(np.linalg.norm(path[-1] - path[0]), 1e-30)
+            for c in e.changes:
+                if c["kind"] == "mu_step":
+                    steps.append((path[0] + c["s_m"] * d, abs(c["mu_right"] - c["mu_left"])))
 
     run(first, 0)
     rnd = 0
@@ -131,6 +148,12 @@ def explore_contact_texture(obj, mesh, *, seed: int, budget: int, progress=None,
                 dmu = np.abs(m_mu[nb[:, i]] - m_mu[nb[:, j]]) / tau_mu
                 lsd = np.sqrt(np.mean((m_sp[nb[:, i]] - m_sp[nb[:, j]]) ** 2, axis=1)) / tau_lsd_db
                 score = np.maximum(score, np.maximum(dmu, lsd))
+        if steps:   # a rub that crossed a region boundary: its neighbourhood needs more rubs
+            reach = float(np.linalg.norm(np.asarray(plan_last["paths"][0][-1])
+                                         - np.asarray(plan_last["paths"][0][0])))
+            sp, sz = np.array([q for q, _ in steps]), np.array([z for _, z in steps])
+            dq, iq = cKDTree(sp).query(X[cand])
+            score = np.maximum(score, np.where(dq < reach, sz[iq] / tau_mu, 0.0))
         signif = score > 1
         if not np.any(signif):
             break
@@ -148,3 +171,30 @@ def explore_contact_texture(obj, mesh, *, seed: int, budget: int, progress=None,
     if progress is not None:
         progress(1.0, f"active exploration: {len(rubs)} rubs in {rnd + 1} rounds")
     return ContactTextureRecords(rubs=tuple(rubs))
+
+
+def plan_and_acquire_explored(obj, mesh, *, seed: int, budget: int | None = None, progress=None,
+                              holdout_fraction: float = 0.1, **options):
+    """Active exploration as a drop-in for the scan pipeline's plan + acquire of rubs.
+
+    Parameters
+    ----------
+    obj : VirtualObject (read only by the virtual rubber); mesh : MultiresMesh
+    seed : int; budget : int, maximum number of rubs (default: the vertex count of mesh
+        level 0, the same number of rubs as the default ``plan_rubs``)
+    progress : callable(fraction, message) or None
+    holdout_fraction : share of the rubs the plan holds out for ``validate_contact_texture``
+    options : further keyword arguments of ``explore_contact_texture``
+
+    Returns
+    -------
+    (ContactTextureRecords, plan dict (JSON-serialisable, ``mode = "active"``, with
+    ``holdout``), instruments dict (the manifest entries of the rubbing probe))
+    """
+    from physcan.facility.instruments.rubber import rubber_instruments
+
+    budget = int(mesh.level_vertex_counts[0]) if budget is None else int(budget)
+    recs = explore_contact_texture(obj, mesh, seed=seed, budget=budget, progress=progress, **options)
+    plan = explored_plan(recs, seed=seed, holdout_fraction=holdout_fraction)
+    plan["budget"] = budget
+    return recs, plan, rubber_instruments()

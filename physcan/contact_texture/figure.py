@@ -1,8 +1,8 @@
 """The paper's Fig. 7 (measured vs simulated μ_e along a rough path) and Fig. 8 (friction map).
 
-Fig. 7: the rub with the largest μ̃ variance in the bundle, its measured μ_e(x) over the
+Fig. 7: the roughest homogeneous rub in the bundle (largest μ̃ variance, no crease or step), its measured μ_e(x) over the
 path, next to μ_e rendered by ``render`` from the model at that vertex over the same
-distance. Fig. 8: the finest mesh level, faces shaded by μ (white = ``MU_WHITE``).
+distance. Fig. 8: the finest mesh level, faces flat-shaded by μ (``draw_friction_map``).
 """
 from __future__ import annotations
 
@@ -15,20 +15,73 @@ import numpy as np
 from physcan.contact_texture.fit import analyze_rub
 from physcan.contact_texture.render import init_texture, render_texture_path
 
-MU_WHITE = 0.5
+VIEW_ELEV_DEG = 15.0     # the paper's Fig. 8: the pot from the side, a little above
+VIEW_AZIM_DEG = -60.0
 
 
 def _fig7_measured(bundle, step):
-    best = None
+    """The roughest homogeneous rub (no crease or μ step, ≥ 80 % of its bins kept)."""
+    best, fallback = None, None
     for r in bundle.contact_texture.rubs:
         try:
             e = analyze_rub(r, bundle.manifest, step)
         except ValueError:
             continue
         v = float(np.var(e.mu_e))
-        if best is None or v > best[0]:
+        if fallback is None or v > fallback[0]:
+            fallback = (v, e)
+        if not e.changes and len(e.mu_e) >= 0.8 * e.n_bins and (best is None or v > best[0]):
             best = (v, e)
+    best = best or fallback
     return None if best is None else best[1]
+
+
+def draw_friction_map(fig, ax, mesh, ct, *, elev: float = VIEW_ELEV_DEG, azim: float = VIEW_AZIM_DEG):
+    """Fig. 8 on the 3-D axes ``ax``: the finest level, each face flat-shaded by its mean vertex
+    μ (grey scale, black = the model's lowest μ, white = its highest; no lighting, so the
+    brightness is μ alone), seen from the side and a little above like the paper's figure,
+    with a colour bar in μ."""
+    from matplotlib import cm, colors
+    from mpl_toolkits.mplot3d.art3d import Poly3DCollection
+
+    v, f = mesh.level(-1)
+    v = np.asarray(v, float)
+    f = np.asarray(f, np.int64)
+    mu_v = np.full(len(v), np.nan)
+    ids = np.asarray(ct.vertex_ids, np.int64)
+    ok = ids < len(v)
+    mu_v[ids[ok]] = np.asarray(ct.mu, float)[ok]
+    mu_f = np.nanmean(mu_v[f], axis=1)
+    lo, hi = float(np.nanmin(mu_f)), float(np.nanmax(mu_f))
+    if hi - lo < 1e-6:
+        lo, hi = lo - 0.05, hi + 0.05
+    norm = colors.Normalize(vmin=lo, vmax=hi)
+    cmap = matplotlib_gray()
+    # matplotlib sorts faces, it has no depth buffer: cull faces turned away from the camera,
+    # else the (glazed, dark) inside wall shows through the outside
+    e, a = np.radians(elev), np.radians(azim)
+    eye = np.array([np.cos(e) * np.cos(a), np.cos(e) * np.sin(a), np.sin(e)])
+    front = np.cross(v[f[:, 1]] - v[f[:, 0]], v[f[:, 2]] - v[f[:, 0]]) @ eye > 0
+    f, mu_f = f[front], mu_f[front]
+    ax.add_collection3d(Poly3DCollection(v[f], facecolors=cmap(norm(np.nan_to_num(mu_f, nan=lo))),
+                                         edgecolors="none", shade=False))
+    c, r = 0.5 * (v.max(axis=0) + v.min(axis=0)), (v.max(axis=0) - v.min(axis=0)).max() / 2
+    ax.set_xlim(c[0] - r, c[0] + r)
+    ax.set_ylim(c[1] - r, c[1] + r)
+    ax.set_zlim(c[2] - r, c[2] + r)
+    ax.set_box_aspect((1, 1, 1), zoom=1.35)
+    ax.view_init(elev=elev, azim=azim)
+    ax.set_axis_off()
+    ax.set_title("friction map μ (Fig. 8)")
+    sm = cm.ScalarMappable(norm=norm, cmap=cmap)
+    sm.set_array([])
+    fig.colorbar(sm, ax=ax, shrink=0.7, pad=0.02, label="μ")
+
+
+def matplotlib_gray():
+    """Grey map from near-black (not pure black: the silhouette stays visible) to white."""
+    from matplotlib.colors import LinearSegmentedColormap
+    return LinearSegmentedColormap.from_list("mu_gray", [(0.08, 0.08, 0.08), (1.0, 1.0, 1.0)])
 
 
 def figure_contact_texture(model, bundle, path) -> Path:
@@ -36,15 +89,15 @@ def figure_contact_texture(model, bundle, path) -> Path:
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
     ct = model.contact_texture
     if ct is None:
         raise ValueError("model has no contact_texture to draw")
     path = Path(path)
     meas = _fig7_measured(bundle, ct.step) if bundle is not None and bundle.contact_texture else None
-    fig = plt.figure(figsize=(13, 4.2))
-    ax1, ax2 = fig.add_subplot(1, 3, 1), fig.add_subplot(1, 3, 2)
+    fig = plt.figure(figsize=(15, 5.2))
+    grid = fig.add_gridspec(1, 3, width_ratios=[1, 1, 1.5])
+    ax1, ax2 = fig.add_subplot(grid[0]), fig.add_subplot(grid[1])
     if meas is not None:
         x = (meas.s - meas.s[0]) * 1e3
         ax1.plot(x, meas.mu_e, lw=1)
@@ -67,27 +120,8 @@ def figure_contact_texture(model, bundle, path) -> Path:
         lo, hi = min(meas.mu_e.min(), sim.min()), max(meas.mu_e.max(), sim.max())
         ax1.set_ylim(lo, hi)
         ax2.set_ylim(lo, hi)
-    ax3 = fig.add_subplot(1, 3, 3, projection="3d")
-    v, f = model.mesh.level(-1)
-    v = np.asarray(v, float)
-    f = np.asarray(f, np.int64)
-    mu_v = np.zeros(len(v))
-    ids = np.asarray(ct.vertex_ids, np.int64)
-    ok = ids < len(v)
-    mu_v[ids[ok]] = np.asarray(ct.mu, float)[ok]
-    g = np.clip(mu_v[f].mean(axis=1) / MU_WHITE, 0, 1)
-    fn = np.cross(v[f[:, 1]] - v[f[:, 0]], v[f[:, 2]] - v[f[:, 0]])
-    fn /= np.maximum(np.linalg.norm(fn, axis=1, keepdims=True), 1e-30)
-    shade = 0.55 + 0.45 * np.clip(fn @ np.array([0.3, -0.5, 0.8]) / np.linalg.norm([0.3, -0.5, 0.8]), 0, 1)
-    col = np.clip(g * shade, 0, 1)[:, None] * np.ones(3)
-    ax3.add_collection3d(Poly3DCollection(v[f], facecolors=np.column_stack([col, np.ones(len(f))]),
-                                          edgecolors="none"))
-    c, r = v.mean(axis=0), (v.max(axis=0) - v.min(axis=0)).max() / 2
-    ax3.set_xlim(c[0] - r, c[0] + r)
-    ax3.set_ylim(c[1] - r, c[1] + r)
-    ax3.set_zlim(c[2] - r, c[2] + r)
-    ax3.set_axis_off()
-    ax3.set_title(f"friction map (white = μ {MU_WHITE})")
+    ax3 = fig.add_subplot(grid[2], projection="3d")
+    draw_friction_map(fig, ax3, model.mesh, ct)
     fig.tight_layout()
     fd, tmp = tempfile.mkstemp(suffix=".png", dir=path.parent if str(path.parent) else ".")
     os.close(fd)

@@ -4,7 +4,7 @@ Per rub: split and match strokes (``strokes``), μ = tan(θ/2) (``friction``), t
 n(s) (``normal``), μ_e on the step Δ (``roughness``). Per rubbed vertex: μ the mean of its
 rubs, μ̃ = μ_e − μ, AR order by BIC and coefficients by the covariance method (``ar``),
 stored as reflection coefficients. Unrubbed vertices of the finest level: harmonic
-interpolation in the reflection domain (``interpolate``). Reads only the bundle.
+geodesic inverse-distance interpolation in the reflection domain (``interpolate``). Reads only the bundle.
 """
 from __future__ import annotations
 
@@ -13,21 +13,29 @@ from dataclasses import dataclass
 import numpy as np
 
 from physcan.contact_texture.ar import fit_ar_covariance, select_order, stable_reflection
-from physcan.contact_texture.friction import estimate_mu, estimate_mu_naive
-from physcan.contact_texture.interpolate import harmonic_fill, mesh_adjacency
+from physcan.contact_texture.friction import estimate_mu, estimate_mu_naive, mu_from_angle
+from physcan.contact_texture.interpolate import edge_lengths, geodesic_fill
 from physcan.contact_texture.model import ContactTexture
-from physcan.contact_texture.normal import fit_normal_model
+from physcan.contact_texture.normal import eval_normal_model, fit_normal_model
 from physcan.contact_texture.roughness import effective_friction
+from physcan.contact_texture.segment import SPIKE_K, bisectors, find_changes, spike_mask, stretches
 from physcan.contact_texture.strokes import split_rub
 
 DEFAULT_STEP_M = 1e-4
 DEFAULT_MAX_ORDER = 6
+MIN_STRETCH_BINS = 20          # shortest homogeneous stretch a rub may contribute (2 mm at Δ)
+MIN_PIECE_BINS = 12            # shortest gap-free run of μ_e given to the AR fit
+NORMAL_OUTLIER_MIN_DEG = 2.0   # a bin's bisector this far off n(s) (and > SPIKE_K robust σ) is dropped
 
 
 @dataclass(frozen=True, eq=False)
 class RubEstimate:
     """rub_id, vertex; mu (paper's estimate); mu_naive (trusting the mesh normal, NaN if no
-    mesh normal given); s (K,) m and mu_e (K,) on the step Δ; normal_coef (see ``normal``)."""
+    mesh normal given); s (K,) m and mu_e (K,) on the step Δ over the accepted bins of the
+    stretch used; pieces: contiguous runs of μ_e between rejected bins (AR data never
+    spans a gap); normal_coef (see ``normal``); changes: creases / μ steps found in the rub
+    (``segment.Change.as_dict``); span (2,) m the stretch of s used; n_rejected: spike or
+    normal-outlier bins dropped inside it; n_bins: matched bins of the whole rub."""
 
     rub_id: int
     vertex: int
@@ -36,6 +44,11 @@ class RubEstimate:
     s: np.ndarray
     mu_e: np.ndarray
     normal_coef: np.ndarray
+    pieces: tuple = ()
+    changes: tuple = ()
+    span: tuple = (0.0, 0.0)
+    n_rejected: int = 0
+    n_bins: int = 0
 
 
 @dataclass(frozen=True, eq=False)
@@ -51,27 +64,87 @@ class VertexFit:
     reflection: np.ndarray
 
 
+def _choose_stretch(spans, s_bin, s_center):
+    """The stretch holding the rubbed vertex (the path centre), or the nearest long one."""
+    good = [(a, b) for a, b in spans if b - a >= MIN_STRETCH_BINS]
+    if not good:
+        return None
+    dist = [0.0 if s_bin[a] <= s_center <= s_bin[b - 1] else
+            min(abs(s_bin[a] - s_center), abs(s_bin[b - 1] - s_center)) for a, b in good]
+    return good[int(np.argmin(dist))]
+
+
+def _runs(s, keep, step):
+    """Contiguous runs of indices where ``keep`` holds and s advances by one step."""
+    out, cur = [], []
+    for i in range(len(s)):
+        if keep[i] and cur and s[i] - s[cur[-1]] < 1.5 * step:
+            cur.append(i)
+            continue
+        if len(cur):
+            out.append(cur)
+        cur = [i] if keep[i] else []
+    if cur:
+        out.append(cur)
+    return [np.asarray(r) for r in out]
+
+
 def analyze_rub(rub, manifest: dict, step: float = DEFAULT_STEP_M, mesh_normal=None) -> RubEstimate:
-    """One RubRecord → RubEstimate (raises ValueError naming the rub on bad data)."""
+    """One RubRecord → RubEstimate (raises ValueError naming the rub on bad data).
+
+    Robust version of the paper's per-rub estimation (§6): the matched bins are split at
+    creases and μ steps (``segment.find_changes``); the stretch holding the rubbed vertex is
+    used; spikes in the per-bin μ and in μ_e and bins off the normal model are rejected
+    (``segment.spike_mask``) before μ, n(s), μ_e are estimated.
+    """
     sig = split_rub(rub, manifest, step)
-    if len(sig.s_bin) < 4:
-        raise ValueError(f"rub {rub.rub_id}: only {len(sig.s_bin)} matched points; "
+    K = len(sig.s_bin)
+    if K < 4:
+        raise ValueError(f"rub {rub.rub_id}: only {K} matched points; "
                          "the path is too short for the step Δ")
-    mu = estimate_mu(sig.f_plus, sig.f_minus)
-    naive = (estimate_mu_naive(sig.f_plus, sig.f_minus, mesh_normal, sig.direction)
+    mu_k = mu_from_angle(sig.f_plus, sig.f_minus)
+    b = bisectors(sig.f_plus, sig.f_minus)
+    changes = find_changes(sig.s_bin, mu_k, b) if K >= 2 * MIN_STRETCH_BINS else []
+    path = np.asarray(rub.path, dtype=np.float64)
+    s_center = 0.5 * float((path[-1] - path[0]) @ sig.direction)
+    span = _choose_stretch(stretches(K, changes), sig.s_bin, s_center)
+    if span is None:
+        where = ", ".join(f"{c.kind} at {1e3 * c.s:.2g} mm" for c in changes)
+        raise ValueError(f"rub {rub.rub_id}: no homogeneous stretch of ≥ {MIN_STRETCH_BINS} "
+                         f"matched points ({where or 'too few points'})")
+    i0, i1 = span
+    keep = ~spike_mask(mu_k[i0:i1])
+    sb, fp, fm = sig.s_bin[i0:i1], sig.f_plus[i0:i1], sig.f_minus[i0:i1]
+    coef = fit_normal_model(sb[keep], fp[keep], fm[keep])
+    ang = np.degrees(np.arccos(np.clip(np.sum(b[i0:i1] * eval_normal_model(coef, sb), axis=1), -1, 1)))
+    off = ang > max(NORMAL_OUTLIER_MIN_DEG, SPIKE_K * 1.4826 * float(np.median(ang[keep])))
+    if np.any(off & keep):
+        keep &= ~off
+        coef = fit_normal_model(sb[keep], fp[keep], fm[keep])
+    mu = estimate_mu(fp[keep], fm[keep])
+    naive = (estimate_mu_naive(fp[keep], fm[keep], mesh_normal, sig.direction)
              if mesh_normal is not None else float("nan"))
-    coef = fit_normal_model(sig.s_bin, sig.f_plus, sig.f_minus)
-    s, mu_e = effective_friction(sig, coef, step)
-    return RubEstimate(rub_id=sig.rub_id, vertex=sig.vertex, mu=mu, mu_naive=naive, s=s,
-                       mu_e=mu_e, normal_coef=coef)
+    s, mu_e = effective_friction(sig, coef, step, (sb[0] - step / 4, sb[-1] + step / 4))
+    bad_bins = sb[~keep]
+    ok = ~spike_mask(mu_e)
+    if len(bad_bins):
+        ok &= np.min(np.abs(s[:, None] - bad_bins[None]), axis=1) > step / 4
+    pieces = tuple(mu_e[r] for r in _runs(s, ok, step))
+    return RubEstimate(rub_id=sig.rub_id, vertex=sig.vertex, mu=mu, mu_naive=naive, s=s[ok],
+                       mu_e=mu_e[ok], normal_coef=coef, pieces=pieces,
+                       changes=tuple(c.as_dict() for c in changes),
+                       span=(float(sb[0]), float(sb[-1])),
+                       n_rejected=int(np.sum(~keep) + np.sum(~ok)), n_bins=int(K))
 
 
 def fit_vertex(estimates, *, max_order: int = DEFAULT_MAX_ORDER, criterion: str = "bic") -> VertexFit:
-    """The model of one vertex from its rub estimates (AR on μ̃ segments, one per rub)."""
+    """The model of one vertex from its rub estimates (AR on μ̃ pieces, never across a gap)."""
     mu = float(np.mean([e.mu for e in estimates]))
-    segs = [e.mu_e - mu for e in estimates]
+    segs = [p - mu for e in estimates for p in (e.pieces or (e.mu_e,)) if len(p) >= MIN_PIECE_BINS]
+    if not segs:
+        segs = [e.mu_e - mu for e in estimates]
     n = sum(len(s) for s in segs)
-    mo = max(1, min(int(max_order), (n // len(segs)) // 6))
+    mo = max(1, min(int(max_order), n // (6 * len(estimates))))
     p = select_order(segs, mo, criterion)
     ar = fit_ar_covariance(segs, p)
     return VertexFit(mu=mu, order=p, a=ar.a, a_ci=ar.ci, sigma=ar.sigma, sigma_ci=ar.sigma_ci,
@@ -99,7 +172,10 @@ def fit_contact_texture(bundle, mesh, *, progress=None, step: float = DEFAULT_ST
     ValueError
         No contact-texture records or no usable rub. A rub that cannot be analysed (strokes
         that do not overlap, too few matched points) is skipped and its reason recorded in
-        ``diagnostics["rejected_rubs"]``.
+        ``diagnostics["rejected_rubs"]``. Within a usable rub, rejected spike / normal-outlier
+        bins are counted in ``diagnostics["rejected_samples"]`` (per rub id) and creases or
+        friction steps found (the rub was split, the stretch at the vertex kept) are listed
+        in ``diagnostics["rub_changes"]``.
     """
     if bundle.contact_texture is None or not bundle.contact_texture.rubs:
         raise ValueError("bundle has no contact_texture rubs to fit")
@@ -132,7 +208,7 @@ def fit_contact_texture(bundle, mesh, *, progress=None, step: float = DEFAULT_ST
     for i, f in enumerate(fits):
         K[i, : f.order] = f.reflection
     vals = np.column_stack([[f.mu for f in fits], [f.sigma for f in fits], K])
-    full = harmonic_fill(mesh_adjacency(mesh, -1), ids, vals)
+    full = geodesic_fill(edge_lengths(mesh, -1), ids, vals)
     V = len(full)
     measured = np.zeros(V, np.uint8)
     measured[ids] = 1
@@ -146,7 +222,14 @@ def fit_contact_texture(bundle, mesh, *, progress=None, step: float = DEFAULT_ST
             "measured_vertex": ids.tolist(),
             "mu_naive": [float(np.mean([e.mu_naive for e in by_vertex[v]])) for v in ids],
             "a": [f.a.tolist() for f in fits], "a_ci": [f.a_ci.tolist() for f in fits],
-            "sigma_ci": [f.sigma_ci.tolist() for f in fits]}
+            "sigma_ci": [f.sigma_ci.tolist() for f in fits],
+            "rejected_samples": {str(e.rub_id): e.n_rejected for v in ids for e in by_vertex[v]
+                                 if e.n_rejected},
+            "n_rejected_samples": int(sum(e.n_rejected for v in ids for e in by_vertex[v])),
+            "rub_changes": {str(e.rub_id): list(e.changes) for v in ids for e in by_vertex[v]
+                            if e.changes},
+            "bins_used_fraction": float(sum(len(e.mu_e) for v in ids for e in by_vertex[v])
+                                        / max(sum(e.n_bins for v in ids for e in by_vertex[v]), 1))}
     return ContactTexture(vertex_ids=np.arange(V, dtype=np.uint32),
                           mu=np.maximum(full[:, 0], 0).astype(np.float32),
                           reflection=refl.astype(np.float32), order=order,

@@ -1,6 +1,15 @@
 """Fill unmeasured vertices with models interpolated from measured neighbours (paper §6).
 
-Harmonic interpolation on the finest level's edge graph: each unmeasured value is the mean
+Default (``geodesic_fill``): inverse-square-distance weights over the ``GEODESIC_K`` nearest
+measured vertices, distance measured along the mesh's edge graph (so a value never leaks
+through a thin wall, e.g. from a pot's glazed inside to its unglazed outside). Weights are
+non-negative and sum to one, so the result is a convex combination of measured values: μ stays
+in the measured range, σ positive, reflection coefficients in (−1, 1) (stable filters). It
+keeps region boundaries where the rubs put them; the harmonic fill below blurs sparse
+samples into a near-uniform field (on a 2,400-vertex level with 135 rubs, every unmeasured
+value drifted to the global mean, with dark dimples at the rubs).
+
+Alternative (``harmonic_fill``): harmonic interpolation on the finest level's edge graph: each unmeasured value is the mean
 of its neighbours, measured values fixed. The solution is a convex combination of measured
 values (the system is an M-matrix whose rows sum to one), so μ stays in the measured range,
 σ stays positive and reflection coefficients stay in (−1, 1): every filled filter is stable.
@@ -11,8 +20,10 @@ from __future__ import annotations
 import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
+from scipy.sparse.csgraph import dijkstra
 
 _EPS = 1e-9
+GEODESIC_K = 4
 
 
 def mesh_adjacency(mesh, level: int = -1) -> sp.csr_matrix:
@@ -47,4 +58,35 @@ def harmonic_fill(adjacency, known_ids, known_values) -> np.ndarray:
     rhs = -(L[unk][:, ids] @ kv) + _EPS * kv.mean(axis=0)[None]
     sol = spla.splu(Luu.tocsc()).solve(rhs)
     out[unk] = sol
+    return out
+
+
+def edge_lengths(mesh, level: int = -1) -> sp.csr_matrix:
+    """Symmetric sparse matrix (V_l, V_l) of edge lengths (m) of mesh level ``level``."""
+    v, _ = mesh.level(level)
+    A = mesh_adjacency(mesh, level).tocoo()
+    x = np.asarray(v, dtype=np.float64)
+    d = np.linalg.norm(x[A.row] - x[A.col], axis=1)
+    return sp.csr_matrix((np.maximum(d, 1e-12), (A.row, A.col)), shape=A.shape)
+
+
+def geodesic_fill(lengths, known_ids, known_values, k: int = GEODESIC_K) -> np.ndarray:
+    """Values (V, C) on every vertex: ``known_values`` (K, C) at ``known_ids`` (K,), elsewhere
+    the 1/d² weighted mean over the ``k`` nearest known vertices along the graph ``lengths``
+    (from ``edge_lengths``). A vertex no known vertex reaches gets the mean of the known values."""
+    ids = np.asarray(known_ids, dtype=np.int64)
+    kv = np.asarray(known_values, dtype=np.float64)
+    kv = kv.reshape(len(kv), -1)
+    if len(ids) == 0:
+        raise ValueError("geodesic_fill needs at least one known vertex")
+    D = dijkstra(sp.csr_matrix(lengths), directed=False, indices=ids)   # (K, V)
+    V = D.shape[1]
+    k = min(int(k), len(ids))
+    near = np.argpartition(D, k - 1, axis=0)[:k] if k < len(ids) else np.tile(np.arange(len(ids))[:, None], (1, V))
+    d = np.take_along_axis(D, near, axis=0)                               # (k, V)
+    w = np.where(np.isfinite(d), 1.0 / np.maximum(d, 1e-9) ** 2, 0.0)
+    tot = w.sum(axis=0)
+    out = np.einsum("kv,kvc->vc", w, kv[near]) / np.maximum(tot, 1e-300)[:, None]
+    out[tot == 0] = kv.mean(axis=0)
+    out[ids] = kv
     return out

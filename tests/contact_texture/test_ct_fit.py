@@ -145,3 +145,16 @@ def test_fit_skips_a_spoiled_rub_and_records_why(scan):
     model = fit_contact_texture(dataclasses.replace(bundle, contact_texture=ContactTextureRecords(tuple(rubs))), mesh)
     assert "do not overlap" in model.diagnostics["rejected_rubs"][str(int(r.rub_id))]
     assert len(model.diagnostics["rejected_rubs"]) == 1
+
+
+def test_plan_and_acquire_explored_gives_a_pipeline_plan(block):
+    import json
+
+    from physcan.contact_texture.explore import plan_and_acquire_explored
+    mesh = top_face_mesh(block)
+    recs, plan, inst = plan_and_acquire_explored(block, mesh, seed=2, budget=20,
+                                                 plan_options={"path_length": 0.006})
+    json.dumps(plan)
+    assert plan["mode"] == "active" and len(plan["rub_ids"]) == len(recs.rubs) <= 20
+    assert set(plan["holdout"]) <= set(plan["rub_ids"]) and "force_sensor" in inst
+    assert len(plan["paths"]) == len(recs.rubs)

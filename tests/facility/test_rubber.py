@@ -65,3 +65,26 @@ def test_bad_plan_arguments(setup):
         plan_rubs_at(mesh, [10 ** 6])
     with pytest.raises(ValueError, match="holdout_fraction"):
         plan_rubs(mesh, holdout_fraction=1.5)
+
+
+def test_true_roughness_follows_the_surface_under_each_cell():
+    """A path across a region boundary: each side gets its own region's σ (time-varying AR)."""
+    import dataclasses
+
+    from physcan.facility.objects.virtual_object import SurfaceMaps
+    from physcan.facility.truth.texture import true_mu_e
+
+    def region(p):
+        return (np.asarray(p, float).reshape(-1, 3)[:, 0] >= 0).astype(np.int64)
+
+    maps = SurfaceMaps(mu=lambda p: np.where(region(p) == 1, 0.5, 0.1),
+                       roughness=lambda p: np.where(region(p)[:, None] == 1, [[0.0, 0.0, 0.02, 0.0]],
+                                                    [[0.0, 0.0, 0.0005, 0.0]]),
+                       albedo=lambda p: np.ones((len(region(p)), 3)), region=region,
+                       region_names=("a", "b"))
+    obj = dataclasses.replace(make_block(divisions=(8, 5, 4)), maps=maps)
+    x = np.linspace(-0.01, 0.01, 4001)
+    pts = np.column_stack([x, np.zeros_like(x), np.zeros_like(x)])
+    mu = true_mu_e(obj, pts, x + 0.01, seed=3)
+    left, right = mu[x < -0.001] - 0.1, mu[x > 0.001] - 0.5
+    assert np.std(left) < 0.002 and 0.01 < np.std(right) < 0.03

@@ -128,7 +128,7 @@ def acquire_rubs(obj, mesh, plan: dict, *, seed: int, progress=None,
         um = vel - np.sum(vel * nrm, axis=1, keepdims=True) * nrm
         um /= np.maximum(np.linalg.norm(um, axis=1, keepdims=True), 1e-30)
         s = (pos - a) @ d
-        mu_e = true_mu_e(obj, pos, s, seed=int(rng.integers(2 ** 31)), center=P[n_s // 2])
+        mu_e = true_mu_e(obj, pos, s, seed=int(rng.integers(2 ** 31)))
         t = np.arange(2 * n_s) / sensor.rate_hz
         ripple = 1 + FORCE_RIPPLE * np.sin(2 * np.pi * 1.3 * t + rng.uniform(0, 2 * np.pi))
         f = (fn0 * ripple)[:, None] * (nrm - mu_e[:, None] * um)

@@ -1,11 +1,12 @@
 """Ground-truth contact texture: friction μ_e(x) along a path on the true surface (paper §6).
 
 Truth, for grading and for the rubbing instrument only — no ``fit`` may call this module.
-From ``obj.maps``: μ(x) is ``maps.mu``; the roughness row (a1, a2, σ, period_m) at the path's
-middle defines μ̃ on the grid s_k = kΔ (Δ = ``maps.roughness_step``) along the path's arc
-coordinate s:
+From ``obj.maps``: μ(x) is ``maps.mu``; the roughness row (a1, a2, σ, period_m) of the
+surface under each cell of the grid s_k = kΔ (Δ = ``maps.roughness_step``) along the path's
+arc coordinate s defines μ̃ there (a time-varying AR process, so a path across a region
+boundary changes roughness where it changes friction):
 
-    μ̃(k) = a1 μ̃(k−1) + a2 μ̃(k−2) + σ ε(k)  +  G σ sin(2π kΔ / period_m + φ)  (period_m > 0)
+    μ̃(k) = a1_k μ̃(k−1) + a2_k μ̃(k−2) + σ_k ε(k)  +  G σ_k sin(2π kΔ / period_k + φ)  (period_k > 0)
 
 with the groove amplitude G = ``GROOVE_AMPLITUDE_PER_SIGMA``; μ_e(x) = μ(x) + μ̃(s(x)), μ̃ held
 constant on each cell [kΔ, (k+1)Δ) of the arc coordinate s measured from the rub's planned
@@ -64,35 +65,49 @@ def true_surface_frame(obj, points) -> tuple[np.ndarray, np.ndarray]:
 
 
 def simulate_roughness(row, step: float, n: int, rng: np.random.Generator) -> np.ndarray:
-    """μ̃ on n grid points of spacing ``step`` m for one roughness row (a1, a2, σ, period_m),
-    started in the stationary regime (burn-in), groove phase random."""
-    a1, a2, sigma, period = (float(v) for v in np.asarray(row, dtype=np.float64).reshape(4))
+    """μ̃ on n grid points of spacing ``step`` m for roughness row(s) (a1, a2, σ, period_m):
+    one row (4,) for the whole grid or one per grid point (n, 4); started in the stationary
+    regime of the first row (burn-in), groove phase random."""
+    rows = np.asarray(row, dtype=np.float64)
+    rows = np.broadcast_to(rows.reshape(-1, 4), (n, 4)) if rows.size == 4 else rows.reshape(n, 4)
+    full = np.concatenate([np.repeat(rows[:1], _BURN_IN, axis=0), rows])
+    a1, a2, sigma, period = full.T
     e = rng.standard_normal(n + _BURN_IN) * sigma
     x = np.zeros(n + _BURN_IN)
     for k in range(2, n + _BURN_IN):
-        x[k] = a1 * x[k - 1] + a2 * x[k - 2] + e[k]
+        x[k] = a1[k] * x[k - 1] + a2[k] * x[k - 2] + e[k]
     x = x[_BURN_IN:]
     phase = rng.uniform(0, 2 * np.pi)
-    if period > 0:
-        x = x + GROOVE_AMPLITUDE_PER_SIGMA * sigma * np.sin(2 * np.pi * np.arange(n) * step / period
-                                                            + phase)
-    return x
+    per = rows[:, 3]
+    groove = np.where(per > 0, np.sin(2 * np.pi * np.arange(n) * step / np.where(per > 0, per, 1.0)
+                                      + phase), 0.0)
+    return x + GROOVE_AMPLITUDE_PER_SIGMA * rows[:, 2] * groove
 
 
 def true_mu_e(obj, points, s, *, seed: int, center=None) -> np.ndarray:
     """True effective friction μ_e (T,) at surface ``points`` (T, 3) m with arc coordinate
-    ``s`` (T,) m along one path (from the planned start point); ``seed`` fixes the rub's roughness realisation; roughness
-    parameters are taken at ``center`` (3,) (default: mean of the points)."""
+    ``s`` (T,) m along one path (from the planned start point); ``seed`` fixes the rub's
+    roughness realisation. Roughness parameters are those of the surface under each grid cell
+    (the first point falling in it; empty cells take the nearest filled one), or, when
+    ``center`` (3,) m is given, of that one point for the whole path."""
     pts = np.asarray(points, dtype=np.float64).reshape(-1, 3)
     s = np.asarray(s, dtype=np.float64).ravel()
-    c = pts.mean(axis=0) if center is None else np.asarray(center, dtype=np.float64)
     step = float(obj.maps.roughness_step)
-    row = np.asarray(obj.maps.roughness(c[None]), dtype=np.float64).reshape(4)
     s0 = np.floor(s.min() / step) * step
     n = int(np.ceil((s.max() - s0) / step)) + 2
-    grid = simulate_roughness(row, step, n, np.random.default_rng(seed))
-    tilde = grid[np.clip(np.floor((s - s0) / step).astype(np.int64), 0, n - 1)]
-    return np.asarray(obj.maps.mu(pts), dtype=np.float64) + tilde
+    idx = np.clip(np.floor((s - s0) / step).astype(np.int64), 0, n - 1)
+    if center is not None:
+        rows = np.asarray(obj.maps.roughness(np.asarray(center, dtype=np.float64)[None]),
+                          dtype=np.float64).reshape(4)
+    else:
+        cells, first = np.unique(idx, return_index=True)
+        cell_rows = np.asarray(obj.maps.roughness(pts[first]), dtype=np.float64).reshape(-1, 4)
+        near = np.clip(np.searchsorted(cells, np.arange(n)), 0, len(cells) - 1)
+        left = np.clip(near - 1, 0, len(cells) - 1)
+        pick = np.where(np.abs(cells[left] - np.arange(n)) < np.abs(cells[near] - np.arange(n)), left, near)
+        rows = cell_rows[pick]
+    grid = simulate_roughness(rows, step, n, np.random.default_rng(seed))
+    return np.asarray(obj.maps.mu(pts), dtype=np.float64) + grid[idx]
 
 
 def true_contact_texture(obj, mesh) -> ContactTexture:
