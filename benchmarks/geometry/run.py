@@ -52,7 +52,8 @@ def run(objects=OBJECTS, noises=NOISES_M, levels=LEVELS) -> list:
                     "watertight_manifold": bool(is_closed_manifold(v, f)),
                     "genus": int((2 - trimesh.Trimesh(v, f, process=False).euler_number) // 2),
                     "raw_rms_mm": raw_d["rms_m"] * 1e3, "raw_hausdorff_mm": raw_d["hausdorff_m"] * 1e3,
-                    "seconds": {k: round(float(x), 2) for k, x in tm.items() if k != "samples"},
+                    "seconds": {k: round(float(x), 2) for k, x in tm.items() if k not in ("samples", "poisson_depth")},
+                    "poisson_depth": tm.get("poisson_depth"),
                     "total_s": round(total, 1),
                 })
                 print(_line(rows[-1]), flush=True)

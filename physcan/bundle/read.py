@@ -14,6 +14,7 @@ from physcan.errors import BundleError
 from physcan.bundle import layout
 from physcan.bundle.manifest import check_manifest, parse_manifest
 from physcan.bundle.ply import decode_ply
+from physcan.bundle.read_scans import read_images, read_range_scans
 from physcan.bundle.read_modalities import read_contact_texture, read_deformation, read_sound
 from physcan.bundle.records import GeometryRecords, ScanBundle
 from physcan.bundle.source import BundleSource
@@ -41,8 +42,9 @@ def read_bundle(path: str | Path) -> ScanBundle:
     ------
     BundleError
         A missing file, a non-SI unit, an unknown ``schema_version``, a schema violation,
-        a non-finite or out-of-order sample, a vertex id out of range, or a WAV that is not
-        16-bit mono PCM at ``sound.sample_rate_hz`` or that clipped.
+        a non-finite or out-of-order sample, a vertex id out of range, a WAV that is not
+        16-bit mono PCM at ``sound.sample_rate_hz`` or that clipped, a range scan with no
+        points or a non-rigid pose, or an image whose size does not match its camera.
     """
     with BundleSource(path) as src:
         return decode_bundle(src)
@@ -69,8 +71,9 @@ def decode_bundle(src: BundleSource) -> ScanBundle:
 
 
 def read_geometry(src: BundleSource, manifest: dict, used: set) -> GeometryRecords:
-    """The level meshes; checks nesting (level l = first V_l vertices of the finest) and
-    that range scans and images named in the manifest exist."""
+    """The level meshes; checks nesting (level l = first V_l vertices of the finest), and
+    the range scans and images named in the manifest (``read_scans``: point-cloud PLY,
+    finite points, rigid poses, known camera ids, image size = calibration)."""
     g = manifest["geometry"]
     meshes = []
     for l, name in enumerate(g["levels"]):
@@ -93,14 +96,9 @@ def read_geometry(src: BundleSource, manifest: dict, used: set) -> GeometryRecor
             bad = int(np.flatnonzero((f < 0).any(1) | (f >= len(v)).any(1))[0])
             raise BundleError(name, f"face {bad}", f[bad].tolist(), f"vertex ids in [0, {len(v)})")
         previous = len(v)
-    camera_ids = {c.get("id") for c in manifest["instruments"].get("cameras", [])}
-    for i, scan in enumerate(g.get("range_scans", [])):
-        src.read(scan["file"], f"bundle.json: $.geometry.range_scans[{i}].file")
-    for i, image in enumerate(g.get("images", [])):
-        src.read(image["file"], f"bundle.json: $.geometry.images[{i}].file")
-        if image["camera"] not in camera_ids:
-            raise BundleError(layout.MANIFEST, f"$.geometry.images[{i}].camera", image["camera"],
-                              f"a camera id in $.instruments.cameras {sorted(camera_ids)}")
+    # raw measurements: decoded and checked here, kept in ScanBundle.extra (read_scans.py)
+    read_range_scans(src, manifest)
+    read_images(src, manifest)
     colors = meshes[-1][2]
     return GeometryRecords(level_vertices=finest, level_faces=tuple(m[1] for m in meshes),
                            source=g["source"], vertex_colors=colors)

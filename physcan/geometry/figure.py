@@ -1,9 +1,11 @@
-"""The paper's Fig. 3: reference (raw) mesh, base level and finest level, side by side.
+"""The paper's Fig. 3: reference (raw) mesh, base level, finest level and the textured model.
 
 Off-screen matplotlib (Agg canvas, no pyplot state): each mesh is drawn as a
 ``Poly3DCollection`` of its front-facing triangles (back faces culled: the meshes are
 closed), flat shaded by one directional light, with equal axis scales. Per-vertex colours,
-when the model has them, are averaged per face and shaded the same way.
+when the model has them, are averaged per face and shaded the same way. A model with a
+per-corner texture atlas (``corner_uv`` + ``texture_png``) gets a fourth panel: the finest
+level coloured by the atlas texel under each triangle's centre.
 """
 from __future__ import annotations
 
@@ -29,7 +31,8 @@ def figure_geometry(
     reference: tuple[np.ndarray, np.ndarray] | None = None,
     dpi: int = 110,
 ) -> Path:
-    """Write a PNG of the reference mesh (if given), level 0 and the finest level.
+    """Write a PNG of the reference mesh (if given), level 0, the finest level and, if the
+    model has a texture atlas, the textured model.
 
     Parameters
     ----------
@@ -65,6 +68,10 @@ def figure_geometry(
         v, f = mesh.level(l)
         colors = None if mesh.vertex_colors is None else mesh.vertex_colors[: len(v)]
         panels.append((f"level {l}", v.astype(np.float64), f.astype(np.int64), colors, _BASE_RGB["model"]))
+    if getattr(mesh, "corner_uv", None) is not None and mesh.texture_png is not None:
+        v, f = mesh.level(-1)
+        panels.append(("textured model", v.astype(np.float64), f.astype(np.int64),
+                       ("faces", _face_texels(mesh)), _BASE_RGB["model"]))
 
     fig = Figure(figsize=(4.0 * len(panels), 4.3), dpi=dpi)
     FigureCanvasAgg(fig)
@@ -98,7 +105,9 @@ def _draw(ax, v, f, colors, rgb):
     front = n @ eye > 0
     shade = _AMBIENT + (1 - _AMBIENT) * np.clip(n[front] @ light, 0.0, 1.0)
     base = np.broadcast_to(np.asarray(rgb, dtype=np.float64), (int(front.sum()), 3))
-    if colors is not None:
+    if isinstance(colors, tuple):  # per-face colours
+        base = colors[1][front]
+    elif colors is not None:
         base = np.asarray(colors, dtype=np.float64)[f[front]].mean(axis=1)
     face_rgb = np.clip(base * shade[:, None], 0.0, 1.0)
     ax.add_collection3d(Poly3DCollection(tri[front], facecolors=face_rgb, edgecolors=face_rgb, linewidths=0.3))
@@ -110,3 +119,18 @@ def _draw(ax, v, f, colors, rgb):
     ax.set_box_aspect((1, 1, 1))
     ax.view_init(elev=_ELEV, azim=_AZIM)
     ax.set_axis_off()
+
+
+def _face_texels(mesh) -> np.ndarray:
+    """Linear RGB (F_L, 3) of the atlas texel under each finest triangle's uv centroid."""
+    import io
+
+    from PIL import Image
+
+    from physcan.facility.instruments.camera import from_srgb8
+    atlas = from_srgb8(np.asarray(Image.open(io.BytesIO(mesh.texture_png)).convert("RGB")))
+    h, w = atlas.shape[:2]
+    c = np.asarray(mesh.corner_uv, dtype=np.float64).mean(axis=1)
+    x = np.clip((c[:, 0] * w).astype(np.int64), 0, w - 1)
+    y = np.clip((c[:, 1] * h).astype(np.int64), 0, h - 1)
+    return atlas[y, x]

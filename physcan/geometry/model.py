@@ -29,6 +29,11 @@ class MultiresMesh:
         Albedo per vertex (linear RGB), shown by any glTF viewer.
     uv : (V_L, 2) float32, optional, and texture_png : bytes, optional
         A texture atlas (PNG bytes) and its coordinates.
+    corner_uv : (F_L, 3, 2) float32, optional
+        Atlas coordinates per corner of the finest level's triangles (glTF convention: u
+        right, v down, in [0, 1]); the atlas of ``texture_map`` gives every triangle its own
+        cell, which per-vertex ``uv`` cannot hold. The .glb's render primitive splits
+        vertices where their corners differ (docs/format.md).
     """
 
     vertices: np.ndarray
@@ -37,6 +42,7 @@ class MultiresMesh:
     vertex_colors: np.ndarray | None = None
     uv: np.ndarray | None = None
     texture_png: bytes | None = None
+    corner_uv: np.ndarray | None = None
     level_vertex_counts: tuple = field(init=False)
 
     def __post_init__(self):

@@ -30,7 +30,8 @@ def reconstruct_surface(
     scans: list,
     *,
     support_tol_m: float = 0.003,
-    poisson_depth: int = 8,
+    poisson_depth: int | None = None,
+    poisson_cell_m: float = 0.001,
     screening: float = 8.0,
     progress=None,
     timings: dict | None = None,
@@ -43,7 +44,10 @@ def reconstruct_surface(
         Poses world ← sensor in the object frame, z up, support plane z = 0.
     support_tol_m : float, m
         Samples whose plane-projected height is below this belong to the support.
-    poisson_depth : int, octree depth of screened Poisson (cells of bbox / 2^depth)
+    poisson_depth : int, optional, octree depth of screened Poisson (cells of bbox / 2^depth);
+        by default the depth whose cells are about ``poisson_cell_m`` (finer cells than the
+        range noise grow spurious handles: on an 8 cm object depth 8 gave genus 1)
+    poisson_cell_m : float, m, the wanted octree cell size when ``poisson_depth`` is None
     screening : float, Poisson screening weight (higher follows the samples more closely,
         lower smooths the scanner noise more)
     progress : callable(fraction, message), optional
@@ -76,12 +80,27 @@ def reconstruct_surface(
     N = np.concatenate([pts.normals, np.tile([0.0, 0.0, -1.0], (len(floor), 1))])
     t1 = time.perf_counter()
     report(0.6, f"screened Poisson on {len(P)} samples")
-    v, f = gpytoolbox.point_cloud_to_mesh(P, N, psr_depth=int(poisson_depth), psr_screening_weight=float(screening))
-    t2 = time.perf_counter()
-    v, f = close_on_support(np.asarray(v, dtype=np.float64), np.asarray(f, dtype=np.int64))
-    t3 = time.perf_counter()
+    if poisson_depth is None:
+        extent = float(np.max(np.ptp(P, axis=0)))
+        poisson_depth = int(np.clip(np.ceil(np.log2(extent / poisson_cell_m)), 5, 10))
+    # a handle (genus > 0) on a scanned object is almost always a noise artefact: one
+    # retry one level coarser, else the first result is returned for the caller to judge
+    t_poisson = t_clean = 0.0
+    for depth in (int(poisson_depth), int(poisson_depth) - 1):
+        ta = time.perf_counter()
+        pv, pf = gpytoolbox.point_cloud_to_mesh(P, N, psr_depth=depth, psr_screening_weight=float(screening))
+        tb = time.perf_counter()
+        v, f = close_on_support(np.asarray(pv, dtype=np.float64), np.asarray(pf, dtype=np.int64))
+        t_poisson, t_clean = t_poisson + tb - ta, t_clean + time.perf_counter() - tb
+        genus = (2 - (len(v) - len(_edges(f)) + len(f))) // 2
+        if depth == int(poisson_depth):
+            first = (v, f)
+        if genus == 0:
+            break
+    else:
+        v, f = first
     if timings is not None:
-        timings.update(filter=t1 - t0, poisson=t2 - t1, clean=t3 - t2, samples=len(P))
+        timings.update(filter=t1 - t0, poisson=t_poisson, clean=t_clean, samples=len(P), poisson_depth=depth)
     report(1.0, f"raw mesh: {len(v)} vertices")
     return v, f
 
@@ -133,3 +152,8 @@ def close_on_support(v: np.ndarray, f: np.ndarray) -> tuple[np.ndarray, np.ndarr
     if len(pieces) > 1:
         m2 = max(pieces, key=lambda m: len(m.faces))
     return np.asarray(m2.vertices, dtype=np.float64), np.asarray(m2.faces, dtype=np.int64)
+
+
+def _edges(f: np.ndarray) -> np.ndarray:
+    e = np.sort(np.concatenate([f[:, [0, 1]], f[:, [1, 2]], f[:, [2, 0]]]), axis=1)
+    return np.unique(e, axis=0)

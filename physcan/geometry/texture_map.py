@@ -191,3 +191,28 @@ def _bilinear(img, uv):
     fx, fy = (x - x0)[:, None], (y - y0)[:, None]
     return ((1 - fx) * (1 - fy) * img[y0, x0] + fx * (1 - fy) * img[y0, x0 + 1]
             + (1 - fx) * fy * img[y0 + 1, x0] + fx * fy * img[y0 + 1, x0 + 1])
+
+
+def split_corners_nested(vertices: np.ndarray, faces: np.ndarray, corner_uv: np.ndarray):
+    """Like ``split_corners``, but render vertex i is mesh vertex i for i < V (with one of
+    its corners' uv), and the extra seam copies follow, so mesh vertex ids stay render ids.
+
+    Returns render vertices (V', 3), faces (F, 3) int64, uv (V', 2) float32 and
+    ``source`` (V',) int64 with ``source[:V] = arange(V)``.
+    """
+    v = np.asarray(vertices)
+    f = np.asarray(faces, dtype=np.int64)
+    cuv = np.asarray(corner_uv, dtype=np.float32).reshape(-1, 2)
+    key = np.concatenate([f.reshape(-1, 1).astype(np.float64), cuv.astype(np.float64)], 1)
+    uniq, inv = np.unique(key, axis=0, return_inverse=True)
+    src = uniq[:, 0].astype(np.int64)
+    first = np.ones(len(uniq), bool)
+    first[1:] = src[1:] != src[:-1]          # uniq is sorted by vertex id first
+    new_id = np.empty(len(uniq), dtype=np.int64)
+    new_id[first] = src[first]
+    extra = np.flatnonzero(~first)
+    new_id[extra] = len(v) + np.arange(len(extra))
+    uv = np.zeros((len(v) + len(extra), 2), dtype=np.float32)
+    source = np.concatenate([np.arange(len(v)), src[extra]])
+    uv[new_id] = uniq[:, 1:].astype(np.float32)
+    return v[source], new_id[inv.ravel()].reshape(-1, 3), uv, source

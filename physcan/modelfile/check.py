@@ -103,6 +103,11 @@ def check_mesh(file: str, mesh) -> None:
         uv = check_array(file, "mesh.uv", mesh.uv, np.dtype(np.float32), 2)
         _shape(file, "mesh.uv", uv, (len(v), 2), "one (u, v) per vertex")
         _finite(file, "mesh.uv", uv)
+    if getattr(mesh, "corner_uv", None) is not None:
+        cuv = check_array(file, "mesh.corner_uv", mesh.corner_uv, np.dtype(np.float32), 3)
+        _shape(file, "mesh.corner_uv", cuv, (len(mesh.level_faces[-1]), 3, 2),
+               "one (u, v) per corner of the finest level's triangles")
+        _finite(file, "mesh.corner_uv", cuv)
     if mesh.texture_png is not None:
         t = mesh.texture_png
         if not isinstance(t, bytes) or not t.startswith(PNG_SIGNATURE):

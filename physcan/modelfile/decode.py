@@ -111,12 +111,30 @@ def _mesh(ext: dict, rd: BinReader) -> MultiresMesh:
     for l, f in enumerate(faces):
         if f.ndim != 2 or f.shape[1] != 3:
             raise ModelFileError(rd.file, f"mesh.levels[{l}].faces.shape", list(f.shape), "[F, 3]")
-    mesh = MultiresMesh(vertices, faces, m["source"], colors, uv, png)
+    corner_uv = _corner_uv(m["render"], vertices, faces[-1], rd) if "render" in m else None
+    mesh = MultiresMesh(vertices, faces, m["source"], colors, uv, png, corner_uv=corner_uv)
     for l, lv in enumerate(m["levels"]):
         if lv["vertex_count"] != mesh.level_vertex_counts[l]:
             raise ModelFileError(rd.file, f"mesh.levels[{l}].vertex_count", lv["vertex_count"],
                                  f"{mesh.level_vertex_counts[l]}, 1 + the largest vertex id in the level's faces")
     return mesh
+
+
+def _corner_uv(r: dict, vertices: np.ndarray, finest: np.ndarray, rd: BinReader) -> np.ndarray:
+    """Per-corner uv (F_L, 3, 2) from the split render primitive, checked against the levels."""
+    to_mesh = rd.array(r["to_mesh_vertex"], "mesh.render.to_mesh_vertex", U32)
+    rfaces = rd.array(r["faces"], "mesh.render.faces", U32)
+    ruv = rd.array(r["uv"], "mesh.render.uv", F32)
+    n = len(vertices)
+    if to_mesh.ndim != 1 or len(to_mesh) < n or not np.array_equal(to_mesh[:n], np.arange(n)) \
+            or int(to_mesh.max()) >= n:
+        raise ModelFileError(rd.file, "mesh.render.to_mesh_vertex", f"shape {to_mesh.shape}",
+                             f"render vertex i = mesh vertex i for i < {n}, then ids < {n}")
+    if rfaces.shape != finest.shape or ruv.shape != (len(to_mesh), 2) or int(rfaces.max()) >= len(to_mesh) \
+            or not np.array_equal(to_mesh[rfaces], finest):
+        raise ModelFileError(rd.file, "mesh.render.faces", f"shape {rfaces.shape}",
+                             "the finest level's triangles on split vertices (to_mesh_vertex[faces] = level faces)")
+    return ruv[rfaces]
 
 
 def _part(behavior: str, obj: dict, rd: BinReader):

@@ -71,8 +71,16 @@ def _unit_normals(mesh) -> np.ndarray:
 
 
 def _scene(model, chunk: BinaryChunk) -> tuple[dict, dict]:
-    """Build the visible glTF scene; return (glTF fields, the extension's ``mesh`` object)."""
+    """Build the visible glTF scene; return (glTF fields, the extension's ``mesh`` object).
+
+    With ``corner_uv`` the render primitive has split vertices (one per distinct vertex and
+    corner uv, mesh vertex i first at render index i, seam copies after) carrying
+    TEXCOORD_0; the extension keeps the nested levels on the unsplit vertices and the map
+    ``render.to_mesh_vertex``.
+    """
     mesh = model.mesh
+    if mesh.corner_uv is not None:
+        return _split_scene(model, chunk)
     attrs = {"POSITION": chunk.add_accessor(mesh.vertices, ARRAY_BUFFER, minmax=True),
              "NORMAL": chunk.add_accessor(_unit_normals(mesh), ARRAY_BUFFER)}
     ext = {"source": mesh.source, "vertices": {"shape": list(mesh.vertices.shape), "accessor": attrs["POSITION"]}}
@@ -86,6 +94,42 @@ def _scene(model, chunk: BinaryChunk) -> tuple[dict, dict]:
             attrs["TEXCOORD_0"] = ext["uv"]["accessor"]
     finest = mesh.level_faces[-1]
     indices = chunk.add_accessor(finest, ELEMENT_ARRAY_BUFFER, flat=True)
+    levels = []
+    for l, faces in enumerate(mesh.level_faces):
+        ref = ({"shape": list(faces.shape), "accessor": indices} if l == mesh.levels - 1
+               else chunk.ref(faces, flat=True))
+        levels.append({"faces": ref, "vertex_count": int(mesh.level_vertex_counts[l])})
+    ext["levels"] = levels
+    return _material_and_mesh(model, chunk, attrs, indices, ext, textured), ext
+
+
+def _split_scene(model, chunk: BinaryChunk) -> tuple[dict, dict]:
+    from ..geometry.texture_map import split_corners_nested
+
+    mesh = model.mesh
+    rv, rf, ruv, src = split_corners_nested(mesh.vertices, mesh.level_faces[-1], mesh.corner_uv)
+    attrs = {"POSITION": chunk.add_accessor(rv.astype(np.float32), ARRAY_BUFFER, minmax=True),
+             "NORMAL": chunk.add_accessor(_unit_normals(mesh)[src], ARRAY_BUFFER)}
+    ext = {"source": mesh.source, "vertices": chunk.ref(mesh.vertices)}
+    textured = mesh.texture_png is not None
+    if mesh.vertex_colors is not None:
+        if not textured:  # glTF multiplies COLOR_0 into the base colour texture
+            attrs["COLOR_0"] = chunk.add_accessor(mesh.vertex_colors[src], ARRAY_BUFFER)
+        ext["vertex_colors"] = chunk.ref(mesh.vertex_colors)
+    if mesh.uv is not None:
+        ext["uv"] = chunk.ref(mesh.uv)
+    attrs["TEXCOORD_0"] = chunk.add_accessor(ruv, ARRAY_BUFFER)
+    indices = chunk.add_accessor(rf.astype(np.uint32), ELEMENT_ARRAY_BUFFER, flat=True)
+    ext["levels"] = [{"faces": chunk.ref(f, flat=True), "vertex_count": int(mesh.level_vertex_counts[l])}
+                     for l, f in enumerate(mesh.level_faces)]
+    ext["render"] = {"faces": {"shape": [len(rf), 3], "accessor": indices},
+                     "uv": {"shape": [len(ruv), 2], "accessor": attrs["TEXCOORD_0"]},
+                     "to_mesh_vertex": chunk.ref(src.astype(np.uint32))}
+    return _material_and_mesh(model, chunk, attrs, indices, ext, textured), ext
+
+
+def _material_and_mesh(model, chunk, attrs, indices, ext, textured) -> dict:
+    mesh = model.mesh
     pbr = {"baseColorFactor": [1.0, 1.0, 1.0, 1.0], "metallicFactor": 0.0, "roughnessFactor": 0.8}
     out = {}
     if mesh.texture_png is not None:
@@ -95,16 +139,10 @@ def _scene(model, chunk: BinaryChunk) -> tuple[dict, dict]:
         out["samplers"] = [{"magFilter": LINEAR, "minFilter": LINEAR, "wrapS": CLAMP_TO_EDGE, "wrapT": CLAMP_TO_EDGE}]
         out["textures"] = [{"sampler": 0, "source": 0}]
         pbr["baseColorTexture"] = {"index": 0, "texCoord": 0}
-    levels = []
-    for l, faces in enumerate(mesh.level_faces):
-        ref = ({"shape": list(faces.shape), "accessor": indices} if l == mesh.levels - 1
-               else chunk.ref(faces, flat=True))
-        levels.append({"faces": ref, "vertex_count": int(mesh.level_vertex_counts[l])})
-    ext["levels"] = levels
     out["materials"] = [{"name": f"{model.name}-material", "pbrMetallicRoughness": pbr}]
     out["meshes"] = [{"name": model.name, "primitives": [
         {"attributes": attrs, "indices": indices, "material": 0, "mode": 4}]}]
-    return out, ext
+    return out
 
 
 def _behavior(obj, behavior: str, chunk: BinaryChunk, file: str) -> dict:

@@ -6,6 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from bundle_scan_fixtures import png_bytes, small_scan_ply
 from physcan.bundle import (ContactTextureRecords, DeformationRecords, FlowView,
                             GeometryRecords, PingRecord, ProbeRecord, RubRecord, ScanBundle,
                             SoundRecords)
@@ -44,6 +45,8 @@ def make_manifest():
             "microphone": {"sample_rate_hz": RATE_HZ, "bits": 16, "gain_pa_per_full_scale": 2.0},
             "pinger": {"pulse_s": 0.0005},
             "range_flow": {"views": [0], "noise_std_m": 0.0005},
+            "range_scanner": {"width": 16, "height": 12, "noise_m": 0.0025, "reference_distance_m": 0.8,
+                              "intrinsics": [[20.0, 0, 7.5], [0, 20.0, 5.5], [0, 0, 1]]},
             "cameras": [{"id": 0, "intrinsics": [[500.0, 0, 320], [0, 500.0, 240], [0, 0, 1]],
                          "extrinsics": [[1.0, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0.5], [0, 0, 0, 1]],
                          "width": 640, "height": 480}],
@@ -92,8 +95,8 @@ def make_bundle(seed=0):
         contact_texture=ContactTextureRecords(rubs=tuple(rubs)),
         sound=SoundRecords(sample_rate=float(RATE_HZ), pings=pings,
                            background=rng.integers(-200, 200, 800) / 32768.0),
-        extra={"geometry/scan_0.ply": b"ply\nformat ascii 1.0\nelement vertex 0\nend_header\n",
-               "geometry/image_0.png": b"\x89PNG\r\n\x1a\n"},
+        extra={"geometry/scan_0.ply": small_scan_ply(),
+               "geometry/image_0.png": png_bytes(640, 480)},
     )
 
 

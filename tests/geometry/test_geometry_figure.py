@@ -23,3 +23,22 @@ def test_single_level_without_reference(icosphere, tmp_path):
     m = build_multires(*icosphere, levels=0)
     figure_geometry(m, tmp_path / "base.png")
     assert (tmp_path / "base.png").stat().st_size > 1000
+
+
+def test_textured_model_gets_a_fourth_panel(bumpy, tmp_path):
+    import dataclasses
+    import io
+
+    from PIL import Image
+    m = build_multires(*bumpy, levels=1)
+    f = m.level_faces[-1]
+    rng = np.random.default_rng(0)
+    buf = io.BytesIO()
+    Image.fromarray(rng.integers(0, 256, (16, 16, 3), dtype=np.uint8)).save(buf, format="PNG")
+    tex = dataclasses.replace(m, corner_uv=rng.uniform(0, 1, (len(f), 3, 2)).astype(np.float32),
+                              texture_png=buf.getvalue())
+    figure_geometry(m, tmp_path / "three.png", reference=bumpy)
+    figure_geometry(tex, tmp_path / "four.png", reference=bumpy)
+    w3 = Image.open(tmp_path / "three.png").size[0]
+    w4 = Image.open(tmp_path / "four.png").size[0]
+    assert w4 == round(w3 * 4 / 3)

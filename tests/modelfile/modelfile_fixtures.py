@@ -92,7 +92,7 @@ def make_model(seed: int = SEED, *, texture: bool = True, deformation=True, cont
 def assert_models_equal(a, b):
     """Bit-exact equality of every array and field of two BehaviorModels."""
     assert a.name == b.name and a.provenance == b.provenance
-    for field in ("vertices", "vertex_colors", "uv"):
+    for field in ("vertices", "vertex_colors", "uv", "corner_uv"):
         x, y = getattr(a.mesh, field), getattr(b.mesh, field)
         assert (x is None) == (y is None), field
         if x is not None:
