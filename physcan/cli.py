@@ -52,6 +52,9 @@ def scan(obj: str = typer.Argument(..., metavar="OBJECT", help="tiger, pot, or a
          only: Optional[str] = typer.Option(None, "--only", help="comma-separated modalities: deformation,contact_texture,sound (default: tiger deformation+texture, pot texture+sound, others all)"),
          levels: int = typer.Option(2, "--levels", min=1, max=4, help="subdivision levels above the base mesh"),
          base_vertices: int = typer.Option(150, "--base-vertices", min=20, help="vertices of the base (level-0) mesh"),
+         geometry: str = typer.Option("simplified-truth", "--geometry",
+                                      help="simplified-truth, or reconstructed (range scans + colour images → Poisson, paper §4)"),
+         texture: bool = typer.Option(False, "--texture", help="pack the texture atlas (reconstructed geometry; the viewer cannot poke split-vertex meshes yet)"),
          as_json: bool = typer.Option(False, "--json", help="print a JSON summary instead of progress bars")):
     """Plan, acquire on the virtual facility, estimate, and write OBJECT.glb plus its scan bundle."""
     from .facility.objects.registry import get_object
@@ -64,7 +67,8 @@ def scan(obj: str = typer.Argument(..., metavar="OBJECT", help="tiger, pot, or a
         target = get_object(obj, material=material, **params)
         with rich_progress(enabled=not as_json) as stage:
             result = scan_object(target, out, seed=seed, modalities=modalities, levels=levels,
-                                 base_vertices=base_vertices, stage=stage)
+                                 base_vertices=base_vertices, geometry=geometry, texture=texture,
+                                 stage=stage)
     except (PhyscanError, ValueError, FileNotFoundError) as err:
         _fail(err)
     summary = summarize_model(result.model)
@@ -80,6 +84,7 @@ def scan(obj: str = typer.Argument(..., metavar="OBJECT", help="tiger, pot, or a
 @app.command()
 def fit(bundle: Path = typer.Argument(..., help="scan bundle directory or .zip"),
         out: Path = typer.Option(..., "--out", help="the behavior model to write (.glb)"),
+        texture: bool = typer.Option(False, "--texture", help="pack the texture atlas when the bundle has colour images"),
         as_json: bool = typer.Option(False, "--json", help="print the model summary as JSON")):
     """Estimate a behavior model from any scan bundle (virtual or a real rig's)."""
     from .bundle import bundle_hash, read_bundle
@@ -92,7 +97,7 @@ def fit(bundle: Path = typer.Argument(..., help="scan bundle directory or .zip")
     try:
         records = read_bundle(bundle)
         with rich_progress(enabled=not as_json) as stage:
-            model = fit_bundle(records, stage=stage,
+            model = fit_bundle(records, stage=stage, texture=texture,
                                bundle_id={"name": Path(bundle).name, "sha256": bundle_hash(bundle)})
         write_model(model, out)
     except (PhyscanError, ValueError, FileNotFoundError) as err:

@@ -22,6 +22,9 @@ from .progress import Progress, null_progress
 
 MODALITIES = ("deformation", "contact_texture", "sound")
 
+#: Where the geometric model comes from (see ``acquire_bundle``).
+GEOMETRY_SOURCES = ("simplified-truth", "reconstructed")
+
 #: Default mesh settings (levels above the base mesh, base vertex count).
 DEFAULTS = {"levels": 2, "base_vertices": 150}
 
@@ -44,12 +47,34 @@ def stage_seed(seed: int, stage: str) -> int:
     return int.from_bytes(digest[:4], "little")
 
 
+def _plan_and_acquire(plan_fn, acquire_fn):
+    """Wrap a plan function and an instrument into one ``(obj, mesh, seed, options, progress)
+    -> (records, plan, instruments)`` step."""
+    def run(obj, mesh, seed, options, progress):
+        plan = plan_fn(mesh, seed=stage_seed(seed, "plan"), **options)
+        records, used = acquire_fn(obj, mesh, plan, seed=seed, progress=progress)
+        return records, plan, used
+    return run
+
+
+def _acquire_contact_texture(obj, mesh, seed, options, progress):
+    """Active exploration (paper §6) by default; ``{"mode": "uniform"}`` rubs every vertex of
+    one level instead. At the same number of rubs exploration measured a lower friction-map
+    error on the pot (benchmarks/contact_texture_fit)."""
+    from .contact_texture.explore import plan_and_acquire_explored
+    from .facility.instruments import rubber
+    options = dict(options)
+    if options.pop("mode", "active") == "uniform":
+        return _plan_and_acquire(rubber.plan_rubs, rubber.acquire_rubs)(obj, mesh, seed, options, progress)
+    return plan_and_acquire_explored(obj, mesh, seed=seed, progress=progress, **options)
+
+
 def _acquirers():
-    from .facility.instruments import pinger, probe, rubber
+    from .facility.instruments import pinger, probe
     return {
-        "deformation": (probe.plan_probes, probe.acquire_probes),
-        "contact_texture": (rubber.plan_rubs, rubber.acquire_rubs),
-        "sound": (pinger.plan_pings, pinger.acquire_pings),
+        "deformation": _plan_and_acquire(probe.plan_probes, probe.acquire_probes),
+        "contact_texture": _acquire_contact_texture,
+        "sound": _plan_and_acquire(pinger.plan_pings, pinger.acquire_pings),
     }
 
 
@@ -62,10 +87,11 @@ def _fitters():
 
 def build_geometric_model(obj, *, levels: int = DEFAULTS["levels"],
                           base_vertices: int = DEFAULTS["base_vertices"]):
-    """The multiresolution mesh every measurement is registered to.
+    """The multiresolution mesh every measurement is registered to, as a simplified copy of
+    the true surface (the bundle says so: ``geometry.source = "simplified-truth"``).
 
-    Until range-scan reconstruction (paper §4) lands this is a simplified copy of the
-    true surface, and the bundle says so (``geometry.source = "simplified-truth"``).
+    The default while reconstruction from range scans (``geometry="reconstructed"``) misses
+    its accuracy goal on the pot (benchmarks/geometry: 3.5 mm RMS, its cavity is unseen).
     """
     from .geometry.multires import build_multires
     return build_multires(obj.surface_vertices, obj.surface_faces, base_vertices=base_vertices,
@@ -74,7 +100,7 @@ def build_geometric_model(obj, *, levels: int = DEFAULTS["levels"],
 
 def acquire_bundle(obj, *, seed: int = 0, modalities=None, levels: int = DEFAULTS["levels"],
                    base_vertices: int = DEFAULTS["base_vertices"], plan_options: dict | None = None,
-                   stage=None) -> ScanBundle:
+                   geometry: str = "simplified-truth", stage=None) -> ScanBundle:
     """Plan and acquire every modality on the virtual facility.
 
     Parameters
@@ -85,7 +111,11 @@ def acquire_bundle(obj, *, seed: int = 0, modalities=None, levels: int = DEFAULT
         ``default_modalities(obj)``
     levels, base_vertices : the geometric model's subdivision levels and base vertex count
     plan_options : dict mapping a modality to keyword arguments of its plan function
-        (e.g. ``{"sound": {"repeats": 2}}``)
+        (e.g. ``{"sound": {"repeats": 2}}``; ``{"contact_texture": {"mode": "uniform"}}``
+        replaces active exploration by one rub per level-0 vertex)
+    geometry : "simplified-truth" (a simplified copy of the true surface) or "reconstructed"
+        (range scans and colour images → screened Poisson → multiresolution mesh, paper §4;
+        the scans and images are stored in the bundle)
     stage : callable ``stage(name) -> Progress`` or None
     """
     stage = stage or (lambda name: null_progress)
@@ -93,23 +123,33 @@ def acquire_bundle(obj, *, seed: int = 0, modalities=None, levels: int = DEFAULT
     unknown = sorted(set(modalities) - set(MODALITIES))
     if unknown:
         raise ValueError(f"modalities {unknown} unknown; allowed: {list(MODALITIES)}")
-    report = stage("geometry: model")
-    mesh = build_geometric_model(obj, levels=levels, base_vertices=base_vertices)
-    report(1.0, f"{mesh.level_vertex_counts} vertices")
-    geometry = GeometryRecords(level_vertices=mesh.vertices.astype(np.float64),
-                               level_faces=tuple(f.astype(np.int64) for f in mesh.level_faces),
-                               source=mesh.source,
-                               vertex_colors=None if mesh.vertex_colors is None
-                               else mesh.vertex_colors.astype(np.float64))
-    plans, records, instruments = {}, {}, {}
+    plans, records, instruments, extra, geometry_fields = {}, {}, {}, {}, {}
+    if geometry == "reconstructed":
+        from .geometry.acquire import acquire_geometry_records
+        from .geometry.fit import fit_geometry
+        records_g, extra, geometry_fields, used, plans["geometry"] = acquire_geometry_records(
+            obj, seed=stage_seed(seed, "acquire:geometry"), levels=levels, base_vertices=base_vertices,
+            progress=stage("geometry: scan + reconstruct"))
+        instruments.update(used)
+        mesh = fit_geometry(records_g)
+    elif geometry == "simplified-truth":
+        report = stage("geometry: model")
+        mesh = build_geometric_model(obj, levels=levels, base_vertices=base_vertices)
+        report(1.0, f"{mesh.level_vertex_counts} vertices")
+        records_g = GeometryRecords(level_vertices=mesh.vertices.astype(np.float64),
+                                    level_faces=tuple(f.astype(np.int64) for f in mesh.level_faces),
+                                    source=mesh.source,
+                                    vertex_colors=None if mesh.vertex_colors is None
+                                    else mesh.vertex_colors.astype(np.float64))
+    else:
+        raise ValueError(f"geometry={geometry!r}; allowed: {list(GEOMETRY_SOURCES)}")
     acquirers = _acquirers()
     for name in MODALITIES:
         if name not in modalities:
             continue
-        plan_fn, acquire_fn = acquirers[name]
-        plans[name] = plan_fn(mesh, seed=stage_seed(seed, f"plan:{name}"), **(plan_options or {}).get(name, {}))
-        records[name], used = acquire_fn(obj, mesh, plans[name], seed=stage_seed(seed, f"acquire:{name}"),
-                                         progress=stage(f"{name.replace('_', ' ')}: acquire"))
+        records[name], plans[name], used = acquirers[name](
+            obj, mesh, stage_seed(seed, f"acquire:{name}"), (plan_options or {}).get(name, {}),
+            stage(f"{name.replace('_', ' ')}: acquire"))
         instruments.update(used)
     manifest = {
         "schema": "physcan-bundle",
@@ -122,18 +162,34 @@ def acquire_bundle(obj, *, seed: int = 0, modalities=None, levels: int = DEFAULT
         "instruments": instruments,
         "plan": plans,
     }
-    return ScanBundle(manifest=manifest, geometry=geometry, deformation=records.get("deformation"),
-                      contact_texture=records.get("contact_texture"), sound=records.get("sound"))
+    if geometry_fields:
+        manifest["geometry"] = geometry_fields
+    return ScanBundle(manifest=manifest, geometry=records_g, deformation=records.get("deformation"),
+                      contact_texture=records.get("contact_texture"), sound=records.get("sound"),
+                      extra=extra)
 
 
-def fit_bundle(bundle: ScanBundle, *, stage=None, bundle_id: dict | None = None) -> BehaviorModel:
+def fit_bundle(bundle: ScanBundle, *, stage=None, bundle_id: dict | None = None,
+               texture: bool = False) -> BehaviorModel:
     """Estimate a BehaviorModel from a scan bundle (any rig's); reads no truth.
 
     ``bundle_id`` (e.g. ``{"name": ..., "sha256": ...}``) is recorded in the provenance.
+    With colour images in the bundle, vertex colours are projected from them (paper §4,
+    texture mapping); ``texture=True`` also packs the per-corner texture atlas into the
+    model (the web viewer cannot yet interact with such split-vertex meshes).
     """
+    import dataclasses
+
     from .geometry.fit import fit_geometry
     stage = stage or (lambda name: null_progress)
     mesh = fit_geometry(bundle.geometry)
+    if bundle.manifest.get("geometry", {}).get("images"):
+        from .geometry.from_bundle import texture_from_bundle
+        report = stage("geometry: texture map")
+        mesh = texture_from_bundle(bundle, mesh)
+        if not texture:
+            mesh = dataclasses.replace(mesh, corner_uv=None, texture_png=None)
+        report(1.0, "projected from the colour images")
     # No timings here: a model must be bit-identical for the same bundle.
     parts, residuals = {}, {}
     fitters = _fitters()
@@ -160,7 +216,7 @@ class ScanResult:
 
 def scan_object(obj, out_dir, *, seed: int = 0, modalities=None, levels: int = DEFAULTS["levels"],
                 base_vertices: int = DEFAULTS["base_vertices"], plan_options: dict | None = None,
-                stage=None) -> ScanResult:
+                geometry: str = "simplified-truth", texture: bool = False, stage=None) -> ScanResult:
     """Scan ``obj`` into ``out_dir/NAME.bundle/`` and ``out_dir/NAME.glb``.
 
     The model is fitted from the bundle as read back from disk, exactly as
@@ -172,11 +228,12 @@ def scan_object(obj, out_dir, *, seed: int = 0, modalities=None, levels: int = D
     out_dir.mkdir(parents=True, exist_ok=True)
     t0 = time.perf_counter()
     bundle = acquire_bundle(obj, seed=seed, modalities=modalities, levels=levels,
-                            base_vertices=base_vertices, plan_options=plan_options, stage=stage)
+                            base_vertices=base_vertices, plan_options=plan_options, geometry=geometry,
+                            stage=stage)
     t1 = time.perf_counter()
     bundle_path = write_bundle(bundle, out_dir / f"{obj.name}.bundle")
     on_disk = read_bundle(bundle_path)
-    model = fit_bundle(on_disk, stage=stage,
+    model = fit_bundle(on_disk, stage=stage, texture=texture,
                        bundle_id={"name": bundle_path.name, "sha256": bundle_hash(bundle_path)})
     t2 = time.perf_counter()
     model_path = write_model(model, out_dir / f"{obj.name}.glb")

@@ -11,7 +11,7 @@ from physcan.modelfile import read_model
 from physcan.scan import scan_object
 
 #: small plans so the whole pipeline runs in seconds
-SMALL = {"deformation": {"repeats": 6}, "contact_texture": {}, "sound": {"repeats": 2}}
+SMALL = {"deformation": {"repeats": 6}, "contact_texture": {"budget": 30}, "sound": {"repeats": 2}}
 
 
 def _scan(tmp_path: Path, seed: int, name: str):
@@ -50,8 +50,8 @@ def test_different_seed_gives_different_measurements(two_scans, tmp_path):
     a, _, _ = two_scans
     c = _scan(tmp_path, 8, "c")
     da, dc = _digest_tree(a.bundle_path), _digest_tree(c.bundle_path)
-    assert da.keys() == dc.keys()
-    changed = [k for k in da if da[k] != dc[k]]
+    # active exploration may choose a different number of rubs, so compare shared files
+    changed = [k for k in da.keys() & dc.keys() if da[k] != dc[k]]
     assert any(k.startswith("sound/") for k in changed)
     assert any(k.startswith("deformation/") for k in changed)
 
