@@ -14,7 +14,7 @@ import numpy as np
 
 from physcan.contact_texture.ar import fit_ar_covariance, select_order, stable_reflection
 from physcan.contact_texture.friction import estimate_mu, estimate_mu_naive, mu_from_angle
-from physcan.contact_texture.interpolate import edge_lengths, geodesic_fill
+from physcan.meshops import edge_lengths, geodesic_fill
 from physcan.contact_texture.model import ContactTexture
 from physcan.contact_texture.normal import eval_normal_model, fit_normal_model
 from physcan.contact_texture.roughness import effective_friction

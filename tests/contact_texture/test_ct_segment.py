@@ -7,7 +7,7 @@ import pytest
 from conftest import GLAZED, ROUGH, top_vertices
 from physcan.bundle.records import ContactTextureRecords, ScanBundle
 from physcan.contact_texture.fit import analyze_rub, fit_contact_texture, fit_vertex
-from physcan.contact_texture.interpolate import edge_lengths, geodesic_fill
+from physcan.meshops import edge_lengths, geodesic_fill
 from physcan.contact_texture.segment import find_changes, spike_mask
 from physcan.facility.instruments.rubber import acquire_rubs, plan_rubs_at
 from physcan.geometry.model import MultiresMesh

@@ -1,4 +1,5 @@
-"""Fill unmeasured vertices with models interpolated from measured neighbours (paper §6).
+"""Mesh-graph interpolation shared by the modalities: fill unmeasured vertices from measured ones.
+Used for per-vertex contact-texture models (paper §6) and modal gains (§7) alike.
 
 Default (``geodesic_fill``): inverse-square-distance weights over the ``GEODESIC_K`` nearest
 measured vertices, distance measured along the mesh's edge graph (so a value never leaks
