@@ -52,8 +52,8 @@ def scan(obj: str = typer.Argument(..., metavar="OBJECT", help="tiger, pot, or a
          only: Optional[str] = typer.Option(None, "--only", help="comma-separated modalities: deformation,contact_texture,sound (default: tiger deformation+texture, pot texture+sound, others all)"),
          levels: int = typer.Option(2, "--levels", min=1, max=4, help="subdivision levels above the base mesh"),
          base_vertices: int = typer.Option(150, "--base-vertices", min=20, help="vertices of the base (level-0) mesh"),
-         geometry: str = typer.Option("simplified-truth", "--geometry",
-                                      help="simplified-truth, or reconstructed (range scans + colour images → Poisson, paper §4)"),
+         geometry: Optional[str] = typer.Option(None, "--geometry",
+                                                help="simplified-truth or reconstructed (range scans + colour images → Poisson, paper §4); default: reconstructed for the tiger, simplified-truth otherwise"),
          texture: bool = typer.Option(False, "--texture", help="pack the texture atlas (reconstructed geometry; the viewer cannot poke split-vertex meshes yet)"),
          as_json: bool = typer.Option(False, "--json", help="print a JSON summary instead of progress bars")):
     """Plan, acquire on the virtual facility, estimate, and write OBJECT.glb plus its scan bundle."""

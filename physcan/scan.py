@@ -25,6 +25,11 @@ MODALITIES = ("deformation", "contact_texture", "sound")
 #: Where the geometric model comes from (see ``acquire_bundle``).
 GEOMETRY_SOURCES = ("simplified-truth", "reconstructed")
 
+#: The tiger's geometry is reconstructed from range scans (level-3 RMS 1.04 mm, benchmarks/
+#: geometry); the pot's is not yet, since its cavity is unseen and Poisson closes it (RMS
+#: 3.5 mm), so it and user meshes use a simplified copy of the true surface.
+OBJECT_GEOMETRY = {"tiger": "reconstructed"}
+
 #: Default mesh settings (levels above the base mesh, base vertex count).
 DEFAULTS = {"levels": 2, "base_vertices": 150}
 
@@ -34,6 +39,11 @@ DEFAULTS = {"levels": 2, "base_vertices": 150}
 #: object gets every modality. ``--only`` overrides.
 OBJECT_MODALITIES = {"tiger": ("deformation", "contact_texture"),
                      "pot": ("contact_texture", "sound")}
+
+
+def default_geometry(obj) -> str:
+    """Where ``obj``'s geometric model comes from when the caller does not choose."""
+    return OBJECT_GEOMETRY.get(obj.name, "simplified-truth")
 
 
 def default_modalities(obj) -> tuple:
@@ -100,7 +110,7 @@ def build_geometric_model(obj, *, levels: int = DEFAULTS["levels"],
 
 def acquire_bundle(obj, *, seed: int = 0, modalities=None, levels: int = DEFAULTS["levels"],
                    base_vertices: int = DEFAULTS["base_vertices"], plan_options: dict | None = None,
-                   geometry: str = "simplified-truth", stage=None) -> ScanBundle:
+                   geometry: str | None = None, stage=None) -> ScanBundle:
     """Plan and acquire every modality on the virtual facility.
 
     Parameters
@@ -113,13 +123,15 @@ def acquire_bundle(obj, *, seed: int = 0, modalities=None, levels: int = DEFAULT
     plan_options : dict mapping a modality to keyword arguments of its plan function
         (e.g. ``{"sound": {"repeats": 2}}``; ``{"contact_texture": {"mode": "uniform"}}``
         replaces active exploration by one rub per level-0 vertex)
-    geometry : "simplified-truth" (a simplified copy of the true surface) or "reconstructed"
+    geometry : None for ``default_geometry(obj)``, "simplified-truth" (a simplified copy of
+        the true surface) or "reconstructed"
         (range scans and colour images → screened Poisson → multiresolution mesh, paper §4;
         the scans and images are stored in the bundle)
     stage : callable ``stage(name) -> Progress`` or None
     """
     stage = stage or (lambda name: null_progress)
     modalities = default_modalities(obj) if modalities is None else tuple(modalities)
+    geometry = default_geometry(obj) if geometry is None else geometry
     unknown = sorted(set(modalities) - set(MODALITIES))
     if unknown:
         raise ValueError(f"modalities {unknown} unknown; allowed: {list(MODALITIES)}")
@@ -216,7 +228,7 @@ class ScanResult:
 
 def scan_object(obj, out_dir, *, seed: int = 0, modalities=None, levels: int = DEFAULTS["levels"],
                 base_vertices: int = DEFAULTS["base_vertices"], plan_options: dict | None = None,
-                geometry: str = "simplified-truth", texture: bool = False, stage=None) -> ScanResult:
+                geometry: str | None = None, texture: bool = False, stage=None) -> ScanResult:
     """Scan ``obj`` into ``out_dir/NAME.bundle/`` and ``out_dir/NAME.glb``.
 
     The model is fitted from the bundle as read back from disk, exactly as

@@ -61,3 +61,15 @@ def test_scanned_model_passes_the_khronos_gltf_validator(two_scans):
     report = run_gltf_validator(two_scans[0].model_path)
     issues = report["issues"]
     assert issues["numErrors"] == 0 and issues["numWarnings"] == 0, issues["messages"]
+
+
+def test_reconstructed_geometry_stores_scans_and_images_and_colours_the_model(tmp_path):
+    obj = make_block(material="rubber")
+    result = scan_object(obj, tmp_path, seed=3, modalities=("contact_texture",), levels=1,
+                         base_vertices=40, geometry="reconstructed",
+                         plan_options={"contact_texture": {"budget": 10}})
+    bundle = read_bundle(result.bundle_path)
+    assert bundle.manifest["geometry"]["range_scans"] and bundle.manifest["geometry"]["images"]
+    model = read_model(result.model_path)
+    assert model.mesh.source == "reconstructed"
+    assert model.mesh.vertex_colors is not None and model.mesh.corner_uv is None
