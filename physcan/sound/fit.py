@@ -6,8 +6,9 @@ recording, the pinger's nominal pulse and trigger. Repeats at one vertex are ave
 - ``"pencil"`` (default, see benchmarks/sound_fit): banded matrix pencil, poles shared by
   all vertices (``pencil.py``);
 - ``"paper"``: peak picking + Steiglitz–McBride trajectories, as in the paper (``paper.py``);
-then the gains by linear least squares of all recordings on those poles, corrected for the
-nominal pulse shape and impulse (``gains.py``). The number of modes comes from the data:
+then the gains by linear least squares on those poles: from the individual strikes, each
+corrected for its own pulse width estimated from the modal phases (``strikes.py``), or,
+without per-strike data, from the averages with the nominal pulse (``gains.py``). The number of modes comes from the data (no mode above the floor: ``fit_sound`` raises):
 only modes whose matched-filter SNR clears ``snr_min_db`` at some vertex are kept, and
 poles at the background's spectral lines (mains hum) are dropped.
 """
@@ -23,7 +24,10 @@ from .model import ModalModel
 from .paper import paper_poles
 from .peaks import noise_lines
 from .pencil import pencil_poles
+from .strikes import estimate_pulse_widths, strike_gains, strike_locking
 
+#: A mode must be locked to the strikes (``strikes.strike_locking``; hum gives ≈ 0.5)
+LOCK_MIN = 0.8
 METHODS = {"pencil": pencil_poles, "paper": paper_poles}
 
 
@@ -40,7 +44,7 @@ def _noise_psd_fn(background, fs, repeats, floor):
 def fit_recordings(Y: np.ndarray, fs: float, *, trigger_index: int = 0, background=None,
                    repeats: int = 1, pulse_width_s: float | None = None, impulse_n_s: float = 1.0,
                    width_jitter: float = 0.0, method: str = "pencil", f_range=(20.0, 20000.0),
-                   snr_min_db: float = 15.0, progress=None) -> dict:
+                   snr_min_db: float = 15.0, strikes=None, strike_groups=None, progress=None) -> dict:
     """Fit Eq. 3 to recordings Y (K, T) in Pa (row k: the mean of ``repeats`` pings at vertex k).
 
     Parameters
@@ -48,7 +52,11 @@ def fit_recordings(Y: np.ndarray, fs: float, *, trigger_index: int = 0, backgrou
     fs : Hz; trigger_index : sample at which the pulse starts
     background : (T_b,) Pa noise recording or None (noise-free data)
     pulse_width_s, impulse_n_s : the nominal pulse (None: ideal impulse) and its area, N·s
-    method : "pencil" | "paper"; f_range : (lo, hi) Hz; snr_min_db : mode acceptance
+    strikes, strike_groups : optional (R, T) Pa individual strikes and (R,) int, the row of Y
+        each belongs to; with a nominal pulse width, each strike's width is estimated from
+        its modal phases and the gains are fitted to the strikes (``strikes.py``)
+    method : "pencil" | "paper", or a pole estimator with the signature of
+        ``pencil.pencil_poles`` (used by benchmarks/sound_fit for harminv); f_range : (lo, hi) Hz; snr_min_db : mode acceptance
 
     Returns
     -------
@@ -60,8 +68,10 @@ def fit_recordings(Y: np.ndarray, fs: float, *, trigger_index: int = 0, backgrou
     ValueError
         On an unknown method, f_range outside (0, fs/2), or too few samples after the pulse.
     """
-    if method not in METHODS:
-        raise ValueError(f"method={method!r}; allowed: {', '.join(sorted(METHODS))}")
+    if not callable(method) and method not in METHODS:
+        raise ValueError(f"method={method!r}; allowed: {', '.join(sorted(METHODS))} or a callable "
+                         "with the signature of pencil_poles")
+    estimate = method if callable(method) else METHODS[method]
     f_range = (float(f_range[0]), float(min(f_range[1], 0.49 * fs)))
     if not 0 < f_range[0] < f_range[1]:
         raise ValueError(f"f_range={f_range!r} Hz; need 0 < lo < hi < fs/2 = {fs / 2}")
@@ -76,25 +86,45 @@ def fit_recordings(Y: np.ndarray, fs: float, *, trigger_index: int = 0, backgrou
     sig_floor = 1e-10 * float(np.max(np.mean(np.abs(np.fft.rfft(Yv, axis=1)) ** 2, axis=0)) * 2 / (fs * Yv.shape[1]))
     noise_psd = _noise_psd_fn(background, fs, repeats, max(sig_floor, 1e-300))
     lines, line_res = noise_lines(background, fs) if background is not None else (np.zeros(0), 0.0)
-    poles, diag = METHODS[method](Yv, fs, noise_psd, f_range=f_range, progress=progress)
+    poles, diag = estimate(Yv, fs, noise_psd, f_range=f_range, progress=progress)
     if lines.size and poles.size:
         near = np.min(np.abs(poles.imag[:, None] / (2 * np.pi) - lines[None, :]), axis=1) < max(2.0, line_res)
         poles = poles[~near]
     c, _ = fit_amplitudes(Yv, t, poles, lines)
-    snr = modal_snr(c, poles, noise_psd)
+    snr = modal_snr(c, poles, noise_psd, duration_s=Yv.shape[1] / fs)
     keep = np.max(snr, axis=0, initial=0.0) >= 10 ** (snr_min_db / 10) if poles.size else np.zeros(0, bool)
     poles = poles[keep]
     c, resid = fit_amplitudes(Yv, t, poles, lines)
-    A = amplitudes_to_gains(c, poles, pulse_width_s, impulse_n_s)
+    extra = {}
+    if strikes is not None and pulse_width_s and poles.size:
+        cs, _ = fit_amplitudes(np.atleast_2d(np.asarray(strikes, dtype=np.float64))[:, start:], t, poles, lines)
+        widths, edge = estimate_pulse_widths(cs, poles, pulse_width_s, width_jitter, noise_psd)
+        locked = strike_locking(cs, poles, widths) >= LOCK_MIN
+        if not locked.all():                     # e.g. hum too weak to show in the background
+            extra["unlocked_poles_dropped_hz"] = [float(x) for x in poles.imag[~locked] / (2 * np.pi)]
+            lines = np.concatenate([lines, poles.imag[~locked] / (2 * np.pi)])   # kept as nuisance lines
+            poles = poles[locked]
+            cs, _ = fit_amplitudes(np.atleast_2d(np.asarray(strikes, dtype=np.float64))[:, start:], t, poles, lines)
+            widths, edge = estimate_pulse_widths(cs, poles, pulse_width_s, width_jitter, noise_psd)
+        A = strike_gains(cs, poles, widths, np.asarray(strike_groups, dtype=np.int64), Y.shape[0], impulse_n_s)
+        extra.update({"pulse_width": "per strike, from modal phases",
+                 "pulse_width_rel_mean": float(np.mean(widths) / pulse_width_s),
+                 "pulse_width_rel_std": float(np.std(widths) / pulse_width_s), "pulse_width_fallbacks": int(edge.sum())})
+    else:
+        A = amplitudes_to_gains(c, poles, pulse_width_s, impulse_n_s)
+    band = np.linspace(f_range[0], f_range[1], 64)
+    extra["noise_floor_pa2_per_hz_median"] = float(np.median(noise_psd(band)))
+    extra["max_candidate_snr_db"] = float(10 * np.log10(max(float(np.max(snr, initial=0.0)), 1e-300)))
     rel = float(np.linalg.norm(resid) / max(np.linalg.norm(Yv), 1e-300))
-    diag = {**diag, "method": method, "n_modes": int(len(poles)), "relative_residual": rel,
-            "noise_lines_hz": [float(x) for x in lines], "snr_min_db": float(snr_min_db)}
+    diag = {**diag, "method": getattr(method, "__name__", method), "n_modes": int(len(poles)), "relative_residual": rel,
+            "noise_lines_hz": [float(x) for x in lines], "snr_min_db": float(snr_min_db), **extra}
     return {"frequencies": poles.imag / (2 * np.pi), "decay_rates": -poles.real, "gains": A,
             "diagnostics": diag}
 
 
-def ping_matrix(bundle, *, skip_holdout: bool = True):
-    """Calibrated per-vertex mean recordings: (vertex ids (K,), Y (K, T) Pa, repeats (K,))."""
+def ping_matrix(bundle, *, skip_holdout: bool = True, with_strikes: bool = False):
+    """Calibrated per-vertex mean recordings: (vertex ids (K,), Y (K, T) Pa, repeats (K,)),
+    and with ``with_strikes`` also every strike (R, T) Pa and its row in Y (R,)."""
     snd = bundle.sound
     if snd is None:
         raise BundleError("bundle.json", "sound", None, "a bundle with ping recordings")
@@ -123,7 +153,11 @@ def ping_matrix(bundle, *, skip_holdout: bool = True):
     ids = np.array(sorted(groups), dtype=np.int64)
     Y = np.stack([np.mean([x[:T] for x in groups[v]], axis=0) for v in ids])
     reps = np.array([len(groups[v]) for v in ids])
-    return ids, Y, reps
+    if not with_strikes:
+        return ids, Y, reps
+    strikes = np.stack([x[:T] for v in ids for x in groups[v]])
+    rows = np.repeat(np.arange(len(ids)), reps)
+    return ids, Y, reps, strikes, rows
 
 
 def fit_sound(bundle, mesh, *, method: str = "pencil", progress=None, snr_min_db: float = 15.0,
@@ -136,9 +170,12 @@ def fit_sound(bundle, mesh, *, method: str = "pencil", progress=None, snr_min_db
         If the bundle has no sound, no microphone calibration, a mismatched sample rate,
         or empty / clipped recordings.
     ValueError
-        On an unknown method or a ping at a vertex outside ``mesh``.
+        On an unknown method, a ping at a vertex outside ``mesh``, or when no mode stands
+        above the noise floor (e.g. the heavily damped tiger, Q ≈ 2 at 20–100 Hz under 1/f
+        room noise): the message names the strongest candidate's SNR and the noise floor.
+        A zero-mode model would be silent, so none is returned.
     """
-    ids, Y, reps = ping_matrix(bundle)
+    ids, Y, reps, strikes, rows = ping_matrix(bundle, with_strikes=True)
     if mesh is not None and ids.max() >= len(mesh.vertices):
         raise ValueError(f"ping at vertex {ids.max()} but the mesh has {len(mesh.vertices)} vertices")
     fs = float(bundle.sound.sample_rate)
@@ -150,7 +187,16 @@ def fit_sound(bundle, mesh, *, method: str = "pencil", progress=None, snr_min_db
     res = fit_recordings(Y, fs, trigger_index=trig, background=bg, repeats=int(np.min(reps)),
                          pulse_width_s=pinger.get("pulse_width_s"), impulse_n_s=J,
                          width_jitter=float(pinger.get("width_jitter", 0.1)), method=method,
-                         f_range=f_range, snr_min_db=snr_min_db, progress=progress)
+                         f_range=f_range, snr_min_db=snr_min_db, strikes=strikes, strike_groups=rows,
+                         progress=progress)
+    if len(res["frequencies"]) == 0:
+        dg = res["diagnostics"]
+        raise ValueError(
+            f"no vibration mode stands above the noise floor: the strongest candidate has a matched-filter "
+            f"SNR of {dg['max_candidate_snr_db']:.1f} dB < snr_min_db={snr_min_db} dB (background noise "
+            f"density, median over {f_range[0]:g}–{f_range[1]:g} Hz: {dg['noise_floor_pa2_per_hz_median']:.3g} "
+            "Pa²/Hz); a model with zero modes would be silent. The object is too heavily damped or too quiet "
+            "to scan for sound (e.g. a soft toy): leave 'sound' out, or ping harder / record in a quieter room")
     return ModalModel(frequencies=res["frequencies"].astype(np.float32),
                       decay_rates=res["decay_rates"].astype(np.float32),
                       gains=res["gains"].astype(np.float32), vertex_ids=ids.astype(np.uint32),

@@ -33,11 +33,17 @@ def fit_amplitudes(Y: np.ndarray, t: np.ndarray, poles: np.ndarray,
     return c[:, :len(poles)], resid
 
 
-def modal_snr(c: np.ndarray, poles: np.ndarray, noise_psd) -> np.ndarray:
-    """Matched-filter SNR (K, N) of each mode at each vertex (linear power ratio)."""
+def modal_snr(c: np.ndarray, poles: np.ndarray, noise_psd, duration_s: float | None = None) -> np.ndarray:
+    """Matched-filter SNR (K, N) of each mode at each vertex (linear power ratio).
+
+    SNR = |c|² (1 − e^{−2dT}) / (2 d S(f)) for a recording of ``duration_s`` = T seconds
+    (T = None: the infinite-record limit |c|²/(2dS)). The finite-T form keeps a
+    near-undamped noise pole (d → 0) from looking loud: its energy is bounded by |c|²T/2.
+    """
     d = np.maximum(-poles.real, 1e-12)
     S = np.maximum(noise_psd(poles.imag / (2 * np.pi)), 1e-300)
-    return np.abs(c) ** 2 / (2 * d * S)[None, :]
+    frac = 1.0 if duration_s is None else -np.expm1(-2 * d * float(duration_s))
+    return np.abs(c) ** 2 * frac / (2 * d * S)[None, :]
 
 
 def amplitudes_to_gains(c: np.ndarray, poles: np.ndarray, width_s: float | None,

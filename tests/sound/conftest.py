@@ -12,6 +12,7 @@ CLEAN_GAIN_REL = 1e-4      # clean Eq. 3: gain error relative to the largest gai
 CRB_FACTOR = {"pencil": 2.0, "paper": 5.0}  # 40 dB SNR: RMS error within this many CRBs
 PING_GAIN_DB = 2.0         # pinger round trip: median |gain error| per mode, below 10 kHz
 SNR_RECOVER_DB = 25.0      # truth modes at least this far above the noise must be recovered
+WIDTH_REL = 0.01           # per-strike pulse width from modal phases (relative)
 BLOCK_REL = 5e-5           # block vs one-shot synthesis, relative to the peak
 
 

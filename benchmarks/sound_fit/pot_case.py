@@ -1,0 +1,83 @@
+"""The virtual pot case of the sound benchmark: scan once, fit with each method, grade vs FEM truth.
+
+Truth modes "above the noise floor" are those whose matched-filter SNR (energy over noise
+density, ``physcan.sound.gains.modal_snr``, with the nominal pulse and the bundle's own
+background) is ≥ 20 dB at some pinged vertex — 5 dB above the fit's 15 dB acceptance.
+Gains are graded per (mode, vertex) where that vertex's truth SNR is ≥ 20 dB.
+"""
+from __future__ import annotations
+
+import time
+
+import numpy as np
+
+from physcan.bundle.calibration import calibrate_audio
+from physcan.bundle.records import GeometryRecords, ScanBundle
+from physcan.facility.instruments.pinger import acquire_pings, plan_pings
+from physcan.facility.objects.registry import get_object
+from physcan.facility.truth.modal import true_modal_model
+from physcan.scan import build_geometric_model
+from physcan.sound.fit import _noise_psd_fn, fit_sound
+from physcan.sound.gains import modal_snr
+from physcan.sound.pulse import pulse_transfer
+
+AUDIBLE_DB = 20.0
+
+
+def pot_bundle(seed: int = 1):
+    """(obj, mesh, plan, bundle) of a default pot sound scan (base mesh, 3 repeats, 40 dB)."""
+    obj = get_object("pot")
+    mesh = build_geometric_model(obj, levels=0)
+    plan = plan_pings(mesh, seed=0)
+    rec, ins = acquire_pings(obj, mesh, plan, seed=seed)
+    geo = GeometryRecords(mesh.vertices.astype(np.float64), tuple(f.astype(np.int64) for f in mesh.level_faces),
+                          mesh.source)
+    bundle = ScanBundle(manifest={"object": {"name": "pot"}, "instruments": ins, "plan": {"sound": plan}},
+                        geometry=geo, sound=rec)
+    return obj, mesh, plan, bundle
+
+
+def case_pot(pb, method) -> dict:
+    obj, mesh, plan, bundle = pb
+    t0 = time.perf_counter()
+    model = fit_sound(bundle, mesh, method=method)
+    dt = time.perf_counter() - t0
+    truth = true_modal_model(obj, mesh, [int(v) for v in model.vertex_ids], f_max=plan["f_max"],
+                             max_modes=plan["max_modes"], boundary=plan["boundary"])
+    fs = bundle.sound.sample_rate
+    pinger = bundle.manifest["instruments"]["pinger"]
+    psd = _noise_psd_fn(calibrate_audio(bundle.sound.background, bundle.manifest), fs, plan["repeats"], 1e-300)
+    f, d = truth.frequencies.astype(float), truth.decay_rates.astype(float)
+    s = -d + 2j * np.pi * f
+    c = truth.gains.astype(float).T * pulse_transfer(s, pinger["pulse_width_s"], pinger["impulse_n_s"])[None, :]
+    snr = 10 * np.log10(np.maximum(modal_snr(c, s, psd), 1e-300))             # (K, N) dB
+    audible = snr.max(axis=0) >= AUDIBLE_DB
+    ff, fd = model.frequencies.astype(float), model.decay_rates.astype(float)
+    m = -np.ones(len(f), dtype=int)
+    used = set()
+    for i in np.argsort(-snr.max(axis=0)):
+        if not len(ff):
+            break
+        j = int(np.argmin(np.abs(ff - f[i])))
+        if j not in used and abs(ff[j] / f[i] - 1) < 1e-3 and abs(fd[j] / d[i] - 1) < 0.2:
+            m[i] = j
+            used.add(j)
+    errs, hi = [], []
+    for i in np.flatnonzero((m >= 0) & audible):
+        ok = snr[:, i] >= AUDIBLE_DB
+        e = 20 * np.log10(np.abs(model.gains[m[i], ok].astype(float)) / np.abs(truth.gains[i, ok].astype(float)))
+        errs.append(np.abs(e))
+        if f[i] > 18000:
+            hi.append(np.abs(e))
+    e = np.concatenate(errs) if errs else np.zeros(0)
+    eh = np.concatenate(hi) if hi else np.zeros(0)
+    return {"audible": int(audible.sum()), "n_truth": int(len(f)),
+            "recovered": int(np.sum((m >= 0) & audible)),
+            "missed_hz": [float(x) for x in f[(m < 0) & audible]],
+            "n_fit": int(len(ff)), "spurious": int(len(ff) - np.sum(m >= 0)),
+            "gain_within_1db": float(np.mean(e <= 1.0)) if e.size else 0.0,
+            "gain_db_median": float(np.median(e)) if e.size else float("nan"),
+            "gain_db_p95": float(np.percentile(e, 95)) if e.size else float("nan"),
+            "gain_db_max": float(e.max()) if e.size else float("nan"),
+            "gain_db_median_above_18k": float(np.median(eh)) if eh.size else None,
+            "time_s": dt}
