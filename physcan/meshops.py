@@ -91,3 +91,49 @@ def geodesic_fill(lengths, known_ids, known_values, k: int = GEODESIC_K) -> np.n
     out[tot == 0] = kv.mean(axis=0)
     out[ids] = kv
     return out
+
+
+def nearest_source(faces: np.ndarray, vertex_count: int, sources: np.ndarray) -> np.ndarray:
+    """For every vertex, the index into ``sources`` of the nearest source in edge hops.
+
+    A multi-source breadth-first search in the exact traversal order of the viewer's
+    ``VertexGraph.nearestSource`` (viewer/src/model/VertexGraph.ts): sources in the given
+    order, neighbours in face order, so both languages break ties identically.
+
+    Parameters
+    ----------
+    faces : (F, 3) int, triangles; vertex_count : int, V
+    sources : (K,) int vertex ids
+
+    Returns
+    -------
+    (V,) int64, −1 where no source is reachable.
+    """
+    faces = np.asarray(faces, dtype=np.int64)
+    a = faces.reshape(-1)
+    b = faces[:, [1, 2, 0]].reshape(-1)
+    # CSR with neighbours in the order VertexGraph fills them: per face, per edge, a→b then b→a
+    ends = np.empty(2 * len(a), dtype=np.int64)
+    starts = np.empty_like(ends)
+    starts[0::2], ends[0::2] = a, b
+    starts[1::2], ends[1::2] = b, a
+    order = np.argsort(starts, kind="stable")
+    nb = ends[order]
+    off = np.zeros(vertex_count + 1, dtype=np.int64)
+    np.add.at(off, starts + 1, 1)
+    off = np.cumsum(off)
+    out = np.full(vertex_count, -1, dtype=np.int64)
+    queue = []
+    for k, v in enumerate(np.asarray(sources, dtype=np.int64)):
+        if v < vertex_count and out[v] < 0:
+            out[v] = k
+            queue.append(int(v))
+    head = 0
+    while head < len(queue):
+        v = queue[head]
+        head += 1
+        for w in nb[off[v]:off[v + 1]]:
+            if out[w] < 0:
+                out[w] = out[v]
+                queue.append(int(w))
+    return out

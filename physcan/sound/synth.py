@@ -187,13 +187,28 @@ def synth_block(state: SynthState, excitation: np.ndarray | None, out: np.ndarra
     return out
 
 
-def contact_gains(model: ModalModel, where) -> np.ndarray:
-    """Gains (N,) float64 at a sampled vertex id, or barycentrically interpolated over a triangle.
+def gain_columns(model: ModalModel, mesh) -> dict:
+    """Map every vertex of ``mesh``'s finest level to the gain column it sounds with: its own
+    when it was pinged, else the nearest pinged vertex along mesh edges — the viewer's rule
+    (``GainField``), so a tap anywhere sounds the same in Python and in the browser.
+
+    Returns a dict vertex id → column, for ``contact_gains(..., columns=...)``.
+    """
+    from ..meshops import nearest_source
+    v, f = mesh.level(-1)
+    near = nearest_source(f, len(v), model.vertex_ids)
+    return {i: int(c) for i, c in enumerate(near) if c >= 0}
+
+
+def contact_gains(model: ModalModel, where, *, columns: dict | None = None) -> np.ndarray:
+    """Gains (N,) float64 at a vertex id, or barycentrically interpolated over a triangle
+    (paper §7).
 
     Parameters
     ----------
-    where : int vertex id (one of ``model.vertex_ids``), or a pair
-        ((3,) vertex ids, (3,) barycentric weights summing to 1)
+    where : int vertex id, or a pair ((3,) vertex ids, (3,) barycentric weights summing to 1)
+    columns : dict vertex id → gain column from ``gain_columns(model, mesh)``, so that any
+        vertex of the mesh has gains; without it only the pinged ``model.vertex_ids`` do
 
     Raises
     ------
@@ -201,14 +216,15 @@ def contact_gains(model: ModalModel, where) -> np.ndarray:
         On a vertex id the model has no gains for, or bad barycentric weights.
     """
     ids = np.asarray(model.vertex_ids, dtype=np.int64)
-    col = {int(v): i for i, v in enumerate(ids)}
+    col = columns if columns is not None else {int(v): i for i, v in enumerate(ids)}
     G = np.asarray(model.gains, dtype=np.float64)
 
     def column(v):
         if int(v) not in col:
             raise ValueError(f"vertex {v!r} has no measured gains; sampled vertices: "
                              f"{ids.min() if ids.size else None}…{ids.max() if ids.size else None} "
-                             f"({len(ids)} ids, see model.vertex_ids)")
+                             f"({len(ids)} ids, see model.vertex_ids); pass "
+                             "columns=gain_columns(model, mesh) to sound any vertex")
         return G[:, col[int(v)]]
 
     if np.ndim(where) == 0:
@@ -224,8 +240,9 @@ def contact_gains(model: ModalModel, where) -> np.ndarray:
 
 def render_impact(model: ModalModel, where, *, impulse_n_s: float = 1e-3, duration_s: float = 1.0,
                   fs: float = 44100.0, contact_time_s: float | None = None,
-                  block: int = 512) -> np.ndarray:
-    """Render a strike at ``where`` (see ``contact_gains``): (T,) float32 sound pressure, Pa.
+                  block: int = 512, columns: dict | None = None) -> np.ndarray:
+    """Render a strike at ``where`` (see ``contact_gains``; ``columns`` from ``gain_columns``
+    lets it be any mesh vertex or triangle): (T,) float32 sound pressure, Pa.
 
     The contact force is an ideal impulse of ``impulse_n_s`` N·s (contact_time_s None), or a
     raised-cosine pulse of that area lasting ``contact_time_s`` s (harder surfaces: shorter;
@@ -242,7 +259,7 @@ def render_impact(model: ModalModel, where, *, impulse_n_s: float = 1e-3, durati
     if contact_time_s is not None and not contact_time_s >= 0:
         raise ValueError(f"contact_time_s={contact_time_s!r} s; must be ≥ 0 or None")
     state = init_synth(model, fs, max_block=block)
-    set_gains(state, contact_gains(model, where))
+    set_gains(state, contact_gains(model, where, columns=columns))
     T = int(round(duration_s * fs))
     x = np.zeros(T, np.float32)
     p = pulse_samples(contact_time_s, impulse_n_s, fs)[:T]

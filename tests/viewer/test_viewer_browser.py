@@ -179,3 +179,17 @@ def test_portable_rng_is_identical_in_browser_and_python(full_viewer):
     normals = [r.normal() for _ in range(64)]
     assert got["ints"] == ints
     assert np.abs(np.array(got["normals"]) - normals).max() <= 1e-14
+
+
+def test_gain_columns_match_the_viewer_for_unpinged_vertices(open_viewer, models):
+    """Python's gain_columns follows the viewer's GainField rule vertex for vertex."""
+    from physcan.modelfile import read_model
+    from physcan.sound.synth import gain_columns
+    path = models["sparse_sound"]
+    model = read_model(path)
+    v = open_viewer(path)
+    ts = v.page.evaluate("Array.from(physcan.viewer.gainField.column)")
+    py = gain_columns(model.sound, model.mesh)
+    assert len(ts) == model.mesh.level_vertex_counts[-1]
+    assert ts == [py.get(i, -1) for i in range(len(ts))]
+    assert len(set(ts)) == len(model.sound.vertex_ids) < len(ts)   # really extended

@@ -100,6 +100,19 @@ def make_model(name: str = "testball", *, deformation=True, texture=True, sound=
                          provenance={"created_by": "tests/viewer/viewer_models.py", "seed": seed})
 
 
+def sparse_sound_model() -> BehaviorModel:
+    """Sound pinged at the level-1 vertices only (as a real scan pings a coarse level), listed
+    in a shuffled order so the tie-breaking of the gain-column rule is exercised."""
+    full = make_model("sparse", deformation=False, texture=False)
+    k = full.mesh.level_vertex_counts[1]
+    ids = np.random.default_rng(5).permutation(k)
+    s = full.sound
+    sound = ModalModel(frequencies=s.frequencies, decay_rates=s.decay_rates,
+                       gains=np.ascontiguousarray(s.gains[:, ids]), vertex_ids=ids.astype(np.uint32),
+                       sample_rate=s.sample_rate, diagnostics=s.diagnostics)
+    return BehaviorModel(name="sparse", mesh=full.mesh, sound=sound, provenance=full.provenance)
+
+
 def write_test_models(folder: Path) -> dict[str, Path]:
     """Write the test models into ``folder``; returns name → path."""
     folder.mkdir(parents=True, exist_ok=True)
@@ -107,5 +120,6 @@ def write_test_models(folder: Path) -> dict[str, Path]:
         "full": write_model(make_model(), folder / "testball.glb"),
         "nosound": write_model(make_model("nosound", sound=False), folder / "nosound.glb"),
         "geometry": write_model(make_model("bare", deformation=False, texture=False, sound=False), folder / "bare.glb"),
+        "sparse_sound": write_model(sparse_sound_model(), folder / "sparse_sound.glb"),
     }
     return out
