@@ -52,6 +52,7 @@ demo: install
 	@echo "Made models/tiger.glb and models/pot.glb (and their scan bundles in models/)."
 	@echo "Inspect:  $(VENV)/bin/physcan info models/pot.glb --json"
 	@echo "Report:   $(VENV)/bin/physcan report models/pot.glb models/pot.bundle --out models/pot-report  (open models/pot-report/index.html)"
+	@echo "View:     $(VENV)/bin/physcan view models/tiger.glb   (tap, poke, rub in the browser)"
 
 test: install browser
 	$(VENV)/bin/python -m pytest -q

@@ -5,6 +5,7 @@ import html
 import json
 from pathlib import Path
 
+from .atomic import write_bytes_atomic
 from .bundle.records import ScanBundle
 from .modelfile.behavior import BehaviorModel
 
@@ -53,10 +54,7 @@ def write_report(model: BehaviorModel, bundle: ScanBundle | None, out_dir, *, pr
                      + html.escape(json.dumps(validation, indent=2, default=float)) + "</pre>")
     parts.append("<h2>Model summary</h2><pre>" + html.escape(json.dumps(summary, indent=2, default=float)) + "</pre>")
     page = "<!doctype html><meta charset='utf-8'><title>physcan report</title><body style='font-family:sans-serif;max-width:1100px;margin:auto'>" + "\n".join(parts) + "</body>"
-    target = out_dir / "index.html"
-    tmp = target.with_suffix(".html.tmp")
-    tmp.write_text(page, encoding="utf-8")
-    tmp.replace(target)
+    target = write_bytes_atomic(out_dir / "index.html", page.encode("utf-8"))
     if progress:
         progress(1.0, "done")
     return target

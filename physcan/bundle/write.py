@@ -15,6 +15,7 @@ import tempfile
 import zipfile
 from pathlib import Path
 
+from physcan.atomic import atomic_path
 from physcan.bundle import layout
 from physcan.bundle.encode import encode_bundle
 from physcan.bundle.read import decode_bundle
@@ -100,18 +101,10 @@ def _commit_dir(files: dict, target: Path) -> None:
 def _commit_zip(files: dict, target: Path) -> None:
     if target.exists() and not target.is_file():
         raise FileExistsError(f"{target} exists and is not a file; refusing to replace it")
-    fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)
-    try:
-        with os.fdopen(fd, "wb") as fh, zipfile.ZipFile(fh, "w") as zf:
-            for name in sorted(files):
-                info = zipfile.ZipInfo(name, date_time=ZIP_DATE_TIME)
-                info.compress_type = zipfile.ZIP_DEFLATED
-                info.create_system = 3
-                info.external_attr = 0o644 << 16
-                zf.writestr(info, files[name], compresslevel=6)
-        os.chmod(tmp, 0o666 & ~_umask())
-        os.replace(tmp, target)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.remove(tmp)
-        raise
+    with atomic_path(target) as tmp, zipfile.ZipFile(tmp, "w") as zf:
+        for name in sorted(files):
+            info = zipfile.ZipInfo(name, date_time=ZIP_DATE_TIME)
+            info.compress_type = zipfile.ZIP_DEFLATED
+            info.create_system = 3
+            info.external_attr = 0o644 << 16
+            zf.writestr(info, files[name], compresslevel=6)

@@ -6,12 +6,11 @@ distance. Fig. 8: the finest mesh level, faces flat-shaded by μ (``draw_frictio
 """
 from __future__ import annotations
 
-import os
-import tempfile
 from pathlib import Path
 
 import numpy as np
 
+from physcan.atomic import atomic_path
 from physcan.contact_texture.fit import analyze_rub
 from physcan.contact_texture.render import init_texture, render_texture_path
 
@@ -123,13 +122,9 @@ def figure_contact_texture(model, bundle, path) -> Path:
     ax3 = fig.add_subplot(grid[2], projection="3d")
     draw_friction_map(fig, ax3, model.mesh, ct)
     fig.tight_layout()
-    fd, tmp = tempfile.mkstemp(suffix=".png", dir=path.parent if str(path.parent) else ".")
-    os.close(fd)
     try:
-        fig.savefig(tmp, dpi=110)
-        os.replace(tmp, path)
+        with atomic_path(path) as tmp:
+            fig.savefig(tmp, dpi=110, format="png")
     finally:
         plt.close(fig)
-        if os.path.exists(tmp):
-            os.remove(tmp)
     return path

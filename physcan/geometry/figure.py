@@ -10,7 +10,6 @@ level coloured by the atlas texel under each triangle's centre.
 from __future__ import annotations
 
 import os
-import tempfile
 from pathlib import Path
 
 import numpy as np
@@ -18,6 +17,7 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
+from physcan.atomic import atomic_path
 from physcan.geometry.model import MultiresMesh
 
 _ELEV, _AZIM = 20.0, -60.0
@@ -81,15 +81,8 @@ def figure_geometry(
         ax.set_title(f"{name}\n{len(v):,} vertices, {len(f):,} faces", fontsize=10)
     fig.subplots_adjust(left=0.0, right=1.0, bottom=0.0, top=0.9, wspace=0.0)
     out = Path(path)
-    fd, tmp = tempfile.mkstemp(suffix=".png", dir=out.parent if str(out.parent) else ".")
-    os.close(fd)
-    try:
+    with atomic_path(out) as tmp:
         fig.savefig(tmp, format="png")
-        os.replace(tmp, out)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.remove(tmp)
-        raise
     return out
 
 

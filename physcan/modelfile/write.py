@@ -7,10 +7,9 @@ leaves any existing file untouched and no temporary file behind.
 """
 from __future__ import annotations
 
-import os
-import tempfile
 from pathlib import Path
 
+from ..atomic import atomic_path
 from ..errors import ModelFileError
 from .behavior import BehaviorModel
 from .check import check_model
@@ -57,19 +56,6 @@ def write_model(model: BehaviorModel, path) -> Path:
         raise ModelFileError(file, "path", str(path.parent), "an existing directory")
     check_model(file, model)
     gltf, blobs, bin_length = encode_model(model, file, _generator())
-    mode = (path.stat().st_mode & 0o777) if path.exists() else 0o644
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "wb") as f:
-            write_glb(f, gltf, blobs, bin_length, file)
-            f.flush()
-            os.fsync(f.fileno())
-        os.chmod(tmp, mode)
-        os.replace(tmp, path)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except FileNotFoundError:
-            pass
-        raise
+    with atomic_path(path) as tmp, open(tmp, "wb") as f:
+        write_glb(f, gltf, blobs, bin_length, file)
     return path
