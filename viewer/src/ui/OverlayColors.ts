@@ -32,20 +32,31 @@ export class OverlayColors {
     this.measured();
   }
 
-  private scalar(name: Overlay, ids: ArrayLike<number>, values: Float64Array, label: string, unit: string): void {
-    let lo = Infinity, hi = -Infinity;
-    for (let i = 0; i < values.length; i++) {
-      if (Number.isFinite(values[i])) { lo = Math.min(lo, values[i]); hi = Math.max(hi, values[i]); }
+  /**
+   * Colour by a per-vertex value. `log`: map log10 of the value between its 2nd and 98th
+   * percentiles (stiffness spans decades, and the vertices next to the fixture would
+   * otherwise push every other vertex to one colour); values outside are clamped.
+   */
+  private scalar(name: Overlay, ids: ArrayLike<number>, values: Float64Array, label: string, unit: string,
+    log = false): void {
+    const t = log ? values.map((x) => (x > 0 ? Math.log10(x) : NaN)) : values;
+    const finite = Array.from(t).filter((x) => Number.isFinite(x)).sort((a, b) => a - b);
+    let lo = finite.length ? finite[0] : 0, hi = finite.length ? finite[finite.length - 1] : 1;
+    if (log && finite.length > 10) {
+      lo = finite[Math.floor(0.02 * (finite.length - 1))];
+      hi = finite[Math.ceil(0.98 * (finite.length - 1))];
     }
     const near = this.graph.nearestSource(Uint32Array.from(ids));
     const out = new Float32Array(3 * this.V);
     const span = hi > lo ? hi - lo : 1;
     for (let v = 0; v < this.V; v++) {
-      if (near[v] < 0) { out.fill(0.4, 3 * v, 3 * v + 3); continue; }
-      ColorMap.write((values[near[v]] - lo) / span, out, 3 * v);
+      const x = near[v] < 0 ? NaN : t[near[v]];
+      if (!Number.isFinite(x)) { out.fill(0.4, 3 * v, 3 * v + 3); continue; }
+      ColorMap.write(Math.min(Math.max((x - lo) / span, 0), 1), out, 3 * v);
     }
     this.colors.set(name, out);
-    this.info.set(name, { available: true, label, lo, hi, unit });
+    this.info.set(name, { available: true, label: log ? `${label}, log scale` : label,
+      lo: log ? 10 ** lo : lo, hi: log ? 10 ** hi : hi, unit });
   }
 
   private unavailable(name: Overlay, label: string): void {
@@ -74,7 +85,7 @@ export class OverlayColors {
       const compliance = s / d.vertexAreas[j];
       k[j] = compliance > 0 ? 1 / compliance : NaN;
     }
-    this.scalar('stiffness', d.freeIds, k, 'stiffness (1/self-compliance)', 'N/m');
+    this.scalar('stiffness', d.freeIds, k, 'stiffness (1/self-compliance)', 'N/m', true);
   }
 
   private timbre(): void {
