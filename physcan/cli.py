@@ -77,7 +77,7 @@ def scan(obj: str = typer.Argument(..., metavar="OBJECT", help="tiger, pot, or a
                      "seconds": result.seconds, "summary": summary})
     else:
         typer.echo(format_summary(summary))
-        typer.echo(f"\nwrote {result.model_path} and {result.bundle_path}/ "
+        typer.echo(f"\nwrote {result.model_path} and {Path(out) / result.bundle_path.name}/ "
                    f"(acquire {result.seconds['acquire']} s, fit {result.seconds['fit']} s)")
 
 
