@@ -1,0 +1,200 @@
+"""Real recordings of struck objects → import_sound → fit → resynthesis error (issue 3, "Real recordings").
+
+Run: ``.venv/bin/python benchmarks/sound_real/run.py [--quick]``. Prints a markdown table and
+writes benchmarks/results/sound_real.json.
+
+Recordings: Debian ``hydrogen-drumkits`` (installed here with apt-get if missing): a cowbell
+(``Gimme A Hand 1.0/Cowbell-*.wav``, mono 16-bit 44.1 kHz, 1.13 s, two strike strengths
+imported as two taps at one vertex) and an agogo bell (``ForzeeStereo/AgogoHigh-0.wav``,
+stereo 24-bit 48 kHz → mono). These are struck metal bells recorded by their authors.
+
+What is synthetic, stated: there is no mesh of these objects, so the taps are placed on a
+stand-in icosphere (r = 5 cm; the geometry plays no role in a one-vertex fit), and the
+samples carry no room recording, so the background is white Gaussian noise at
+``BACKGROUND_DBFS`` rms (seed 0) — a quiet room on a phone. The impulse is unknown, so the
+gains are relative (docs in physcan/bundle/import_sound.py).
+
+Methods: the bundle is fitted by ``fit_sound`` (the default matrix pencil, i.e. what
+``physcan fit`` runs) and, on the same calibrated data through the same ``fit_recordings``
+(noise floor, mode acceptance, gains), by banded harminv (benchmarks/sound_fit/harminv.py).
+Each model is resynthesised with ``render_impact`` (ideal impulse of the recorded 1 N·s at
+the trigger) and compared with the recording from the trigger on:
+- log-spectral distance (LSD, dB): STFT (Hann 2048, hop 512), per frame
+  sqrt(mean_bins (10 log10 (|X|² + ε) − 10 log10 (|Ŷ|² + ε))²) over 50 Hz–16 kHz, ε = 1e-8 ×
+  the recording's peak bin power, averaged over frames whose energy is within 60 dB of the
+  loudest;
+- energy-decay-curve error (dB): Schroeder EDC(t) = 10 log10 (∫_t^∞ y² / ∫_0^∞ y²) of both,
+  RMS difference over the times where the recording's EDC is above −40 dB; per octave band
+  (125 Hz – 8 kHz) as well, the mean reported.
+"""
+from __future__ import annotations
+
+import os
+
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+os.environ.setdefault("OMP_NUM_THREADS", "1")
+
+import argparse  # noqa: E402
+import json  # noqa: E402
+import subprocess  # noqa: E402
+import sys  # noqa: E402
+import tempfile  # noqa: E402
+import time  # noqa: E402
+import wave  # noqa: E402
+from pathlib import Path  # noqa: E402
+
+import numpy as np  # noqa: E402
+from scipy.signal import butter, sosfiltfilt, stft  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "benchmarks" / "sound_fit"))
+
+from physcan.bundle import read_bundle  # noqa: E402
+from physcan.bundle.calibration import calibrate_audio  # noqa: E402
+from physcan.bundle.import_sound import import_sound  # noqa: E402
+from physcan.sound.fit import fit_recordings, fit_sound, ping_matrix  # noqa: E402
+from physcan.sound.model import ModalModel  # noqa: E402
+from physcan.sound.synth import render_impact  # noqa: E402
+
+KITS = Path("/usr/share/hydrogen/data/drumkits")
+CASES = {
+    "cowbell": [KITS / "Gimme A Hand 1.0" / "Cowbell-Hard.wav", KITS / "Gimme A Hand 1.0" / "Cowbell-Med.wav"],
+    "agogo": [KITS / "ForzeeStereo" / "AgogoHigh-0.wav"],
+}
+BACKGROUND_DBFS = -66.0
+DURATION_S = 0.8
+
+
+def ensure_recordings() -> None:
+    if not all(p.is_file() for ps in CASES.values() for p in ps):
+        subprocess.run(["apt-get", "install", "-y", "--no-install-recommends", "hydrogen-drumkits"],
+                       check=True, env={**os.environ, "DEBIAN_FRONTEND": "noninteractive"})
+
+
+def _write_background(path: Path, fs: int, seconds: float = 1.0) -> None:
+    rng = np.random.default_rng(0)
+    x = rng.normal(size=int(fs * seconds)) * 10 ** (BACKGROUND_DBFS / 20) * 32768
+    with wave.open(str(path), "wb") as w:
+        w.setnchannels(1)
+        w.setsampwidth(2)
+        w.setframerate(fs)
+        w.writeframes(np.round(x).astype("<i2").tobytes())
+
+
+def _rate(path: Path) -> int:
+    with wave.open(str(path), "rb") as w:
+        return w.getframerate()
+
+
+def lsd_db(x: np.ndarray, y: np.ndarray, fs: float) -> float:
+    f, _, X = stft(x, fs, nperseg=2048, noverlap=2048 - 512)
+    _, _, Y = stft(y, fs, nperseg=2048, noverlap=2048 - 512)
+    band = (f >= 50) & (f <= 16000)
+    Px, Py = np.abs(X[band]) ** 2, np.abs(Y[band]) ** 2
+    eps = 1e-8 * Px.max()
+    frame_e = Px.sum(axis=0)
+    use = frame_e >= 1e-6 * frame_e.max()
+    d = 10 * np.log10(Px[:, use] + eps) - 10 * np.log10(Py[:, use] + eps)
+    return float(np.mean(np.sqrt(np.mean(d ** 2, axis=0))))
+
+
+def edc_db(y: np.ndarray) -> np.ndarray:
+    e = np.cumsum((y ** 2)[::-1])[::-1]
+    return 10 * np.log10(np.maximum(e / e[0], 1e-30))
+
+
+def edc_error_db(x: np.ndarray, y: np.ndarray) -> float:
+    ex, ey = edc_db(x), edc_db(y)
+    use = ex > -40
+    return float(np.sqrt(np.mean((ex[use] - ey[use]) ** 2)))
+
+
+def octave_edc_error_db(x: np.ndarray, y: np.ndarray, fs: float) -> float:
+    errs = []
+    for fc in (125, 250, 500, 1000, 2000, 4000, 8000):
+        sos = butter(4, [fc / np.sqrt(2), min(fc * np.sqrt(2), 0.45 * fs)], "bandpass", fs=fs, output="sos")
+        bx, by = sosfiltfilt(sos, x), sosfiltfilt(sos, y)
+        if np.sum(bx ** 2) > 1e-6 * np.sum(x ** 2):      # bands the bell actually sounds in
+            errs.append(edc_error_db(bx, by))
+    return float(np.mean(errs))
+
+
+def _harminv_model(bundle) -> tuple[ModalModel, float]:
+    """The same fit as ``fit_sound`` with harminv as the pole estimator."""
+    from harminv import ensure_harminv, harminv_poles
+    ensure_harminv()
+    ids, Y, reps = ping_matrix(bundle)
+    fs = float(bundle.sound.sample_rate)
+    pinger = bundle.manifest["instruments"]["pinger"]
+    bg = calibrate_audio(bundle.sound.background, bundle.manifest)
+    t0 = time.perf_counter()
+    res = fit_recordings(Y, fs, trigger_index=int(pinger["trigger_sample"]), background=bg,
+                         repeats=int(np.min(reps)), pulse_width_s=None, impulse_n_s=float(pinger["impulse_n_s"]),
+                         method=harminv_poles)
+    dt = time.perf_counter() - t0
+    return ModalModel(res["frequencies"].astype(np.float32), res["decay_rates"].astype(np.float32),
+                      res["gains"].astype(np.float32), ids.astype(np.uint32), fs, res["diagnostics"]), dt
+
+
+def run_case(name: str, wavs: list, work: Path, duration_s: float) -> dict:
+    import trimesh
+    fs = _rate(wavs[0])
+    trimesh.creation.icosphere(1, radius=0.05).export(work / "stand_in.ply")
+    _write_background(work / f"{name}_bg.wav", fs)
+    t0 = time.perf_counter()
+    out = import_sound(work / "stand_in.ply", [(w, 0) for w in wavs], work / f"{name}_bg.wav",
+                       work / f"{name}.bundle", name=name, duration_s=duration_s)
+    t_import = time.perf_counter() - t0
+    bundle = read_bundle(out)
+    ids, Y, _ = ping_matrix(bundle)
+    trig = int(bundle.manifest["instruments"]["pinger"]["trigger_sample"])
+    rec = Y[0, trig:]
+    t0 = time.perf_counter()
+    ours = fit_sound(bundle, None)
+    t_ours = time.perf_counter() - t0
+    theirs, t_theirs = _harminv_model(bundle)
+    row = {"files": [str(w) for w in wavs], "sample_rate_hz": fs, "seconds": len(rec) / fs,
+           "import_s": t_import}
+    for label, model, secs in (("pencil", ours, t_ours), ("harminv", theirs, t_theirs)):
+        if len(model.frequencies) == 0:
+            row[label] = {"n_modes": 0, "fit_s": secs}
+            continue
+        y = render_impact(model, int(ids[0]), impulse_n_s=1.0, duration_s=len(rec) / fs, fs=fs).astype(np.float64)
+        row[label] = {"n_modes": int(len(model.frequencies)), "fit_s": secs,
+                      "lsd_db": lsd_db(rec, y, fs), "edc_rms_db": edc_error_db(rec, y),
+                      "edc_octave_rms_db": octave_edc_error_db(rec, y, fs),
+                      "relative_residual": float(np.linalg.norm(rec - y) / np.linalg.norm(rec)),
+                      "strongest_hz": [float(f) for f in model.frequencies[
+                          np.argsort(-np.abs(model.gains[:, 0]) / np.sqrt(model.decay_rates))[:5]]]}
+    return row
+
+
+def main(argv=None) -> dict:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--quick", action="store_true", help="0.3 s of each recording")
+    args = ap.parse_args(argv)
+    ensure_recordings()
+    results = {"background_dbfs": BACKGROUND_DBFS, "mesh": "stand-in icosphere r=0.05 m", "cases": {}}
+    with tempfile.TemporaryDirectory() as tmp:
+        for name, wavs in CASES.items():
+            results["cases"][name] = run_case(name, wavs, Path(tmp), 0.3 if args.quick else DURATION_S)
+    print("| recording | method | modes | fit s | LSD dB | EDC err dB | octave EDC err dB | rel. residual |")
+    print("|---|---|---|---|---|---|---|---|")
+    for name, row in results["cases"].items():
+        for m in ("pencil", "harminv"):
+            r = row[m]
+            if r["n_modes"] == 0:
+                print(f"| {name} | {m} | 0 | {r['fit_s']:.1f} | – | – | – | – |")
+                continue
+            print(f"| {name} ({row['sample_rate_hz']} Hz, {row['seconds']:.2f} s) | {m} | {r['n_modes']} | "
+                  f"{r['fit_s']:.1f} | {r['lsd_db']:.2f} | {r['edc_rms_db']:.2f} | {r['edc_octave_rms_db']:.2f} | "
+                  f"{r['relative_residual']:.3f} |")
+    name = "sound_real_quick.json" if args.quick else "sound_real.json"
+    (ROOT / "benchmarks" / "results").mkdir(exist_ok=True)
+    (ROOT / "benchmarks" / "results" / name).write_text(json.dumps(results, indent=1, sort_keys=True) + "\n")
+    return results
+
+
+if __name__ == "__main__":
+    main()

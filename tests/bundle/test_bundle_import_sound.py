@@ -1,0 +1,127 @@
+"""physcan/bundle/import_sound.py: a phone-and-pen tap session → a bundle → fit_sound."""
+import wave
+
+import numpy as np
+import pytest
+import trimesh
+
+from physcan.bundle import read_bundle
+from physcan.bundle.import_sound import import_sound
+from physcan.errors import BundleError
+from physcan.geometry.fit import fit_geometry
+from physcan.sound.fit import fit_sound
+
+FS = 48000                      # a phone's rate (not 44.1 kHz on purpose)
+F = np.array([612.0, 1587.0, 3904.0])
+D = np.array([9.0, 15.0, 30.0])
+GAINS = np.array([[1.0, 0.4], [0.5, 1.0], [0.3, 0.2]])   # (N, 2 vertices), Pa/(N·s)·J
+TAP_VERTICES = (3, 17)
+F_REL_TOL = 1e-5                # imported taps: relative frequency error
+D_REL_TOL = 1e-3                # relative decay error (16-bit noise; measured ≤ 2e-5)
+GAIN_RATIO_DB = 0.05            # vertex-to-vertex gain ratio per mode (unaligned repeats: 0.12 dB)
+
+
+def _write_wav(path, x, fs=FS, channels=1):
+    pcm = np.clip(np.round(np.asarray(x) * 32768), -32768, 32767).astype("<i2")
+    if channels == 2:
+        pcm = np.repeat(pcm[:, None], 2, axis=1)
+    with wave.open(str(path), "wb") as w:
+        w.setnchannels(channels)
+        w.setsampwidth(2)
+        w.setframerate(fs)
+        w.writeframes(pcm.tobytes())
+
+
+def _tap(col, delay_s, rng, T=0.3, fs=FS):
+    t = np.arange(int(T * fs)) / fs - delay_s
+    y = np.where(t >= 0, np.sum(GAINS[:, col, None] * np.exp(-D[:, None] * np.clip(t, 0, None))
+                                * np.sin(2 * np.pi * F[:, None] * t), axis=0), 0.0)
+    return 0.4 * y / 1.7 + 1e-4 * rng.normal(size=len(t))
+
+
+@pytest.fixture()
+def session(tmp_path):
+    rng = np.random.default_rng(7)
+    sphere = trimesh.creation.icosphere(1, radius=0.06)
+    sphere.export(tmp_path / "obj.ply")
+    taps = []
+    for i, (col, delay) in enumerate([(0, 0.0501234), (0, 0.0623457), (1, 0.0409876), (1, 0.0555555)]):
+        p = tmp_path / f"tap{i}.wav"
+        _write_wav(p, _tap(col, delay, rng), channels=2 if i == 1 else 1)
+        where = TAP_VERTICES[col] if i != 3 else tuple(sphere.vertices[TAP_VERTICES[1]] * 1.01)
+        taps.append((p, where))
+    _write_wav(tmp_path / "bg.wav", 1e-4 * rng.normal(size=FS // 2))
+    return tmp_path, taps, sphere
+
+
+def test_imported_taps_fit_to_the_true_modes(session):
+    tmp, taps, sphere = session
+    out = import_sound(tmp / "obj.ply", taps, tmp / "bg.wav", tmp / "obj.bundle")
+    b = read_bundle(out)
+    assert b.geometry.source == "user-mesh" and len(b.geometry.level_faces) == 1
+    assert [p.vertex for p in b.sound.pings] == [3, 3, 17, 17]          # the point snapped to 17
+    assert b.sound.sample_rate == FS and b.manifest["instruments"]["pinger"]["impulse_known"] is False
+    m = fit_sound(b, fit_geometry(b.geometry))
+    assert len(m.frequencies) == len(F)
+    order = np.argsort(m.frequencies)
+    f, d, A = m.frequencies[order].astype(float), m.decay_rates[order].astype(float), m.gains[order]
+    assert np.all(np.abs(f / F - 1) < F_REL_TOL)
+    assert np.all(np.abs(d / D - 1) < D_REL_TOL)
+    ratio_db = 20 * np.log10(np.abs(A[:, 0] / A[:, 1]))
+    assert np.all(np.abs(ratio_db - 20 * np.log10(GAINS[:, 0] / GAINS[:, 1])) < GAIN_RATIO_DB)
+
+
+def test_known_impulse_scales_gains(session):
+    tmp, taps, _ = session
+    b1 = read_bundle(import_sound(tmp / "obj.ply", taps, tmp / "bg.wav", tmp / "a.bundle"))
+    b2 = read_bundle(import_sound(tmp / "obj.ply", taps, tmp / "bg.wav", tmp / "b.bundle",
+                                  impulse_n_s=2e-3, gain_pa_per_full_scale=10.0))
+    g1 = fit_sound(b1, None).gains
+    g2 = fit_sound(b2, None).gains
+    assert np.allclose(g2, g1 * 10.0 / 2e-3, rtol=1e-3)
+
+
+def test_missing_wav_is_named(session):
+    tmp, taps, _ = session
+    with pytest.raises(BundleError, match="nope.wav"):
+        import_sound(tmp / "obj.ply", taps + [(tmp / "nope.wav", 0)], tmp / "bg.wav", tmp / "x.bundle")
+    assert not (tmp / "x.bundle").exists()
+
+
+def test_mismatched_sample_rate_raises(session):
+    tmp, taps, _ = session
+    _write_wav(tmp / "odd.wav", _tap(0, 0.05, np.random.default_rng(0), fs=44100), fs=44100)
+    with pytest.raises(BundleError, match="sample_rate.*44100"):
+        import_sound(tmp / "obj.ply", taps + [(tmp / "odd.wav", 0)], tmp / "bg.wav", tmp / "x.bundle")
+
+
+def test_clipped_tap_raises(session):
+    tmp, taps, _ = session
+    x = _tap(0, 0.05, np.random.default_rng(0)) * 10
+    _write_wav(tmp / "loud.wav", x)
+    with pytest.raises(BundleError, match="clipped"):
+        import_sound(tmp / "obj.ply", [(tmp / "loud.wav", 0)], tmp / "bg.wav", tmp / "x.bundle")
+
+
+def test_vertex_out_of_range_raises(session):
+    tmp, taps, sphere = session
+    with pytest.raises(BundleError, match=f"0…{len(sphere.vertices) - 1}"):
+        import_sound(tmp / "obj.ply", [(taps[0][0], len(sphere.vertices))], tmp / "bg.wav", tmp / "x.bundle")
+
+
+def test_point_far_from_mesh_raises(session):
+    tmp, taps, _ = session
+    with pytest.raises(BundleError, match="metres"):
+        import_sound(tmp / "obj.ply", [(taps[0][0], (60.0, 0.0, 0.0))], tmp / "bg.wav", tmp / "x.bundle")
+
+
+def test_non_pcm_and_empty_inputs_raise(session):
+    tmp, taps, _ = session
+    (tmp / "junk.wav").write_bytes(b"not a wav")
+    with pytest.raises(BundleError, match="PCM"):
+        import_sound(tmp / "obj.ply", [(tmp / "junk.wav", 0)], tmp / "bg.wav", tmp / "x.bundle")
+    _write_wav(tmp / "empty.wav", np.zeros(0))
+    with pytest.raises(BundleError, match="non-empty"):
+        import_sound(tmp / "obj.ply", [(tmp / "empty.wav", 0)], tmp / "bg.wav", tmp / "x.bundle")
+    with pytest.raises(BundleError, match="at least one"):
+        import_sound(tmp / "obj.ply", [], tmp / "bg.wav", tmp / "x.bundle")
