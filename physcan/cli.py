@@ -175,6 +175,72 @@ def report(model: Path = typer.Argument(..., help="behavior model (.glb)"),
     typer.echo(f"wrote {page}")
 
 
+def _parse_where(text: str):
+    """A vertex id ("42") or a point in metres ("0.01,0.02,0.1")."""
+    parts = [p for p in text.split(",") if p.strip()]
+    try:
+        if len(parts) == 1:
+            return int(parts[0])
+        if len(parts) == 3:
+            return tuple(float(p) for p in parts)
+    except ValueError:
+        pass
+    raise PhyscanError(f"{text!r}: expected a vertex id (e.g. 42) or a point x,y,z in metres (e.g. 0.01,0,0.12)")
+
+
+@app.command()
+def render(model: Path = typer.Argument(..., help="behavior model (.glb) with sound"),
+           out: Path = typer.Option(..., "--out", help="WAV file to write"),
+           impact: Optional[str] = typer.Option(None, "--impact", help="strike at a vertex id or a point x,y,z (m)"),
+           scrape: Optional[Path] = typer.Option(None, "--scrape", help="CSV of t,x,y,z (s, m): a contact path to scrape along"),
+           speed: float = typer.Option(1.0, "--speed", help="impact speed, m/s"),
+           hardness: str = typer.Option("hard", "--hardness", help="striker: metal, hard, wood, plastic, rubber, felt, or E* in Pa"),
+           normal_force: float = typer.Option(1.0, "--normal-force", help="scrape normal force, N"),
+           fs: float = typer.Option(44100.0, "--fs", help="sample rate, Hz"),
+           duration: float = typer.Option(1.5, "--duration", help="impact length, s")):
+    """Render an impact or a scrape of the model to a WAV file (paper §7)."""
+    from .modelfile import read_model
+    from .sound.render import render_impact_wav, render_scrape_wav
+    if (impact is None) == (scrape is None):
+        _fail(PhyscanError("give exactly one of --impact VERTEX|x,y,z and --scrape PATH.csv"))
+    try:
+        m = read_model(model)
+        if impact is not None:
+            try:
+                hard = float(hardness)
+            except ValueError:
+                hard = hardness
+            y = render_impact_wav(m, _parse_where(impact), out, speed_m_s=speed, hardness=hard, fs=fs,
+                                  duration_s=duration)
+        else:
+            y = render_scrape_wav(m, scrape, out, normal_force=normal_force, fs=fs)
+    except (PhyscanError, ValueError, FileNotFoundError) as err:
+        _fail(err)
+    typer.echo(f"wrote {out}: {len(y) / fs:.2f} s, peak {float(abs(y).max()):.3g} Pa")
+
+
+@bundle_app.command("import-sound")
+def bundle_import_sound(mesh: Path = typer.Argument(..., help="the object's mesh (PLY/OBJ/STL/glTF, metres)"),
+                        tap: list[str] = typer.Option(..., "--tap", help="WAV=VERTEX or WAV=x,y,z (m); repeat the option per tap"),
+                        background: Path = typer.Option(..., "--background", help="WAV of the room with no tap"),
+                        out: Path = typer.Option(..., "--out", help="bundle directory (or .zip) to write"),
+                        impulse: Optional[float] = typer.Option(None, "--impulse", help="tap impulse in N·s if known (else gains are relative)"),
+                        mic_gain: float = typer.Option(1.0, "--mic-gain", help="microphone calibration: Pa at digital full scale")):
+    """Build a scan bundle from your own recordings of taps (a pen, a phone and a mesh)."""
+    from .bundle.import_sound import import_sound
+    try:
+        taps = []
+        for t in tap:
+            wav, sep, where = t.rpartition("=")
+            if not sep or not wav:
+                raise PhyscanError(f"--tap {t!r}: expected WAV=VERTEX or WAV=x,y,z")
+            taps.append((Path(wav), _parse_where(where)))
+        path = import_sound(mesh, taps, background, out, impulse_n_s=impulse, gain_pa_per_full_scale=mic_gain)
+    except (PhyscanError, ValueError, FileNotFoundError) as err:
+        _fail(err)
+    typer.echo(f"wrote {path}; next: physcan fit {path} --out MODEL.glb")
+
+
 @app.command()
 def view(model: Path = typer.Argument(..., help="behavior model (.glb) to open"),
          port: int = typer.Option(0, "--port", min=0, max=65535, help="port on 127.0.0.1 (0: any free port)"),

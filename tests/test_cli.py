@@ -37,7 +37,7 @@ def sound_only_model(tmp_path):
 
 
 @pytest.mark.parametrize("command", [[], ["scan"], ["fit"], ["info"], ["validate"], ["report"],
-                                     ["bundle"], ["bundle", "validate"], ["view"]])
+                                     ["bundle"], ["bundle", "validate"], ["bundle", "import-sound"], ["view"], ["render"]])
 def test_every_command_has_help(command):
     result = runner.invoke(app, command + ["--help"])
     assert result.exit_code == 0, result.output
@@ -80,3 +80,27 @@ def test_scan_of_an_unknown_object_lists_the_allowed_names(tmp_path):
     assert result.exit_code == 2
     assert "tiger" in result.output and "pot" in result.output
     assert not (tmp_path / "o").exists()
+
+
+def test_render_impact_writes_a_wav_that_rings_at_the_model_frequencies(sound_only_model, tmp_path):
+    from physcan.sound.wav import read_rendered_wav
+    out = tmp_path / "tap.wav"
+    result = runner.invoke(app, ["render", str(sound_only_model), "--impact", "2", "--out", str(out)])
+    assert result.exit_code == 0, result.output
+    x, fs, gain = read_rendered_wav(out)
+    spectrum = np.abs(np.fft.rfft(x * gain))
+    peak_hz = np.fft.rfftfreq(len(x), 1 / fs)[np.argmax(spectrum)]
+    assert min(abs(peak_hz - 440.0), abs(peak_hz - 1250.0)) < 2.0
+
+
+def test_render_needs_exactly_one_excitation(sound_only_model, tmp_path):
+    result = runner.invoke(app, ["render", str(sound_only_model), "--out", str(tmp_path / "x.wav")])
+    assert result.exit_code == 2 and "--impact" in result.output
+    assert not (tmp_path / "x.wav").exists()
+
+
+def test_import_sound_rejects_a_tap_without_a_vertex(tmp_path):
+    result = runner.invoke(app, ["bundle", "import-sound", str(tmp_path / "m.ply"), "--tap", "a.wav",
+                                 "--background", str(tmp_path / "bg.wav"), "--out", str(tmp_path / "b")])
+    assert result.exit_code == 2 and "WAV=VERTEX" in result.output
+    assert not (tmp_path / "b").exists()
