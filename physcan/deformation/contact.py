@@ -30,7 +30,8 @@ from .model import GreensFunction
 class ContactState:
     """Model (read-only): X (n, 3) m, N (n, 3) outward unit normals, A (n,) m², Cn (n, n) m/Pa
     normal compliance (F-order), W (3n, n) m/Pa responses to unit normal traction (F-order),
-    radius m, smax. Dynamic: S (smax,) int64 active ids (first ``s``), Cinv (smax, smax),
+    radius m, smax, P5 (2n, 5) the geometry of the probe test as one matrix (see
+    ``step_contact``), X0 (3,) m the centroid it is taken about. Dynamic: S (smax,) int64 active ids (first ``s``), Cinv (smax, smax),
     lam (smax,) Pa, target (smax,) m, force (3,) N, u (3n,) m, plus scratch buffers."""
 
     X: np.ndarray
@@ -70,6 +71,11 @@ class ContactState:
     col_n: np.ndarray
     col_3n: np.ndarray
     row: np.ndarray
+    P5: np.ndarray
+    q5: np.ndarray
+    g: np.ndarray
+    X0: np.ndarray
+    NAS: np.ndarray
     saturated: bool = False
 
 
@@ -108,6 +114,7 @@ def init_contact(gf: GreensFunction, mesh: MultiresMesh, *, radius: float | None
     W = np.asfortranarray(np.einsum("rjc,jc->rj", Ub, N))            # U_:j n_j
     Cn = np.asfortranarray(np.einsum("icj,ic->ij", W.reshape(n, 3, n), N))
     smax = int(min(max_contacts, n))
+    X0 = X.mean(axis=0)
     z = lambda *sh: np.zeros(sh)
     return ContactState(X=X, N=N, A=np.asarray(gf.vertex_areas, dtype=np.float64), Cn=Cn,
                         CnR=np.asfortranarray(Cn.T), W=W,
@@ -118,7 +125,22 @@ def init_contact(gf: GreensFunction, mesh: MultiresMesh, *, radius: float | None
                         D=z(3, n), tmp=z(n), r2=z(n), b=z(n), disc=z(n), tlo=z(n), thi=z(n),
                         z=z(n), pen=z(n), w=z(smax), y=z(smax), outer=z(smax, smax),
                         in_S=np.zeros(n, dtype=bool), mask=np.zeros(n, dtype=bool),
-                        col_n=z(n), col_3n=z(3 * n), row=z(smax))
+                        col_n=z(n), col_3n=z(3 * n), row=z(smax),
+                        P5=_probe_test_matrix(X - X0, N), q5=z(5), g=z(2 * n), X0=X0, NAS=z(smax, 3))
+
+
+def _probe_test_matrix(Xr: np.ndarray, N: np.ndarray) -> np.ndarray:
+    """P5 (2n, 5) with P5 @ [q, 1, R² − |q|²] = [R² − |X_i − q|², −(X_i − q)·n_i] (q, X_i
+    about the centroid, which keeps the cancellation in |X_i − q|² small): the whole
+    probe-geometry test in one matrix-vector product."""
+    n = len(Xr)
+    P = np.zeros((2 * n, 5))
+    P[:n, :3] = 2.0 * Xr
+    P[:n, 3] = -np.einsum("ij,ij->i", Xr, Xr)
+    P[:n, 4] = 1.0
+    P[n:, :3] = N
+    P[n:, 3] = -np.einsum("ij,ij->i", Xr, N)
+    return P
 
 
 def _add(st: ContactState, i: int) -> None:
@@ -155,34 +177,31 @@ def _add(st: ContactState, i: int) -> None:
     st.Gn[:, s] = st.Cn[:, i]
     st.GnR[:, s] = st.CnR[:, i]
     st.Gu[:, s] = st.W[:, i]
+    np.multiply(st.N[i], -st.A[i], out=st.NAS[s])
     st.in_S[i] = True
     st.s = s + 1
 
 
 def _remove(st: ContactState, k: int) -> None:
-    """Drop the k-th active vertex: swap it last, then C⁻¹ ← A − e fᵀ / g with
-    C⁻¹ = [[A, e], [fᵀ, g]]."""
+    """Drop the k-th active vertex: C⁻¹ ← C⁻¹ − e fᵀ / g with e, f, g the k-th column, row
+    and diagonal of C⁻¹ (this zeroes row and column k), then move the last slot into k."""
     last = st.s - 1
-    if k != last:
-        st.S[k], st.S[last] = st.S[last], st.S[k]
-        for M, buf in ((st.Gn, st.col_n), (st.GnR, st.col_n), (st.Gu, st.col_3n)):
-            buf[:] = M[:, k]
-            M[:, k] = M[:, last]
-            M[:, last] = buf
-        r = st.row[: last + 1]
-        r[:] = st.Cinv[k, : last + 1]
-        st.Cinv[k, : last + 1] = st.Cinv[last, : last + 1]
-        st.Cinv[last, : last + 1] = r
-        r[:] = st.Cinv[: last + 1, k]
-        st.Cinv[: last + 1, k] = st.Cinv[: last + 1, last]
-        st.Cinv[: last + 1, last] = r
-    g = st.Cinv[last, last]
+    s = st.s
+    g = st.Cinv[k, k]
     if last:
-        o = st.outer[:last, :last]
-        np.outer(st.Cinv[:last, last], st.Cinv[last, :last], out=o)
+        o = st.outer[:s, :s]
+        np.outer(st.Cinv[:s, k], st.Cinv[k, :s], out=o)
         o /= g
-        st.Cinv[:last, :last] -= o
-    st.in_S[st.S[last]] = False
+        st.Cinv[:s, :s] -= o
+    st.in_S[st.S[k]] = False
+    if k != last:
+        st.S[k] = st.S[last]
+        st.Cinv[k, :s] = st.Cinv[last, :s]
+        st.Cinv[:s, k] = st.Cinv[:s, last]
+        st.Gn[:, k] = st.Gn[:, last]
+        st.GnR[:, k] = st.GnR[:, last]
+        st.Gu[:, k] = st.Gu[:, last]
+        st.NAS[k] = st.NAS[last]
     st.s = last
 
 
@@ -193,60 +212,70 @@ def step_contact(st: ContactState, probe_position, *, displacement: bool = True,
     Updates the active set by at most ``max_changes`` single-vertex changes, solves
     C λ = t with the maintained inverse, and (if ``displacement``) writes u = U_:S p_S into
     ``st.u`` (3n,) m. Allocation-free; never raises (a full S sets ``st.saturated``).
+
+    Vertex i's normal line X_i + t n_i meets the sphere for t in [tlo, thi] when
+    disc = b² − |X_i − q|² + R² > 0, b = (X_i − q)·n_i; it penetrates once its normal
+    displacement z_i = (C λ)_i passes tlo (and not thi). The Python call count per step is
+    what costs at small |S|, so the geometry is one product with ``st.P5`` and the tests
+    are a handful of whole-array operations.
     """
-    q = probe_position
-    for c in range(3):                       # (3, n) layout: contiguous rows, no ufunc buffering
-        np.subtract(st.Xc[c], q[c], out=st.D[c])
-    np.multiply(st.D[0], st.D[0], out=st.r2)
-    np.multiply(st.D[0], st.Nc[0], out=st.b)
-    for c in (1, 2):
-        np.multiply(st.D[c], st.D[c], out=st.tmp)
-        st.r2 += st.tmp
-        np.multiply(st.D[c], st.Nc[c], out=st.tmp)
-        st.b += st.tmp
-    np.multiply(st.b, st.b, out=st.disc)
-    st.disc -= st.r2
-    st.disc += st.radius * st.radius
-    np.maximum(st.disc, 0.0, out=st.tlo)
-    np.sqrt(st.tlo, out=st.tlo)
-    np.subtract(st.tlo, st.b, out=st.thi)
-    np.negative(st.b, out=st.pen)
-    np.subtract(st.pen, st.tlo, out=st.tlo)
+    q5, g, n = st.q5, st.g, len(st.tmp)
+    np.subtract(probe_position, st.X0, out=q5[:3])
+    q5[3] = 1.0
+    q5[4] = st.radius * st.radius - float(np.dot(q5[:3], q5[:3]))
+    np.dot(st.P5, q5, out=g)
+    e, mb = g[:n], g[n:]                     # R² − |X − q|², −b
+    disc, sq, tlo, thi, z, pen, mask = st.disc, st.tmp, st.tlo, st.thi, st.z, st.pen, st.mask
+    np.multiply(mb, mb, out=disc)
+    disc += e
+    np.maximum(disc, 0.0, out=sq)
+    np.sqrt(sq, out=sq)
+    np.subtract(mb, sq, out=tlo)
+    np.add(mb, sq, out=thi)
     eps = 1e-9 * st.radius
+    fresh = False                           # λ solved for the current S
     for _ in range(max_changes):
         s = st.s
-        for k in range(s):
-            st.target[k] = st.tlo[st.S[k]]
-        lam = st.lam[:s]
         if s:
-            np.dot(st.Cinv[:s, :s], st.target[:s], out=lam)
-            k = int(np.argmax(lam))
-            if lam[k] > 0.0 or st.disc[st.S[k]] <= 0.0:
+            lam = st.lam[:s]
+            np.take(disc, st.S[:s], out=st.row[:s], mode="clip")
+            k = int(st.row[:s].argmin())
+            if st.row[k] <= 0.0:              # its normal line misses the sphere: released
                 _remove(st, k)
+                fresh = False
                 continue
-            np.dot(st.Gn[:, :s], lam, out=st.z)
+            np.take(tlo, st.S[:s], out=st.target[:s], mode="clip")
+            np.dot(st.Cinv[:s, :s], st.target[:s], out=lam)
+            fresh = True
+            k = int(lam.argmax())
+            if lam[k] > 0.0:
+                _remove(st, k)
+                fresh = False
+                continue
+            np.dot(st.Gn[:, :s], lam, out=z)
+            np.subtract(z, tlo, out=pen)
+            np.greater_equal(z, thi, out=mask)
         else:
-            st.z[:] = 0.0
-        # penetration of the deformed (normal-moved) vertices not yet constrained
-        np.subtract(st.z, st.tlo, out=st.pen)
-        np.less_equal(st.disc, 0.0, out=st.mask)
-        np.copyto(st.pen, 0.0, where=st.mask)
-        np.greater_equal(st.z, st.thi, out=st.mask)
-        np.copyto(st.pen, 0.0, where=st.mask)
-        np.copyto(st.pen, 0.0, where=st.in_S)
-        i = int(np.argmax(st.pen))
-        if st.pen[i] <= eps or st.saturated:
+            np.negative(tlo, out=pen)
+            np.less_equal(thi, 0.0, out=mask)
+        # penetration of the deformed (normal-moved) vertices not yet constrained; where
+        # disc ≤ 0 (sq = 0) pen is ≤ 0 already, below eps
+        np.copyto(pen, 0.0, where=mask)
+        if s:
+            np.put(pen, st.S[:s], 0.0, mode="clip")
+        i = int(pen.argmax())
+        if pen[i] <= eps or st.saturated:
             break
         _add(st, i)
+        fresh = False
     s = st.s
-    for k in range(s):
-        st.target[k] = st.tlo[st.S[k]]
     if s:
-        np.dot(st.Cinv[:s, :s], st.target[:s], out=st.lam[:s])
-    st.force[:] = 0.0
-    for k in range(s):
-        i = st.S[k]
-        st.force -= (st.A[i] * st.lam[k]) * st.N[i]
+        if not fresh:
+            np.take(tlo, st.S[:s], out=st.target[:s], mode="clip")
+            np.dot(st.Cinv[:s, :s], st.target[:s], out=st.lam[:s])
+        np.dot(st.lam[:s], st.NAS[:s], out=st.force)
+    else:
+        st.force[:] = 0.0
     if displacement:
         if s:
             np.dot(st.Gu[:, :s], st.lam[:s], out=st.u)
