@@ -18,7 +18,7 @@ import numpy as np
 from . import __version__
 from .bundle.records import ScanBundle, GeometryRecords
 from .modelfile.behavior import BehaviorModel
-from .progress import Progress, null_progress
+from .progress import null_progress
 
 MODALITIES = ("deformation", "contact_texture", "sound")
 

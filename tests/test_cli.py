@@ -6,7 +6,6 @@ import pytest
 from typer.testing import CliRunner
 
 from physcan.cli import app
-from physcan.contact_texture.model import ContactTexture
 from physcan.geometry.model import MultiresMesh
 from physcan.geometry.subdivide import subdivide_midpoint
 from physcan.modelfile import write_model

@@ -2,7 +2,6 @@
 import hashlib
 from pathlib import Path
 
-import numpy as np
 import pytest
 
 from physcan.bundle import read_bundle

@@ -4,7 +4,7 @@ import dataclasses
 import numpy as np
 import pytest
 
-from conftest import GLAZED, ROUGH, surface_mesh, top_vertices
+from ct_fixtures import GLAZED, ROUGH, surface_mesh, top_vertices
 from physcan.bundle.records import ContactTextureRecords, ScanBundle
 from physcan.contact_texture.ar import fit_ar_covariance
 from physcan.contact_texture.explore import explore_contact_texture

@@ -1,7 +1,7 @@
 """μ = tan(θ/2) is independent of the unknown normal; the naive mesh-normal estimate is not."""
 import numpy as np
 
-from conftest import rotation, surface_mesh, top_vertices
+from ct_fixtures import rotation, surface_mesh, top_vertices
 from physcan.bundle.records import ScanBundle
 from physcan.contact_texture.fit import analyze_rub, fit_contact_texture
 from physcan.contact_texture.friction import estimate_mu, estimate_mu_naive, mu_from_angle

@@ -4,7 +4,7 @@ import dataclasses
 import numpy as np
 import pytest
 
-from conftest import GLAZED, ROUGH, top_vertices
+from ct_fixtures import GLAZED, ROUGH
 from physcan.bundle.records import ContactTextureRecords, ScanBundle
 from physcan.contact_texture.fit import analyze_rub, fit_contact_texture, fit_vertex
 from physcan.meshops import edge_lengths, geodesic_fill

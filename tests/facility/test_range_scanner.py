@@ -1,7 +1,6 @@
 """Range scanner: configured noise, support in view, bad poses rejected."""
 import numpy as np
 import pytest
-import trimesh
 
 from physcan.facility.instruments.range_scanner import RangeScan, acquire_range_scans, plan_range_scans
 from physcan.facility.objects.block import make_block

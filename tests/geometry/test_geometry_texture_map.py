@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from physcan.facility.instruments.camera import Camera, ColorImage, cameras_from_plan, capture_images, from_srgb8
+from physcan.facility.instruments.camera import ColorImage, cameras_from_plan, capture_images, from_srgb8
 from physcan.facility.instruments.range_scanner import plan_range_scans
 from physcan.facility.objects.block import make_block
 from physcan.geometry.multires import build_multires

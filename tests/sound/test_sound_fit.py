@@ -1,7 +1,7 @@
 """Round trips of the estimators on Eq. 3 signals and on virtual pinger scans."""
 import numpy as np
 import pytest
-from conftest import CLEAN_FD_REL, CLEAN_GAIN_REL, CRB_FACTOR, PING_GAIN_DB, SNR_RECOVER_DB
+from sound_fixtures import CLEAN_FD_REL, CLEAN_GAIN_REL, CRB_FACTOR, PING_GAIN_DB, SNR_RECOVER_DB
 
 from physcan.errors import BundleError
 from physcan.facility.truth.modal import true_modal_model

@@ -3,7 +3,7 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
-from conftest import WIDTH_REL
+from sound_fixtures import WIDTH_REL
 
 from physcan.bundle.records import PingRecord
 from physcan.sound.fit import fit_sound

@@ -1,7 +1,7 @@
 """The resonator bank: exactness, block == one-shot, denormal gating, bad inputs."""
 import numpy as np
 import pytest
-from conftest import BLOCK_REL
+from sound_fixtures import BLOCK_REL
 
 from physcan.sound.model import ModalModel
 from physcan.sound.pulse import pulse_response

@@ -7,7 +7,6 @@ says (root needs --no-sandbox; background networking off on this closed network)
 from __future__ import annotations
 
 import os
-import shutil
 import sys
 from pathlib import Path
 
