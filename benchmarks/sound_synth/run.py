@@ -8,8 +8,13 @@ pinned to one core and BLAS to one thread. Each renderer runs a bank of N modes 
 of ``REPEATS``, at the N that maximises it.
 
 Peers, built in this script's own set-up:
-- ``physcan``: ``synth_block`` (complex one-pole bank in closed-form blocks, float32) at
-  blocks of 32, 128 and 512 samples (its power table, (block+1)·N complex64, must stay in cache);
+- ``physcan``: ``synth_block`` with ``backend="numpy"`` (complex one-pole bank in closed-form
+  blocks, float32) at blocks of 32, 128 and 512 samples (its power table, (block+1)·N
+  complex64, must stay in cache);
+- ``physcan-c``: ``synth_block`` with ``backend="c"``, the compiled per-sample kernel
+  (physcan/sound/_modal_kernel.c, built by physcan/sound/kernel.py with -O3 -march=native),
+  at blocks of 32, 128 and 512, driven by the strikes; and once more driven by noise on every
+  sample (a scrape: no chunk is input-free, so every mode pays for the input term);
 - ``numpy-loop``: the naive per-sample numpy loop z ← p z + a x (vectorised over modes only);
 - ``c-two-pole``: a plain C float32 two-pole resonator loop, modes innermost (gcc -O3
   -march=native, auto-vectorised; -ffast-math lets it vectorise the sum over modes);
@@ -120,11 +125,14 @@ def _excitation(T: int) -> np.ndarray:
     return x
 
 
-def time_physcan(N: int, audio_s: float, block: int = 512) -> float:
-    st = init_synth(_bank(N), FS, max_block=block)
+def time_physcan(N: int, audio_s: float, block: int = 512, backend: str = "numpy",
+                 scrape: bool = False) -> float:
+    st = init_synth(_bank(N), FS, max_block=block, backend=backend)
     set_gains(st, np.full(N, 1e-3))
     T = int(audio_s * FS) // block * block
     x, out = _excitation(T), np.zeros(block, np.float32)
+    if scrape:
+        x = (1e-3 * np.random.default_rng(0).normal(size=T)).astype(np.float32)
     t0 = time.perf_counter()
     for s in range(0, T, block):
         synth_block(st, x[s:s + block], out)
@@ -197,6 +205,15 @@ def main(argv=None) -> dict:
         for block in (32, 128, 512):      # the closed form's table is (block+1)·N: cache-bound
             res["renderers"][f"physcan (block {block})"] = best_rate(
                 lambda N, a, b=block: time_physcan(N, a, block=b), big, audio_s)
+        huge = [16384, 65536] if args.quick else [16384, 65536, 131072]
+        if init_synth(_bank(1), FS, backend="auto").backend == "c":
+            for block in (32, 128, 512):
+                res["renderers"][f"physcan-c (block {block})"] = best_rate(
+                    lambda N, a, b=block: time_physcan(N, a, block=b, backend="c"), huge, audio_s)
+            res["renderers"]["physcan-c (block 512, noise input)"] = best_rate(
+                lambda N, a: time_physcan(N, a, block=512, backend="c", scrape=True), huge, audio_s)
+        else:
+            print("physcan-c: compiled kernel unavailable, row skipped", file=sys.stderr)
         res["renderers"]["numpy-loop"] = best_rate(time_numpy_loop, [256, 2048], min(audio_s, 0.25))
         for name, exe in exes.items():
             res["renderers"][name] = best_rate(lambda N, a, e=exe: time_exe(e, N, a), big, audio_s)

@@ -16,6 +16,13 @@ Cost O(B·N + B²) per block and no allocation; block output equals one-shot out
 float32 rounding. Interface after STK / JAX-MD: ``state = init_synth(model, fs)``,
 ``synth_block(state, x, out)``, ``set_gains(state, a)``, ``clear_synth(state)``.
 
+Backends: ``backend="c"`` advances the same state with the compiled per-sample kernel
+(``_modal_kernel.c``, loaded by ``kernel.py``; pole stored as q = p − 1 in float32 and
+applied with fused multiply-adds, its rounding drift cancelled and silent modes gated every 256 samples counted from
+the start, so blocks equal one-shot; no power table);
+``"numpy"`` is the closed form above and the reference; ``"auto"`` (default) takes the
+kernel when it builds, else numpy with one warning. Both agree to float32 rounding.
+
 Limits: the power table holds (max_block+1)·N complex64 values (8 bytes each). Modes whose
 state falls below ``gate_pa`` are set to exactly zero and table entries below 1e-20 are
 flushed, so no subnormal float32 ever appears (FIELD-NOTES: denormal CPU spikes).
@@ -27,6 +34,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.lib.stride_tricks import as_strided
 
+from .kernel import kernel_block, kernel_state, load_kernel
 from .model import ModalModel
 from .pulse import pulse_samples
 
@@ -57,6 +65,12 @@ class SynthState:
     _yconv: np.ndarray
     _absz: np.ndarray
     _mask: np.ndarray
+    backend: str = "numpy"
+    _kern: object = None
+    _q: np.ndarray | None = None
+    _xs: np.ndarray | None = None
+    _os: np.ndarray | None = None
+    _phase: np.ndarray | None = None
 
 
 def check_modal_model(model: ModalModel, fs: float | None = None) -> None:
@@ -92,25 +106,47 @@ def check_modal_model(model: ModalModel, fs: float | None = None) -> None:
 
 
 def init_synth(model: ModalModel, fs: float = 44100.0, *, max_block: int = 512,
-               gate_pa: float = 1e-12) -> SynthState:
+               gate_pa: float = 1e-12, backend: str = "auto") -> SynthState:
     """A silent resonator bank for ``model`` at rate ``fs`` (Hz), gains all zero.
+
+    Parameters
+    ----------
+    max_block : samples per internal block (numpy: the power table's length)
+    gate_pa : Pa; modes whose |z| falls below it are set to exactly zero
+    backend : "auto" (compiled kernel if it builds, else numpy), "c" or "numpy"
 
     Raises
     ------
     ValueError
-        See ``check_modal_model``; also on max_block < 1.
+        See ``check_modal_model``; also on max_block < 1, an unknown backend, or
+        backend="c" when the kernel cannot be built (the reason was warned).
     """
     check_modal_model(model, fs)
     if int(max_block) < 1:
         raise ValueError(f"max_block={max_block!r}; must be an integer ≥ 1")
+    if backend not in ("auto", "c", "numpy"):
+        raise ValueError(f"backend={backend!r}; must be 'auto', 'c' or 'numpy'")
     B = int(max_block)
     f = np.asarray(model.frequencies, dtype=np.float64)
     d = np.asarray(model.decay_rates, dtype=np.float64)
     poles = np.exp((-d + 2j * np.pi * f) / fs)
+    n = len(f)
+    if backend != "numpy":
+        kern = load_kernel()
+        if kern is None and backend == "c":
+            raise ValueError("backend='c' but the compiled modal kernel is unavailable "
+                             "(see the warning); use backend='numpy' or 'auto'")
+        if kern is not None:
+            e1, e0 = np.zeros(1, np.float32), np.zeros((1, 1), np.float32)
+            return SynthState(fs=float(fs), poles=poles, gains=np.zeros(n, np.complex64),
+                              z=np.zeros(n, np.complex64), max_block=B, gate_pa=float(gate_pa),
+                              _pow=np.zeros((0, n), np.complex64), _buf=e1, _toep=e0,
+                              _hc=e1, _xc=e1, _zacc=e1, _free=e1, _yconv=e1,
+                              _absz=np.zeros(n, np.float32), _mask=np.zeros(n, bool),
+                              **kernel_state(kern, d, f, fs, B))
     j = np.arange(B + 1, dtype=np.float64)[:, None]
     pw = np.exp(j * ((-d + 2j * np.pi * f) / fs)[None, :])
     pw[np.abs(pw) < _FLUSH] = 0.0
-    n = len(f)
     buf = np.zeros(2 * B - 1, dtype=np.float32)
     base = buf[B - 1:]
     st = buf.strides[0]
@@ -135,6 +171,8 @@ def set_gains(state: SynthState, gains: np.ndarray) -> None:
 def clear_synth(state: SynthState) -> None:
     """Silence the bank (state z ← 0)."""
     state.z[:] = 0
+    if state._phase is not None:
+        state._phase[:] = 0
 
 
 def _block(state: SynthState, x, out) -> None:
@@ -180,6 +218,8 @@ def synth_block(state: SynthState, excitation: np.ndarray | None, out: np.ndarra
     """
     if gains is not None:
         set_gains(state, gains)
+    if state._kern is not None:
+        return kernel_block(state, excitation, out)
     B, Bm = len(out), state.max_block
     for s in range(0, B, Bm):
         e = min(s + Bm, B)
@@ -240,9 +280,10 @@ def contact_gains(model: ModalModel, where, *, columns: dict | None = None) -> n
 
 def render_impact(model: ModalModel, where, *, impulse_n_s: float = 1e-3, duration_s: float = 1.0,
                   fs: float = 44100.0, contact_time_s: float | None = None,
-                  block: int = 512, columns: dict | None = None) -> np.ndarray:
+                  block: int = 512, columns: dict | None = None, backend: str = "auto") -> np.ndarray:
     """Render a strike at ``where`` (see ``contact_gains``; ``columns`` from ``gain_columns``
-    lets it be any mesh vertex or triangle): (T,) float32 sound pressure, Pa.
+    lets it be any mesh vertex or triangle): (T,) float32 sound pressure, Pa. ``backend`` as
+    in ``init_synth`` ("numpy" is the reference path the golden files are made with).
 
     The contact force is an ideal impulse of ``impulse_n_s`` N·s (contact_time_s None), or a
     raised-cosine pulse of that area lasting ``contact_time_s`` s (harder surfaces: shorter;
@@ -258,7 +299,7 @@ def render_impact(model: ModalModel, where, *, impulse_n_s: float = 1e-3, durati
         raise ValueError(f"duration_s={duration_s!r} s and impulse_n_s={impulse_n_s!r} N·s must be > 0")
     if contact_time_s is not None and not contact_time_s >= 0:
         raise ValueError(f"contact_time_s={contact_time_s!r} s; must be ≥ 0 or None")
-    state = init_synth(model, fs, max_block=block)
+    state = init_synth(model, fs, max_block=block, backend=backend)
     set_gains(state, contact_gains(model, where, columns=columns))
     T = int(round(duration_s * fs))
     x = np.zeros(T, np.float32)

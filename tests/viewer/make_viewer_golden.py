@@ -35,7 +35,8 @@ def tap_face(model):
 def tap_golden(model) -> dict:
     face = tap_face(model)
     y = render_impact(model.sound, (np.array(face), np.array(TAP["bary"])), impulse_n_s=TAP["impulse_n_s"],
-                      duration_s=TAP["duration_s"], fs=TAP["fs"], contact_time_s=TAP["contact_time_s"])
+                      duration_s=TAP["duration_s"], fs=TAP["fs"], contact_time_s=TAP["contact_time_s"],
+                      backend="numpy")
     return {"face": np.array(face), "bary": np.array(TAP["bary"]), "y": y}
 
 

@@ -1,0 +1,172 @@
+"""Loader for the compiled modal-synthesis kernel (``_modal_kernel.c``), no build dependencies.
+
+On first use the C file is compiled with the system C compiler (``$CC``, else ``cc``) into a
+shared library cached under ``$PHYSCAN_CACHE`` (default ``$XDG_CACHE_HOME/physcan`` or
+``~/.cache/physcan``), named by a hash of the source, compiler, flags and CPU (``-march=native``
+code must not be reused on another CPU). The library is written to a temporary file and
+renamed into place, so concurrent first uses never load a half-written file. It is loaded with
+ctypes. Without a working compiler ``load_kernel()`` returns None and warns once; the numpy
+path in ``synth.py`` is then used (it is also the reference the kernel is tested against).
+
+Set ``PHYSCAN_NO_KERNEL=1`` to disable the kernel. ``kernel_state`` and ``kernel_block`` are
+the compiled path of ``synth.init_synth`` / ``synth.synth_block``.
+"""
+from __future__ import annotations
+
+import ctypes
+import hashlib
+import os
+import platform
+import shutil
+import subprocess
+import tempfile
+import warnings
+from pathlib import Path
+
+import numpy as np
+
+_SRC = Path(__file__).with_name("_modal_kernel.c")
+_FLAG_SETS = (["-O3", "-march=native", "-fPIC", "-shared"], ["-O3", "-fPIC", "-shared"])
+_cache: dict = {}
+
+
+class ModalKernel:
+    """The loaded kernel: ``tile`` (modes per tile; pole arrays are padded to a multiple of
+    it) and ``block(n_modes, n_samples, q_re, q_im, e_re, e_im, a, z, x, out, phase, gate)`` taking raw
+    addresses (ints; x may be 0 for no input). See ``_modal_kernel.c`` for the contract."""
+
+    def __init__(self, lib: ctypes.CDLL, path: Path):
+        self.path = path
+        lib.modal_tile.restype = ctypes.c_int
+        lib.modal_tile.argtypes = []
+        f = lib.modal_block
+        f.restype = None
+        vp = ctypes.c_void_p
+        f.argtypes = [ctypes.c_int, ctypes.c_int, vp, vp, vp, vp, vp, vp, vp, vp, vp, ctypes.c_float]
+        self.tile = int(lib.modal_tile())
+        self.block = f
+        self._lib = lib
+
+
+def _cpu_key() -> str:
+    try:
+        txt = Path("/proc/cpuinfo").read_text()
+        lines = [ln for ln in txt.splitlines() if ln.startswith(("flags", "model name", "Features"))]
+        return "\n".join(sorted(set(lines)))
+    except OSError:
+        return platform.processor()
+
+
+def cache_dir() -> Path:
+    """Where compiled kernels are kept."""
+    if os.environ.get("PHYSCAN_CACHE"):
+        return Path(os.environ["PHYSCAN_CACHE"])
+    base = os.environ.get("XDG_CACHE_HOME") or str(Path.home() / ".cache")
+    return Path(base) / "physcan"
+
+
+def _compile(cc: str, src: bytes, out_dir: Path) -> Path | None:
+    errors = []
+    for flags in _FLAG_SETS:
+        key = hashlib.sha256(b"\0".join([src, cc.encode(), " ".join(flags).encode(),
+                                         platform.machine().encode(), _cpu_key().encode()]))
+        lib = out_dir / f"modal_kernel-{key.hexdigest()[:16]}.so"
+        if lib.exists():
+            return lib
+        fd, tmp = tempfile.mkstemp(suffix=".so", dir=out_dir)
+        os.close(fd)
+        try:
+            r = subprocess.run([cc, *flags, "-o", tmp, str(_SRC)], capture_output=True, text=True,
+                               timeout=120)
+            if r.returncode == 0:
+                os.replace(tmp, lib)
+                return lib
+            errors.append(r.stderr.strip()[:300])
+        except (OSError, subprocess.SubprocessError) as e:
+            errors.append(str(e))
+        finally:
+            if os.path.exists(tmp):
+                os.unlink(tmp)
+    _cache["error"] = "; ".join(errors)
+    return None
+
+
+def load_kernel() -> ModalKernel | None:
+    """The compiled kernel, building it on first use; None (with one warning per process)
+    if it is disabled or cannot be built or loaded."""
+    if "kernel" in _cache:
+        return _cache["kernel"]
+    kern, why = None, ""
+    if os.environ.get("PHYSCAN_NO_KERNEL"):
+        why = "disabled by PHYSCAN_NO_KERNEL"
+    else:
+        cc = shutil.which(os.environ.get("CC", "cc")) or shutil.which("gcc") or shutil.which("clang")
+        if cc is None:
+            why = "no C compiler (cc) found"
+        else:
+            try:
+                d = cache_dir()
+                d.mkdir(parents=True, exist_ok=True)
+                lib = _compile(cc, _SRC.read_bytes(), d)
+                if lib is None:
+                    why = f"compiling {_SRC.name} failed: {_cache.get('error', '')}"
+                else:
+                    kern = ModalKernel(ctypes.CDLL(str(lib)), lib)
+            except OSError as e:
+                why = f"building or loading the kernel failed: {e}"
+    if kern is None and why != "disabled by PHYSCAN_NO_KERNEL":
+        warnings.warn(f"physcan.sound: compiled modal kernel unavailable ({why}); "
+                      "using the numpy synthesizer", RuntimeWarning, stacklevel=2)
+    _cache["kernel"] = kern
+    return kern
+
+
+def _pole_minus_one(d: np.ndarray, f: np.ndarray, fs: float) -> np.ndarray:
+    """q = p − 1 = e^{(−d + 2πif)/fs} − 1 in float64 without cancellation, (2, N) float64."""
+    sig, th = -d / fs, 2.0 * np.pi * f / fs
+    re = np.expm1(sig) * np.cos(th) - 2.0 * np.sin(0.5 * th) ** 2
+    return np.stack([re, np.exp(sig) * np.sin(th)])
+
+
+def _split(c: np.ndarray) -> np.ndarray:
+    return np.stack([c.real, c.imag])
+
+
+def kernel_state(kern: ModalKernel, d: np.ndarray, f: np.ndarray, fs: float, B: int) -> dict:
+    """The SynthState fields of the compiled path: q = p − 1 and the drift correction
+    e = log(p / (1 + fl32(q))), (4, N padded to the tile) float32, scratch, the chunk clock."""
+    n = len(f)
+    npad = -(-max(n, 1) // kern.tile) * kern.tile
+    q = np.zeros((4, npad), np.float32)                      # q_re, q_im, e_re, e_im
+    q64 = _pole_minus_one(d, f, fs)
+    q[:2, :n] = q64
+    q32 = q[0, :n].astype(np.float64) + 1j * q[1, :n]
+    q[2:, :n] = _split(np.log1p((q64[0] + 1j * q64[1] - q32) / (1.0 + q32)))
+    return dict(backend="c", _kern=kern, _q=q, _phase=np.zeros(1, np.int32),
+                _xs=np.zeros(B, np.float32), _os=np.zeros(B, np.float32))
+
+
+def kernel_block(state, x, out) -> np.ndarray:
+    """``synth_block`` on the compiled path (``state.backend == "c"``): direct pointers when
+    x and out are contiguous float32 (x at least as long as out: the kernel reads len(out)
+    samples), else the state's scratch buffers in chunks of max_block, so nothing is
+    allocated."""
+    k, q, Bm, n = state._kern, state._q, state.max_block, len(state.z)
+    qr, qi, er, ei = (q[i].ctypes.data for i in range(4))
+    a, z, gate = state.gains.ctypes.data, state.z.ctypes.data, state.gate_pa
+    ph = state._phase.ctypes.data
+    x_ok = x is None or (x.dtype == np.float32 and x.flags.c_contiguous and len(x) >= len(out))
+    o_ok = out.dtype == np.float32 and out.flags.c_contiguous
+    if x_ok and o_ok:
+        xp = 0 if x is None else x.ctypes.data
+        k.block(n, len(out), qr, qi, er, ei, a, z, xp, out.ctypes.data, ph, gate)
+        return out
+    for s in range(0, len(out), Bm):
+        e = min(s + Bm, len(out))
+        xs, os_ = state._xs[:e - s], state._os[:e - s]
+        if x is not None:
+            np.copyto(xs, x[s:e], casting="unsafe")
+        xp = 0 if x is None else xs.ctypes.data
+        k.block(n, e - s, qr, qi, er, ei, a, z, xp, os_.ctypes.data, ph, gate)
+        np.copyto(out[s:e], os_, casting="unsafe")
+    return out
