@@ -54,8 +54,10 @@ demo: install
 	@echo "Report:   $(VENV)/bin/physcan report models/pot.glb models/pot.bundle --out models/pot-report  (open models/pot-report/index.html)"
 	@echo "View:     $(VENV)/bin/physcan view models/tiger.glb   (tap, poke, rub in the browser)"
 
+# One BLAS thread per test process: on a 2-core machine shared with other work, two
+# OpenBLAS threads contending for one core made some fits 50-100x slower.
 test: install browser
-	$(VENV)/bin/python -m pytest -q
+	OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 $(VENV)/bin/python -m pytest -q
 
 bench: install
 	@for b in benchmarks/*/run.py; do echo "== $$b"; $(VPY) $$b || exit 1; done
