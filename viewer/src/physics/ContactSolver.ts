@@ -207,11 +207,16 @@ export class ContactSolver {
     const eps = 1e-9 * this.radius;
     for (let it = 0; it < maxChanges; it++) {
       const s = this.s;
-      this.solveLam();
       if (s) {
+        // as physcan/deformation/contact.py: first release a vertex whose normal line
+        // misses the sphere, then one pulling (λ > 0) on the probe
+        let kd = 0;
+        for (let q = 1; q < s; q++) if (disc[S[q]] < disc[S[kd]]) kd = q;
+        if (disc[S[kd]] <= 0) { this.remove(kd); continue; }
+        this.solveLam();
         let k = 0;
         for (let q = 1; q < s; q++) if (lam[q] > lam[k]) k = q;
-        if (lam[k] > 0 || disc[S[k]] <= 0) { this.remove(k); continue; }
+        if (lam[k] > 0) { this.remove(k); continue; }
         for (let j = 0; j < n; j++) {
           let t = 0;
           for (let q = 0; q < s; q++) t += Gn[q * n + j] * lam[q];
