@@ -76,3 +76,15 @@ def _build(size: tuple, divisions: tuple, mat: Material) -> VirtualObject:
         maps=make_uniform_maps(mat, "surface"),
         material=mat.name,
     ))
+
+
+def make_block_mesh(divisions=(4, 3, 2), size=(0.08, 0.05, 0.04)):
+    """A two-level MultiresMesh of the block's surface, for tests and quick experiments:
+    level 0 is the surface of ``make_block(size, divisions)``, level 1 its 1:4 midpoint
+    subdivision (the block is flat-faced, so no piercing is needed)."""
+    from physcan.geometry.model import MultiresMesh
+    from physcan.geometry.subdivide import subdivide_midpoint
+    c = make_block(size=size, divisions=divisions)
+    v, f = subdivide_midpoint(c.surface_vertices, c.surface_faces)
+    return MultiresMesh(vertices=v.astype(np.float32), source="simplified-truth",
+                        level_faces=(c.surface_faces.astype(np.uint32), f.astype(np.uint32)))

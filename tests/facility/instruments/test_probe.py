@@ -5,22 +5,12 @@ import pytest
 
 from physcan.bundle.calibration import calibrate_force
 from physcan.facility.instruments.probe import acquire_probes, plan_probes
-from physcan.facility.objects.block import make_block
-from physcan.geometry.model import MultiresMesh
-from physcan.geometry.subdivide import subdivide_midpoint
-
-
-def _box_mesh():
-    c = make_block(divisions=(4, 3, 2))
-    v, f = subdivide_midpoint(c.surface_vertices, c.surface_faces)
-    return MultiresMesh(vertices=v.astype(np.float32),
-                        level_faces=(c.surface_faces.astype(np.uint32), f.astype(np.uint32)),
-                        source="simplified-truth")
+from physcan.facility.objects.block import make_block, make_block_mesh
 
 
 @pytest.fixture(scope="module")
 def setup():
-    obj, mesh = make_block(divisions=(8, 6, 4), material="soft-toy"), _box_mesh()
+    obj, mesh = make_block(divisions=(8, 6, 4), material="soft-toy"), make_block_mesh()
     plan = plan_probes(mesh, seed=0, repeats=6, depth=2e-3, flow_density=2)
     return obj, mesh, plan
 
@@ -82,7 +72,7 @@ def test_spoiled_probes_are_logged_at_the_planned_rate(setup):
 
 
 def test_plan_rejects_bad_arguments():
-    mesh = _box_mesh()
+    mesh = make_block_mesh()
     with pytest.raises(ValueError, match="repeats"):
         plan_probes(mesh, repeats=3)
     with pytest.raises(ValueError, match="probe_level"):

@@ -1,25 +1,15 @@
 import numpy as np
 import pytest
 
-from physcan.facility.objects.block import make_block
+from physcan.facility.objects.block import make_block, make_block_mesh
 from physcan.facility.truth.elasticity import hat_load_matrix, true_greens_function
-from physcan.geometry.model import MultiresMesh
-from physcan.geometry.subdivide import subdivide_midpoint
 
 RECIPROCITY_TOL = 1e-9
 
 
-def _box_mesh():
-    c = make_block(divisions=(4, 3, 2))
-    v, f = subdivide_midpoint(c.surface_vertices, c.surface_faces)
-    return MultiresMesh(vertices=v.astype(np.float32),
-                        level_faces=(c.surface_faces.astype(np.uint32), f.astype(np.uint32)),
-                        source="simplified-truth")
-
-
 @pytest.fixture(scope="module")
 def setup():
-    obj, mesh = make_block(divisions=(8, 6, 4), material="soft-toy"), _box_mesh()
+    obj, mesh = make_block(divisions=(8, 6, 4), material="soft-toy"), make_block_mesh()
     return obj, mesh, true_greens_function(obj, mesh, 1)
 
 
