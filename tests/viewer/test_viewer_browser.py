@@ -193,3 +193,128 @@ def test_gain_columns_match_the_viewer_for_unpinged_vertices(open_viewer, models
     assert len(ts) == model.mesh.level_vertex_counts[-1]
     assert ts == [py.get(i, -1) for i in range(len(ts))]
     assert len(set(ts)) == len(model.sound.vertex_ids) < len(ts)   # really extended
+
+
+# -- a textured model: the render primitive splits vertices at texture seams (mesh.render) --
+
+@pytest.fixture(scope="module")
+def textured_viewer(browser, models):
+    from conftest import OpenViewer
+
+    v = OpenViewer(browser, models["textured"])
+    yield v
+    v.close()
+
+
+def _arr(page, expr: str) -> np.ndarray:
+    return np.array(page.evaluate(f"Array.from({expr})"))
+
+
+def test_textured_model_loads_split_and_shows_its_texture(textured_viewer, full_viewer, artifacts):
+    page = textured_viewer.page
+    assert page.evaluate("document.body.dataset.state") == "ready"
+    assert textured_viewer.errors == []
+    assert "642 vertices" in page.inner_text("#figures")
+    to_model = _arr(page, "physcan.viewer.toModel")
+    V = page.evaluate("physcan.viewer.modelCount")
+    assert V == 642 and len(to_model) == 3 * 1280 > V        # every triangle its own atlas cell
+    assert (to_model[:V] == np.arange(V)).all() and to_model[V:].max() < V
+    # the surface overlay is the file's textured material; the others colour per model vertex
+    assert page.evaluate("!!physcan.viewer.mesh.material.map")
+    page.screenshot(path=str(artifacts / "textured-surface.png"))
+    for overlay in ("friction", "stiffness", "timbre", "measured"):
+        page.evaluate(f"physcan.setOverlay('{overlay}')")
+        assert page.evaluate("!physcan.viewer.mesh.material.map")
+        c = _arr(page, "physcan.viewer.geometry.getAttribute('color').array").reshape(-1, 3)
+        full_viewer.page.evaluate(f"physcan.setOverlay('{overlay}')")
+        ref = _arr(full_viewer.page, "physcan.viewer.geometry.getAttribute('color').array").reshape(-1, 3)
+        np.testing.assert_array_equal(c, ref[to_model], err_msg=overlay)
+    page.screenshot(path=str(artifacts / "textured-measured.png"))
+    page.evaluate("physcan.setOverlay('surface')")
+    full_viewer.page.evaluate("physcan.setOverlay('surface')")
+    assert page.evaluate("!!physcan.viewer.mesh.material.map")
+    np.testing.assert_array_equal(_arr(page, "physcan.viewer.gainField.column"),
+                                  _arr(full_viewer.page, "physcan.viewer.gainField.column"))
+    assert textured_viewer.errors == []
+
+
+def _poke_state(v, j: int, depth: float):
+    page = v.page
+    page.evaluate("physcan.viewer.handlers.poke.release()")
+    page.evaluate("document.querySelector('#readout').textContent = ''")
+    page.evaluate(f"physcan.showPoke({j}, {depth})")
+    page.wait_for_function("document.querySelector('#readout').textContent.includes('force')", timeout=10_000)
+    state = {k: _arr(page, f"physcan.viewer.{k}") for k in
+             ("positions", "geometry.getAttribute('normal').array", "solver.u", "solver.force")}
+    page.evaluate("physcan.viewer.handlers.poke.release()")
+    state["rest"] = _arr(page, "physcan.viewer.positions")
+    return state
+
+
+def test_textured_poke_moves_every_copy_as_the_untextured_model(textured_viewer, full_viewer, artifacts):
+    to_model = _arr(textured_viewer.page, "physcan.viewer.toModel")
+    tex = _poke_state(textured_viewer, 20, 0.01)
+    ref = _poke_state(full_viewer, 20, 0.01)
+    assert np.abs(ref["solver.force"]).max() > 0 and np.abs(ref["solver.u"]).max() > 0
+    assert np.abs(tex["solver.force"] - ref["solver.force"]).max() <= POKE_REL_TOL * np.abs(ref["solver.force"]).max()
+    assert np.abs(tex["solver.u"] - ref["solver.u"]).max() <= POKE_REL_TOL * np.abs(ref["solver.u"]).max()
+    p, p_ref = tex["positions"].reshape(-1, 3), ref["positions"].reshape(-1, 3)
+    moved = np.abs(p_ref - ref["rest"].reshape(-1, 3)).max()
+    assert moved > 1e-4                                      # the display really deformed
+    np.testing.assert_allclose(p, p_ref[to_model], rtol=0, atol=POKE_REL_TOL * moved)
+    n = tex["geometry.getAttribute('normal').array"].reshape(-1, 3)
+    n_ref = ref["geometry.getAttribute('normal').array"].reshape(-1, 3)
+    np.testing.assert_allclose(n, n_ref[to_model], rtol=0, atol=1e-6)   # seam copies share one normal
+    # released: back at rest, copies included
+    np.testing.assert_array_equal(tex["rest"].reshape(-1, 3), ref["rest"].reshape(-1, 3)[to_model])
+    assert textured_viewer.errors == []
+
+
+PICK_JS = """([fx, fy]) => {
+  const r = physcan.viewer.canvas.getBoundingClientRect();
+  const h = {x: 0, y: 0, z: 0, i0: 0, i1: 0, i2: 0, b0: 1, b1: 0, b2: 0};
+  if (!physcan.viewer.pick(r.left + fx * r.width, r.top + fy * r.height, h)) return null;
+  const g = physcan.viewer.gainField.at(h.i0, h.i1, h.i2, h.b0, h.b1, h.b2);
+  return {face: [h.i0, h.i1, h.i2], bary: [h.b0, h.b1, h.b2], point: [h.x, h.y, h.z], gains: Array.from(g)};
+}"""
+
+
+def test_textured_tap_and_rub_pick_model_vertices(textured_viewer, full_viewer):
+    """Picking on the split display mesh gives the untextured model's vertex ids, so the tap's
+    gains (and the rub's texture lookup) are the same; the offline tap equals the golden one."""
+    hits = 0
+    for fx in np.linspace(0.3, 0.7, 5):
+        for fy in np.linspace(0.3, 0.7, 5):
+            a = textured_viewer.page.evaluate(PICK_JS, [float(fx), float(fy)])
+            b = full_viewer.page.evaluate(PICK_JS, [float(fx), float(fy)])
+            assert (a is None) == (b is None)
+            if a is None:
+                continue
+            hits += 1
+            assert a["face"] == b["face"]
+            np.testing.assert_allclose(a["bary"], b["bary"], atol=1e-9)
+            np.testing.assert_allclose(a["gains"], b["gains"], rtol=1e-6, atol=1e-9)
+    assert hits >= 10
+    g = np.load(mg.GOLDEN / "viewer_tap.npz")
+    b64 = textured_viewer.page.evaluate(
+        "([f, b, J, w, T, fs]) => physcan.tapOffline(f, b, J, w, T, fs)",
+        [g["face"].tolist(), g["bary"].tolist(), mg.TAP["impulse_n_s"], mg.TAP["contact_time_s"],
+         mg.TAP["duration_s"], mg.TAP["fs"]])
+    y = np.frombuffer(base64.b64decode(b64), dtype=np.float32).astype(np.float64)
+    ref = g["y"].astype(np.float64)
+    assert np.abs(y - ref).max() / np.abs(ref).max() <= TAP_REL_TOL
+    # a live rub on the textured surface reads μ_e through the mapped ids
+    page = textured_viewer.page
+    page.click("button[data-mode=rub]")
+    box = page.locator("#view").bounding_box()
+    cx, cy = box["x"] + box["width"] * 0.5, box["y"] + box["height"] * 0.45
+    page.mouse.move(cx, cy)
+    page.mouse.down()
+    for k in range(8):
+        page.mouse.move(cx + 6 * k, cy + 3 * k)
+        page.wait_for_timeout(20)
+    page.wait_for_timeout(150)
+    text = page.inner_text("#readout")
+    page.mouse.up()
+    assert "μ_e" in text and "friction" in text
+    assert textured_viewer.errors == []

@@ -8,9 +8,12 @@ roughness, and 8 damped modes with smooth gain patterns. Everything is seeded.
 """
 from __future__ import annotations
 
+import dataclasses
+import io
 from pathlib import Path
 
 import numpy as np
+from PIL import Image
 
 from physcan.contact_texture.model import ContactTexture
 from physcan.deformation.model import GreensFunction
@@ -113,6 +116,31 @@ def sparse_sound_model() -> BehaviorModel:
     return BehaviorModel(name="sparse", mesh=full.mesh, sound=sound, provenance=full.provenance)
 
 
+def atlas(faces: np.ndarray, size: int = 64) -> tuple[np.ndarray, bytes]:
+    """A per-corner atlas as physcan.geometry.texture_map lays it out: every triangle its own
+    cell (so every vertex is split at every triangle, the hardest case for the viewer's map),
+    and a small RGB gradient PNG. Returns corner_uv (F, 3, 2) float32 and the PNG bytes."""
+    F = len(faces)
+    cols = int(np.ceil(np.sqrt(F)))
+    cell = np.stack([np.arange(F) % cols, np.arange(F) // cols], 1).astype(np.float64)
+    corners = np.array([[0.15, 0.15], [0.85, 0.15], [0.15, 0.85]])
+    corner_uv = ((cell[:, None, :] + corners[None]) / cols).astype(np.float32)
+    y, x = np.mgrid[0:size, 0:size]
+    rgb = np.stack([x * 255 // (size - 1), y * 255 // (size - 1), np.full_like(x, 128)], -1).astype(np.uint8)
+    buf = io.BytesIO()
+    Image.fromarray(rgb, "RGB").save(buf, format="PNG")
+    return corner_uv, buf.getvalue()
+
+
+def textured_model() -> BehaviorModel:
+    """The full test model with a per-corner texture atlas: its .glb's render primitive has
+    split vertices and a ``mesh.render.to_mesh_vertex`` map (docs/format.md); behaviors equal."""
+    full = make_model("textured")
+    corner_uv, png = atlas(full.mesh.level_faces[-1])
+    mesh = dataclasses.replace(full.mesh, corner_uv=corner_uv, texture_png=png)
+    return dataclasses.replace(full, mesh=mesh)
+
+
 def write_test_models(folder: Path) -> dict[str, Path]:
     """Write the test models into ``folder``; returns name → path."""
     folder.mkdir(parents=True, exist_ok=True)
@@ -121,5 +149,6 @@ def write_test_models(folder: Path) -> dict[str, Path]:
         "nosound": write_model(make_model("nosound", sound=False), folder / "nosound.glb"),
         "geometry": write_model(make_model("bare", deformation=False, texture=False, sound=False), folder / "bare.glb"),
         "sparse_sound": write_model(sparse_sound_model(), folder / "sparse_sound.glb"),
+        "textured": write_model(textured_model(), folder / "textured.glb"),
     }
     return out

@@ -30,6 +30,9 @@ export const RUB_SEED = 1;
  * The viewer: a three.js scene with one physcan model, the three modes, overlays, panel,
  * audio and frame-rate meter. The frame loop (`frame`) allocates nothing: deformation goes
  * through preallocated solver and field arrays into the existing position/normal buffers.
+ * A textured model's display mesh splits vertices at texture seams (`mesh.render`,
+ * docs/format.md): picking maps display vertices to model vertices through `toModel`,
+ * normals and overlay colours are computed on the model mesh and copied to the seam copies.
  */
 export class Viewer {
   readonly renderer: WebGLRenderer;
@@ -53,7 +56,12 @@ export class Viewer {
   rest = new Float32Array(0);
   positions = new Float32Array(0);
   private normals = new Float32Array(0);
-  private faces = new Uint32Array(0);
+  /** Finest-level triangles on the model's vertices (the display's are split at texture seams). */
+  private modelFaces: Uint32Array<ArrayBufferLike> = new Uint32Array(0);
+  /** V_L: model vertices; display vertices k < V_L are model vertex k, seam copies follow. */
+  modelCount = 0;
+  /** (V_R,) model vertex of each display vertex (identity without a texture atlas). */
+  toModel: Uint32Array<ArrayBufferLike> = new Uint32Array(0);
   diameter = 1;
   overlays: OverlayColors | null = null;
   gainField: GainField | null = null;
@@ -143,14 +151,16 @@ export class Viewer {
     const geom = mesh.geometry as BufferGeometry;
     if (!geom.index) throw new Error(`${name}: the mesh is not indexed`);
     const pos = geom.getAttribute('position') as BufferAttribute;
+    this.setVertexMap(model, Uint32Array.from(geom.index.array as ArrayLike<number>), pos.count, name);
     this.rest = new Float32Array(pos.array as Float32Array);
     this.positions = new Float32Array(this.rest);          // own copy: the loader shares accessor arrays
     geom.setAttribute('position', new BufferAttribute(this.positions, 3));
     this.normals = new Float32Array(3 * pos.count);
-    this.faces = Uint32Array.from(geom.index.array as ArrayLike<number>);
-    VertexGraph.normalsInto(this.positions, this.faces, pos.count, this.normals);
+    this.updateNormals();
     geom.setAttribute('normal', new BufferAttribute(this.normals, 3));
-    const base = geom.getAttribute('color') ? new Float32Array((geom.getAttribute('color') as BufferAttribute).array as Float32Array) : null;
+    const V = this.modelCount;
+    const base = geom.getAttribute('color')   // display vertex k < V_L is model vertex k
+      ? new Float32Array(((geom.getAttribute('color') as BufferAttribute).array as Float32Array).subarray(0, 3 * V)) : null;
     geom.setAttribute('color', new BufferAttribute(new Float32Array(3 * pos.count).fill(0.75), 3));
     this.originalMaterial = mesh.material as Material;
     this.mesh = mesh;
@@ -163,13 +173,13 @@ export class Viewer {
     this.diameter = 2 * bs.radius;
     this.marker.scale.setScalar(0.012 * this.diameter);
     this.frameCamera(bs);
-    const g = new VertexGraph(this.faces, pos.count);
+    const g = new VertexGraph(this.modelFaces, V);
     this.gainField = model.sound && model.sound.vertexCount > 0 ? new GainField(model.sound, g) : null;
     this.solver = model.deformation && model.mesh && model.deformation.freeCount > 0 ? new ContactSolver(model.deformation, model.mesh!) : null;
     this.field = this.solver ? new DisplacementField(model.mesh!, model.deformation!) : null;
     this.texture = model.contactTexture && model.contactTexture.vertexIds.length > 0
       ? new TextureRenderer(model.contactTexture, new RngNoise(RUB_SEED)) : null;
-    this.overlays = new OverlayColors(model, this.faces, pos.count, base);
+    this.overlays = new OverlayColors(model, this.modelFaces, V, base);
     if (this.gainField) {
       const J1 = 2 * 0.01 * 1.0;  // the loudest 1 m/s tap maps to about a quarter of full scale
       this.audio.setModel(model.sound, 0.25 / Math.max(this.gainField.peakBound() * J1, 1e-12));
@@ -178,6 +188,51 @@ export class Viewer {
     this.panel.showModel(model, name);
     this.panel.setStatus(`${name} loaded`);
     this.setMode(this.mode);
+  }
+
+  /**
+   * The display → model vertex map: `mesh.render.to_mesh_vertex` when the primitive splits
+   * vertices at texture seams, else the identity; checked against the model's finest level.
+   */
+  private setVertexMap(model: BehaviorData, displayFaces: Uint32Array, displayCount: number, name: string): void {
+    const mesh = model.mesh, map = mesh?.toMeshVertex ?? null;
+    const V = mesh ? mesh.levels[mesh.levels.length - 1].vertexCount : displayCount;
+    if (map) {
+      if (map.length !== displayCount || V > displayCount) {
+        throw new Error(`${name}: mesh.render.to_mesh_vertex has ${map.length} entries for ${displayCount} `
+          + `displayed vertices and ${V} model vertices; it must have one per displayed vertex`);
+      }
+      for (let k = 0; k < displayCount; k++) {
+        if (k < V ? map[k] !== k : map[k] >= V) {
+          throw new Error(`${name}: mesh.render.to_mesh_vertex[${k}] = ${map[k]}; allowed: ${k < V ? k : `< ${V}`}`);
+        }
+      }
+      this.toModel = map;
+      this.modelFaces = mesh!.levels[mesh!.levels.length - 1].faces;
+    } else {
+      if (mesh && V !== displayCount) {
+        throw new Error(`${name}: the mesh has ${displayCount} displayed vertices but ${V} model vertices and no mesh.render map`);
+      }
+      this.toModel = new Uint32Array(displayCount);
+      for (let k = 0; k < displayCount; k++) this.toModel[k] = k;
+      this.modelFaces = displayFaces;
+    }
+    this.modelCount = V;
+  }
+
+  /** Copy per-vertex triples (V_R·3) from each seam copy's model vertex (k ≥ V_L); no allocation. */
+  spreadToCopies(a: Float32Array): void {
+    const map = this.toModel;
+    for (let k = this.modelCount; k < map.length; k++) {
+      const m = 3 * map[k];
+      a[3 * k] = a[m]; a[3 * k + 1] = a[m + 1]; a[3 * k + 2] = a[m + 2];
+    }
+  }
+
+  /** Normals of the model mesh at the current positions, copied to seam copies. */
+  private updateNormals(): void {
+    VertexGraph.normalsInto(this.positions, this.modelFaces, this.modelCount, this.normals);
+    this.spreadToCopies(this.normals);
   }
 
   private frameCamera(bs: Sphere): void {
@@ -207,7 +262,8 @@ export class Viewer {
     this.overlay = o;
     const colors = this.overlays.colors.get(o)!;
     const attr = this.geometry.getAttribute('color') as BufferAttribute;
-    (attr.array as Float32Array).set(colors);
+    (attr.array as Float32Array).set(colors);    // model vertex colours into display k < V_L …
+    this.spreadToCopies(attr.array as Float32Array);   // … and each seam copy from its vertex
     attr.needsUpdate = true;
     const textured = o === 'surface' && (this.originalMaterial as MeshStandardMaterial | null)?.map;
     this.mesh.material = textured ? this.originalMaterial! : this.vertexMaterial;
@@ -221,7 +277,7 @@ export class Viewer {
     return this.raycaster.ray;
   }
 
-  /** Surface point under the pointer into `out`; false on a miss. */
+  /** Surface point under the pointer into `out` (face ids are model vertex ids); false on a miss. */
   pick(clientX: number, clientY: number, out: SurfaceHit): boolean {
     if (!this.mesh) return false;
     this.rayAt(clientX, clientY);
@@ -230,7 +286,8 @@ export class Viewer {
     const h = this.hitList[0];
     if (!h || !h.face || !h.barycoord) return false;
     out.x = h.point.x; out.y = h.point.y; out.z = h.point.z;
-    out.i0 = h.face.a; out.i1 = h.face.b; out.i2 = h.face.c;
+    const map = this.toModel;   // display vertex → model vertex (texture seams)
+    out.i0 = map[h.face.a]; out.i1 = map[h.face.b]; out.i2 = map[h.face.c];
     out.b0 = h.barycoord.x; out.b1 = h.barycoord.y; out.b2 = h.barycoord.z;
     return true;
   }
@@ -268,7 +325,7 @@ export class Viewer {
     const field = this.field!, geom = this.geometry!;
     field.prolong(uFree);
     const maxU = field.apply(this.rest, this.positions);
-    VertexGraph.normalsInto(this.positions, this.faces, this.positions.length / 3, this.normals);
+    this.updateNormals();
     geom.getAttribute('position').needsUpdate = true;
     geom.getAttribute('normal').needsUpdate = true;
     return maxU;
@@ -277,7 +334,7 @@ export class Viewer {
   restoreRest(): void {
     if (!this.geometry) return;
     this.positions.set(this.rest);
-    VertexGraph.normalsInto(this.positions, this.faces, this.positions.length / 3, this.normals);
+    this.updateNormals();
     this.geometry.getAttribute('position').needsUpdate = true;
     this.geometry.getAttribute('normal').needsUpdate = true;
   }

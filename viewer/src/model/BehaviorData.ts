@@ -16,6 +16,12 @@ export interface MeshData {
   /** (V_L, 3) positions of the finest level, m, flattened. */
   vertices: Float32Array;
   levels: MeshLevel[];
+  /**
+   * (V_R,) model vertex of each glTF primitive vertex (`mesh.render.to_mesh_vertex`, present
+   * with a per-corner texture atlas: vertices split at seams, identity for the first V_L);
+   * null when the primitive's vertices are the model's vertices.
+   */
+  toMeshVertex: Uint32Array | null;
 }
 
 export interface SoundData {

@@ -62,7 +62,8 @@ export class BehaviorPlugin implements GLTFLoaderPlugin {
     const levels = await Promise.all((m.levels as Json[]).map(async (l) => ({
       faces: await this.array(l.faces, Uint32Array), vertexCount: Number(l.vertex_count),
     })));
-    return { source: String(m.source), vertices, levels };
+    const toMeshVertex = m.render ? await this.array(m.render.to_mesh_vertex, Uint32Array) : null;
+    return { source: String(m.source), vertices, levels, toMeshVertex };
   }
 
   private async readDeformation(d: Json): Promise<DeformationData> {

@@ -1,7 +1,7 @@
 /** The three interaction modes; the current one is always shown in the panel. */
 export type Mode = 'tap' | 'poke' | 'rub';
 
-/** A surface point under the pointer: display-mesh face vertex ids and barycentric weights. */
+/** A surface point under the pointer: model vertex ids of the hit face (display ids mapped through `Viewer.toModel`) and barycentric weights. */
 export interface SurfaceHit {
   x: number; y: number; z: number;
   i0: number; i1: number; i2: number;

@@ -2,15 +2,22 @@ import type { DeformationData, MeshData } from '../model/BehaviorData';
 import { VertexGraph } from '../model/VertexGraph';
 
 /**
- * Carries displacements of the deformation level's free vertices (3n,) to every display
+ * Carries displacements of the deformation level's free vertices (3n,) to every model
  * vertex (V_L, 3): fixed and unmodelled vertices stay put, and each finer odd vertex moves
  * with the mean of its parent edge (the multiresolution prolongation of paper §4–5).
- * Writes rest + u into a caller's position array; preallocated, no allocation per call.
+ * Writes rest + u into a caller's position array per display vertex, from its model vertex
+ * (`mesh.toMeshVertex`: every seam copy of a textured model moves with its vertex);
+ * preallocated, no allocation per call.
  */
 export class DisplacementField {
+  /** V_L: model vertices of the finest level. */
+  readonly modelCount: number;
+  /** V_R: display (glTF primitive) vertices; V_L without a render map. */
   readonly displayCount: number;
-  /** (V_L·3) displacement of every display vertex, m. */
+  /** (V_L·3) displacement of every model vertex, m. */
   readonly u: Float64Array;
+  /** (V_R,) model vertex of each display vertex, or null (identity). */
+  private readonly toModel: Uint32Array | null;
   /** (V_l,) index into free ids, or −1. */
   private readonly freeIndex: Int32Array;
   private readonly levelCount: number;
@@ -18,9 +25,11 @@ export class DisplacementField {
 
   constructor(mesh: MeshData, def: DeformationData) {
     const L = mesh.levels.length;
-    this.displayCount = mesh.levels[L - 1].vertexCount;
+    this.modelCount = mesh.levels[L - 1].vertexCount;
+    this.toModel = mesh.toMeshVertex;
+    this.displayCount = this.toModel ? this.toModel.length : this.modelCount;
     this.levelCount = mesh.levels[def.level].vertexCount;
-    this.u = new Float64Array(3 * this.displayCount);
+    this.u = new Float64Array(3 * this.modelCount);
     this.freeIndex = new Int32Array(this.levelCount).fill(-1);
     for (let i = 0; i < def.freeIds.length; i++) this.freeIndex[def.freeIds[i]] = i;
     for (let l = def.level + 1; l < L; l++) {
@@ -51,17 +60,20 @@ export class DisplacementField {
     }
   }
 
-  /** positions = rest + scale·u (both (V_L·3)); returns max |u| in m. */
+  /**
+   * positions = rest + scale·u[toModel] (both (V_R·3), display vertices); returns max |u| in m.
+   */
   apply(rest: Float32Array, positions: Float32Array, scale = 1): number {
     let max2 = 0;
-    const u = this.u;
+    const u = this.u, map = this.toModel;
     for (let k = 0; k < this.displayCount; k++) {
-      const x = u[3 * k], y = u[3 * k + 1], z = u[3 * k + 2];
+      const m = map ? map[k] : k;
+      const x = u[3 * m], y = u[3 * m + 1], z = u[3 * m + 2];
       positions[3 * k] = rest[3 * k] + scale * x;
       positions[3 * k + 1] = rest[3 * k + 1] + scale * y;
       positions[3 * k + 2] = rest[3 * k + 2] + scale * z;
-      const m = x * x + y * y + z * z;
-      if (m > max2) max2 = m;
+      const q = x * x + y * y + z * z;
+      if (q > max2) max2 = q;
     }
     return Math.sqrt(max2);
   }
