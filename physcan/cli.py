@@ -54,7 +54,7 @@ def scan(obj: str = typer.Argument(..., metavar="OBJECT", help="tiger, pot, or a
          base_vertices: int = typer.Option(150, "--base-vertices", min=20, help="vertices of the base (level-0) mesh"),
          geometry: Optional[str] = typer.Option(None, "--geometry",
                                                 help="simplified-truth or reconstructed (range scans + colour images → Poisson, paper §4); default: reconstructed for the tiger, simplified-truth otherwise"),
-         texture: bool = typer.Option(False, "--texture", help="pack the texture atlas (reconstructed geometry; the viewer cannot poke split-vertex meshes yet)"),
+         texture: bool = typer.Option(True, "--texture/--no-texture", help="pack the texture atlas from the colour images (reconstructed geometry)"),
          as_json: bool = typer.Option(False, "--json", help="print a JSON summary instead of progress bars")):
     """Plan, acquire on the virtual facility, estimate, and write OBJECT.glb plus its scan bundle."""
     from .facility.objects.registry import get_object
@@ -84,7 +84,7 @@ def scan(obj: str = typer.Argument(..., metavar="OBJECT", help="tiger, pot, or a
 @app.command()
 def fit(bundle: Path = typer.Argument(..., help="scan bundle directory or .zip"),
         out: Path = typer.Option(..., "--out", help="the behavior model to write (.glb)"),
-        texture: bool = typer.Option(False, "--texture", help="pack the texture atlas when the bundle has colour images"),
+        texture: bool = typer.Option(True, "--texture/--no-texture", help="pack the texture atlas when the bundle has colour images"),
         as_json: bool = typer.Option(False, "--json", help="print the model summary as JSON")):
     """Estimate a behavior model from any scan bundle (virtual or a real rig's)."""
     from .bundle import bundle_hash, read_bundle

@@ -182,13 +182,13 @@ def acquire_bundle(obj, *, seed: int = 0, modalities=None, levels: int = DEFAULT
 
 
 def fit_bundle(bundle: ScanBundle, *, stage=None, bundle_id: dict | None = None,
-               texture: bool = False) -> BehaviorModel:
+               texture: bool = True) -> BehaviorModel:
     """Estimate a BehaviorModel from a scan bundle (any rig's); reads no truth.
 
     ``bundle_id`` (e.g. ``{"name": ..., "sha256": ...}``) is recorded in the provenance.
     With colour images in the bundle, vertex colours are projected from them (paper §4,
-    texture mapping); ``texture=True`` also packs the per-corner texture atlas into the
-    model (the web viewer cannot yet interact with such split-vertex meshes).
+    texture mapping) and, with ``texture`` (the default), the per-corner texture atlas is
+    packed into the model too.
     """
     import dataclasses
 
@@ -228,7 +228,7 @@ class ScanResult:
 
 def scan_object(obj, out_dir, *, seed: int = 0, modalities=None, levels: int = DEFAULTS["levels"],
                 base_vertices: int = DEFAULTS["base_vertices"], plan_options: dict | None = None,
-                geometry: str | None = None, texture: bool = False, stage=None) -> ScanResult:
+                geometry: str | None = None, texture: bool = True, stage=None) -> ScanResult:
     """Scan ``obj`` into ``out_dir/NAME.bundle/`` and ``out_dir/NAME.glb``.
 
     The model is fitted from the bundle as read back from disk, exactly as

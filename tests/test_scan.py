@@ -71,4 +71,5 @@ def test_reconstructed_geometry_stores_scans_and_images_and_colours_the_model(tm
     assert bundle.manifest["geometry"]["range_scans"] and bundle.manifest["geometry"]["images"]
     model = read_model(result.model_path)
     assert model.mesh.source == "reconstructed"
-    assert model.mesh.vertex_colors is not None and model.mesh.corner_uv is None
+    assert model.mesh.vertex_colors is not None
+    assert model.mesh.corner_uv is not None and model.mesh.texture_png.startswith(b"\x89PNG")
