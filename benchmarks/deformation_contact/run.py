@@ -1,8 +1,8 @@
 """Haptic contact-step speed (issue 4, "Rendering"; James & Pai's capacitance matrix).
 
 Side by side in one run, BLAS pinned to one thread (threadpoolctl) and the garbage
-collector paused inside timed loops: the incremental solver (``step_contact``, force only)
-vs refactoring the capacitance matrix at every active-set change (``RefactorSolver``) vs
+collector paused inside timed loops: the incremental solver (``step_contact``, force only;
+numpy backend, and the compiled ``backend="c"`` step of _contact_kernel.c as "C") vs refactoring the capacitance matrix at every active-set change (``RefactorSolver``) vs
 the full FEM with the same contact constraints (scikit-fem, K factorised once; on the
 model that has an FEM, ``--fem-steps`` steps per |S| since one step takes 0.1–1 s).
 Force-step latency median / p99 over ``--steps`` steps of a probe sliding 4 cm over the
@@ -88,7 +88,17 @@ def calibrate_radius(st, path, depth, target):
     return float(hi)
 
 
-def time_case(st, path, radius, depth, fem=None, fem_steps=0):
+def init_state(gf, mesh, backend):
+    """A state with ``max_contacts=160`` on ``backend``; None for "c" if that contact.py (or
+    this machine) has no compiled step."""
+    try:
+        st = init_contact(gf, mesh, max_contacts=160, backend=backend)
+    except TypeError:                       # an older contact.py (--contact-file): numpy only
+        return None if backend == "c" else init_contact(gf, mesh, max_contacts=160)
+    return st if st.backend == backend else None
+
+
+def time_case(st, path, radius, depth, fem=None, fem_steps=0, stc=None):
     reset(st, radius)
     ref = RefactorSolver(st)
     P = probe_centres(*path, radius, depth * radius)
@@ -97,7 +107,9 @@ def time_case(st, path, radius, depth, fem=None, fem_steps=0):
     t_ref = np.empty(T)
     F = np.empty((T, 3))
     sizes = np.empty(T, dtype=int)
-    dF = 0.0
+    dF = dFc = 0.0
+    t_c = np.full(T, np.nan)
+    same_S = True
     clock = time.perf_counter_ns
     gc.disable()
     try:
@@ -107,6 +119,14 @@ def time_case(st, path, radius, depth, fem=None, fem_steps=0):
             t_inc[t] = clock() - a
             F[t] = st.force
             sizes[t] = st.s
+        if stc is not None:
+            reset(stc, radius)
+            for t in range(T):
+                a = clock()
+                step_contact(stc, P[t], displacement=False)
+                t_c[t] = clock() - a
+                dFc = max(dFc, float(np.abs(stc.force - F[t]).max()))
+                same_S &= stc.s == sizes[t]
         for t in range(T):
             a = clock()
             f = ref.step(P[t])  # reads the model arrays of st only
@@ -129,7 +149,11 @@ def time_case(st, path, radius, depth, fem=None, fem_steps=0):
            "inc_us": [x * NS * 1e6 for x in _pct(t_inc)], "ref_us": [x * NS * 1e6 for x in _pct(t_ref)],
            "u_us": [x * NS * 1e6 for x in _pct(t_u)], "max_force_N": float(np.abs(F).max()),
            "refactor_vs_incremental_max_dF_N": dF, "_S": sizes, "_ti": t_inc * NS * 1e6,
-           "_tr": t_ref * NS * 1e6, "_fs": None}
+           "_tr": t_ref * NS * 1e6, "_fs": None, "_tc": t_c * NS * 1e6}
+    if stc is not None:
+        row["c_us"] = [x * NS * 1e6 for x in _pct(t_c)]
+        row["c_vs_numpy_max_dF_N"] = dFc
+        row["c_same_S_sizes"] = bool(same_S)
     if fem is not None and fem_steps:
         picks = np.linspace(T // 10, T - 1, fem_steps).astype(int)
         t_fem, err, fs = [], 0.0, []
@@ -161,6 +185,7 @@ def binned(rows):
     S = np.concatenate([r.pop("_S") for r in rows])
     ti = np.concatenate([r.pop("_ti") for r in rows])
     tr = np.concatenate([r.pop("_tr") for r in rows])
+    tc = np.concatenate([r.pop("_tc") for r in rows])
     fs = np.concatenate([r.pop("_fs") for r in rows]) if rows[0].get("_fs") is not None else None
     ft = np.concatenate([r.pop("_ft") for r in rows]) if fs is not None else None
     out = []
@@ -169,6 +194,8 @@ def binned(rows):
         if not m.any():
             continue
         b = {"S": [lo, hi], "steps": int(m.sum()), "inc_us": list(_pct(ti[m])), "ref_us": list(_pct(tr[m]))}
+        if not np.isnan(tc[m]).any():
+            b["c_us"] = list(_pct(tc[m]))
         if fs is not None:
             mf = (fs >= lo) & (fs <= hi)
             if mf.any():
@@ -209,14 +236,17 @@ def main():
                 gf, fem = synthetic_gf(mesh, 3, k1 * mean_edge(mesh, 3) / h1, keep=5000, near=mid), None
             n = len(gf.free_ids)
             h = mean_edge(mesh, gf.level)
-            st = init_contact(gf, mesh, max_contacts=160)
+            st = init_state(gf, mesh, "numpy")
+            stc = init_state(gf, mesh, "c")
             rows = []
             for rel in args.radii:
-                row = time_case(st, path, rel * h, DEPTH, fem, args.fem_steps)
+                row = time_case(st, path, rel * h, DEPTH, fem, args.fem_steps, stc)
                 row["radius_over_edge"] = rel
                 rows.append(row)
                 print(f"  {name} n={n} R={rel}h: |S| median {row['S_median']:.0f}, "
-                      f"{row['inc_us'][0]:.1f}/{row['inc_us'][1]:.1f} µs [{time.time() - t0:.0f} s]", flush=True)
+                      f"{row['inc_us'][0]:.1f}/{row['inc_us'][1]:.1f} µs"
+                      + (f", C {row['c_us'][0]:.1f}/{row['c_us'][1]:.1f} µs" if "c_us" in row else "")
+                      + f" [{time.time() - t0:.0f} s]", flush=True)
             results["models"][name] = {"free_vertices": n, "level": gf.level, "source": gf.diagnostics["source"],
                                        "mean_edge_m": h, "bins": binned(rows), "radii": rows}
     results["wall_s"] = time.time() - t0
@@ -229,28 +259,33 @@ def main():
     print(f"\nwrote {out} ({results['wall_s']:.0f} s)")
 
 
+def _c(row):
+    return f"{row['c_us'][0]:.1f} / {row['c_us'][1]:.1f}" if "c_us" in row else "—"
+
+
 def print_table(res):
     print("\nForce step latency by actual |S| (all steps of all probe radii pooled):\n")
-    print("| model | n free | \\|S\\| | steps | incremental µs med / p99 | refactor µs med / p99 | "
+    print("| model | n free | \\|S\\| | steps | incremental µs med / p99 | C µs med / p99 | refactor µs med / p99 | "
           "FEM ms med / p99 (steps) | FEM / incr. (median) |")
-    print("|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|")
     for name, m in res["models"].items():
         for b in m["bins"]:
             fem = f"{b['fem_ms'][0]:.1f} / {b['fem_ms'][1]:.1f} ({b['fem_steps']})" if "fem_ms" in b else "—"
             sp_ = f"{b['speedup_vs_fem_median']:.0f}×" if "fem_ms" in b else "—"
             lo, hi = b["S"]
             print(f"| {name} | {m['free_vertices']} | {lo if lo == hi else f'{lo}–{hi}'} | {b['steps']} | "
-                  f"{b['inc_us'][0]:.1f} / {b['inc_us'][1]:.1f} | {b['ref_us'][0]:.1f} / {b['ref_us'][1]:.1f} | {fem} | {sp_} |")
+                  f"{b['inc_us'][0]:.1f} / {b['inc_us'][1]:.1f} | {_c(b)} | {b['ref_us'][0]:.1f} / {b['ref_us'][1]:.1f} | {fem} | {sp_} |")
     print("\nPer probe radius (global deformation u = U_:S p_S timed at the step's final S):\n")
-    print("| model | R / edge | \\|S\\| median (min–max) | incr. µs med / p99 | u µs med / p99 | "
-          "max \\|F\\| (N) | max ΔF refactor (N) | FEM rel ΔF |")
-    print("|---|---|---|---|---|---|---|---|")
+    print("| model | R / edge | \\|S\\| median (min–max) | incr. µs med / p99 | C µs med / p99 | u µs med / p99 | "
+          "max \\|F\\| (N) | max ΔF refactor (N) | max ΔF C (N) | FEM rel ΔF |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     for name, m in res["models"].items():
         for r in m["radii"]:
             fe = f"{r['fem_vs_incremental_rel_dF']:.1e}" if "fem_vs_incremental_rel_dF" in r else "—"
             print(f"| {name} | {r['radius_over_edge']} | {r['S_median']:.0f} ({r['S_min']}–{r['S_max']}) | "
-                  f"{r['inc_us'][0]:.1f} / {r['inc_us'][1]:.1f} | {r['u_us'][0]:.1f} / {r['u_us'][1]:.1f} | "
-                  f"{r['max_force_N']:.2e} | {r['refactor_vs_incremental_max_dF_N']:.1e} | {fe} |")
+                  f"{r['inc_us'][0]:.1f} / {r['inc_us'][1]:.1f} | {_c(r)} | {r['u_us'][0]:.1f} / {r['u_us'][1]:.1f} | "
+                  f"{r['max_force_N']:.2e} | {r['refactor_vs_incremental_max_dF_N']:.1e} | "
+                  f"{r.get('c_vs_numpy_max_dF_N', float('nan')):.1e} | {fe} |")
 
 
 if __name__ == "__main__":

@@ -17,13 +17,17 @@ Limits: linear elastostatics, valid for displacements under ~15 % of the diamete
 """
 from __future__ import annotations
 
+import ctypes
 from dataclasses import dataclass
 
 import numpy as np
 from threadpoolctl import threadpool_limits
 
 from ..geometry.model import MultiresMesh
+from .kernel import kernel_context, kernel_step, load_kernel
 from .model import GreensFunction
+
+BACKENDS = ("auto", "c", "numpy")
 
 
 @dataclass(eq=False)
@@ -77,22 +81,33 @@ class ContactState:
     X0: np.ndarray
     NAS: np.ndarray
     saturated: bool = False
+    backend: str = "numpy"          # "c": step_contact runs kernel.py's compiled step
+    kern: object = None
+    ctx: object = None              # the kernel's view of the arrays above (keeps them alive)
+    ctx_addr: int = 0
+    probe: np.ndarray | None = None
+    probe_addr: int = 0
 
 
 def init_contact(gf: GreensFunction, mesh: MultiresMesh, *, radius: float | None = None,
-                 max_contacts: int = 64) -> ContactState:
+                 max_contacts: int = 64, backend: str = "auto") -> ContactState:
     """A contact state for ``gf`` on ``mesh`` with nothing touching.
 
     Parameters
     ----------
     radius : m, probe sphere (pressure mask) radius; default 1.5 × the level's mean edge
     max_contacts : preallocated largest |S|
+    backend : "c" the compiled step (``kernel.py``; same active sets and forces as numpy to
+        rounding), "numpy" the reference, "auto" (default) c if it can be built, else numpy
 
     Raises
     ------
     ValueError
-        On a non-finite U, a non-positive radius or max_contacts < 1, or a gf level not in mesh.
+        On a non-finite U, a non-positive radius or max_contacts < 1, a gf level not in mesh,
+        an unknown backend, or backend="c" without a usable compiled kernel.
     """
+    if backend not in BACKENDS:
+        raise ValueError(f"backend={backend!r}; allowed: {', '.join(BACKENDS)}")
     if not 0 <= gf.level < mesh.levels:
         raise ValueError(f"gf.level={gf.level}; the mesh has levels 0…{mesh.levels - 1}")
     U = np.asarray(gf.U, dtype=np.float64)
@@ -116,17 +131,26 @@ def init_contact(gf: GreensFunction, mesh: MultiresMesh, *, radius: float | None
     smax = int(min(max_contacts, n))
     X0 = X.mean(axis=0)
     z = lambda *sh: np.zeros(sh)
-    return ContactState(X=X, N=N, A=np.asarray(gf.vertex_areas, dtype=np.float64), Cn=Cn,
-                        CnR=np.asfortranarray(Cn.T), W=W,
-                        radius=float(radius), smax=smax, S=np.zeros(smax, dtype=np.int64), s=0,
-                        Cinv=z(smax, smax), lam=z(smax), target=z(smax), force=z(3), u=z(3 * n),
-                        Gn=np.zeros((n, smax), order="F"), GnR=np.zeros((n, smax), order="F"), Gu=np.zeros((3 * n, smax), order="F"),
-                        Xc=np.ascontiguousarray(X.T), Nc=np.ascontiguousarray(N.T),
-                        D=z(3, n), tmp=z(n), r2=z(n), b=z(n), disc=z(n), tlo=z(n), thi=z(n),
-                        z=z(n), pen=z(n), w=z(smax), y=z(smax), outer=z(smax, smax),
-                        in_S=np.zeros(n, dtype=bool), mask=np.zeros(n, dtype=bool),
-                        col_n=z(n), col_3n=z(3 * n), row=z(smax),
-                        P5=_probe_test_matrix(X - X0, N), q5=z(5), g=z(2 * n), X0=X0, NAS=z(smax, 3))
+    kern = load_kernel() if backend != "numpy" else None
+    if backend == "c" and kern is None:
+        raise ValueError('backend="c": the compiled contact kernel is unavailable (see the warning '
+                         'or PHYSCAN_NO_KERNEL); use backend="auto" or "numpy"')
+    st = ContactState(X=X, N=N, A=np.ascontiguousarray(gf.vertex_areas, dtype=np.float64), Cn=Cn,
+                      CnR=np.asfortranarray(Cn.T), W=W,
+                      radius=float(radius), smax=smax, S=np.zeros(smax, dtype=np.int64), s=0,
+                      Cinv=z(smax, smax), lam=z(smax), target=z(smax), force=z(3), u=z(3 * n),
+                      Gn=np.zeros((n, smax), order="F"), GnR=np.zeros((n, smax), order="F"), Gu=np.zeros((3 * n, smax), order="F"),
+                      Xc=np.ascontiguousarray(X.T), Nc=np.ascontiguousarray(N.T),
+                      D=z(3, n), tmp=z(n), r2=z(n), b=z(n), disc=z(n), tlo=z(n), thi=z(n),
+                      z=z(n), pen=z(n), w=z(smax), y=z(smax), outer=z(smax, smax),
+                      in_S=np.zeros(n, dtype=bool), mask=np.zeros(n, dtype=bool),
+                      col_n=z(n), col_3n=z(3 * n), row=z(smax),
+                      P5=_probe_test_matrix(X - X0, N), q5=z(5), g=z(2 * n), X0=X0, NAS=z(smax, 3))
+    if kern is not None:
+        st.ctx, st.probe = kernel_context(st)
+        st.backend, st.kern = "c", kern
+        st.ctx_addr, st.probe_addr = ctypes.addressof(st.ctx), st.probe.ctypes.data
+    return st
 
 
 def _probe_test_matrix(Xr: np.ndarray, N: np.ndarray) -> np.ndarray:
@@ -217,8 +241,11 @@ def step_contact(st: ContactState, probe_position, *, displacement: bool = True,
     disc = b² − |X_i − q|² + R² > 0, b = (X_i − q)·n_i; it penetrates once its normal
     displacement z_i = (C λ)_i passes tlo (and not thi). The Python call count per step is
     what costs at small |S|, so the geometry is one product with ``st.P5`` and the tests
-    are a handful of whole-array operations.
+    are a handful of whole-array operations. With ``st.backend == "c"`` the whole step runs
+    in ``_contact_kernel.c`` (scratch ``st.mask``, ``st.g``, ``st.q5`` then stay unused).
     """
+    if st.backend == "c":
+        return kernel_step(st, probe_position, displacement, max_changes)
     q5, g, n = st.q5, st.g, len(st.tmp)
     np.subtract(probe_position, st.X0, out=q5[:3])
     q5[3] = 1.0

@@ -5,7 +5,7 @@ shared library cached under ``$PHYSCAN_CACHE`` (default ``$XDG_CACHE_HOME/physca
 ``~/.cache/physcan``), named by a hash of the source, compiler, flags and CPU (``-march=native``
 code must not be reused on another CPU). The library is written to a temporary file and
 renamed into place, so concurrent first uses never load a half-written file. It is loaded with
-ctypes. Without a working compiler ``load_kernel()`` returns None and warns once; the numpy
+ctypes (the generic build/load code is ``physcan.ckernel``). Without a working compiler ``load_kernel()`` returns None and warns once; the numpy
 path in ``synth.py`` is then used (it is also the reference the kernel is tested against).
 
 Set ``PHYSCAN_NO_KERNEL=1`` to disable the kernel. ``kernel_state`` and ``kernel_block`` are
@@ -14,19 +14,14 @@ the compiled path of ``synth.init_synth`` / ``synth.synth_block``.
 from __future__ import annotations
 
 import ctypes
-import hashlib
-import os
-import platform
-import shutil
-import subprocess
-import tempfile
-import warnings
+import shutil  # noqa: F401  (kept: callers patch kernel.shutil.which)
 from pathlib import Path
 
 import numpy as np
 
+from ..ckernel import cache_dir, load_compiled  # noqa: F401  (cache_dir: public here too)
+
 _SRC = Path(__file__).with_name("_modal_kernel.c")
-_FLAG_SETS = (["-O3", "-march=native", "-fPIC", "-shared"], ["-O3", "-fPIC", "-shared"])
 _cache: dict = {}
 
 
@@ -48,77 +43,12 @@ class ModalKernel:
         self._lib = lib
 
 
-def _cpu_key() -> str:
-    try:
-        txt = Path("/proc/cpuinfo").read_text()
-        lines = [ln for ln in txt.splitlines() if ln.startswith(("flags", "model name", "Features"))]
-        return "\n".join(sorted(set(lines)))
-    except OSError:
-        return platform.processor()
-
-
-def cache_dir() -> Path:
-    """Where compiled kernels are kept."""
-    if os.environ.get("PHYSCAN_CACHE"):
-        return Path(os.environ["PHYSCAN_CACHE"])
-    base = os.environ.get("XDG_CACHE_HOME") or str(Path.home() / ".cache")
-    return Path(base) / "physcan"
-
-
-def _compile(cc: str, src: bytes, out_dir: Path) -> Path | None:
-    errors = []
-    for flags in _FLAG_SETS:
-        key = hashlib.sha256(b"\0".join([src, cc.encode(), " ".join(flags).encode(),
-                                         platform.machine().encode(), _cpu_key().encode()]))
-        lib = out_dir / f"modal_kernel-{key.hexdigest()[:16]}.so"
-        if lib.exists():
-            return lib
-        fd, tmp = tempfile.mkstemp(suffix=".so", dir=out_dir)
-        os.close(fd)
-        try:
-            r = subprocess.run([cc, *flags, "-o", tmp, str(_SRC)], capture_output=True, text=True,
-                               timeout=120)
-            if r.returncode == 0:
-                os.replace(tmp, lib)
-                return lib
-            errors.append(r.stderr.strip()[:300])
-        except (OSError, subprocess.SubprocessError) as e:
-            errors.append(str(e))
-        finally:
-            if os.path.exists(tmp):
-                os.unlink(tmp)
-    _cache["error"] = "; ".join(errors)
-    return None
-
-
 def load_kernel() -> ModalKernel | None:
     """The compiled kernel, building it on first use; None (with one warning per process)
-    if it is disabled or cannot be built or loaded."""
-    if "kernel" in _cache:
-        return _cache["kernel"]
-    kern, why = None, ""
-    if os.environ.get("PHYSCAN_NO_KERNEL"):
-        why = "disabled by PHYSCAN_NO_KERNEL"
-    else:
-        cc = shutil.which(os.environ.get("CC", "cc")) or shutil.which("gcc") or shutil.which("clang")
-        if cc is None:
-            why = "no C compiler (cc) found"
-        else:
-            try:
-                d = cache_dir()
-                d.mkdir(parents=True, exist_ok=True)
-                lib = _compile(cc, _SRC.read_bytes(), d)
-                if lib is None:
-                    why = f"compiling {_SRC.name} failed: {_cache.get('error', '')}"
-                else:
-                    kern = ModalKernel(ctypes.CDLL(str(lib)), lib)
-            except OSError as e:
-                why = f"building or loading the kernel failed: {e}"
-    if kern is None and why != "disabled by PHYSCAN_NO_KERNEL":
-        warnings.warn(f"physcan.sound: compiled modal kernel unavailable ({why}); "
-                      "using the numpy synthesizer", RuntimeWarning, stacklevel=2)
-    _cache["kernel"] = kern
-    return kern
+    if it is disabled or cannot be built or loaded (``physcan.ckernel.load_compiled``)."""
+    return load_compiled(_SRC, "modal_kernel", _cache, ModalKernel,
+                         lambda why: f"physcan.sound: compiled modal kernel unavailable ({why}); "
+                                     "using the numpy synthesizer")
 
 
 def _pole_minus_one(d: np.ndarray, f: np.ndarray, fs: float) -> np.ndarray:

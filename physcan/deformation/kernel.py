@@ -1,0 +1,79 @@
+"""Loader for the compiled contact force step (``_contact_kernel.c``), no build dependencies.
+
+Built and cached by ``physcan.ckernel`` (system C compiler, ``~/.cache/physcan``, keyed by a
+hash of source, compiler, flags and CPU; ``PHYSCAN_NO_KERNEL=1`` disables it). Without a
+compiler ``load_kernel()`` returns None and warns once, and ``init_contact(backend="auto")``
+uses the numpy step of ``contact.py``, which is also the reference the kernel is tested
+against. The kernel works on the state's own arrays through their addresses, taken once in
+``kernel_context``: a ContactState's arrays must not be replaced (they are only mutated).
+"""
+from __future__ import annotations
+
+import ctypes
+from pathlib import Path
+
+import numpy as np
+
+from ..ckernel import load_compiled
+
+_SRC = Path(__file__).with_name("_contact_kernel.c")
+_cache: dict = {}
+_PTRS = ("X0", "P5", "A", "N", "Cn", "CnR", "W", "S", "in_S", "Cinv", "lam", "target", "force", "u",
+         "Gn", "GnR", "Gu", "NAS", "disc", "tlo", "thi", "z", "pen", "w", "y", "row")
+_FORTRAN = ("Cn", "CnR", "W", "Gn", "GnR", "Gu")
+_DTYPE = {"S": np.int64, "in_S": np.bool_}
+
+
+class _Ctx(ctypes.Structure):
+    _fields_ = [("n", ctypes.c_int64), ("smax", ctypes.c_int64)] + [(f, ctypes.c_void_p) for f in _PTRS]
+
+
+class ContactKernel:
+    """The loaded kernel: ``step(ctx, probe, radius, s, saturated, displacement, max_changes)
+    → 2 s' + saturated'`` with ctx and probe raw addresses. See ``_contact_kernel.c``."""
+
+    def __init__(self, lib: ctypes.CDLL, path: Path):
+        self.path = path
+        f = lib.contact_step
+        f.restype = ctypes.c_int64
+        f.argtypes = [ctypes.c_void_p, ctypes.c_void_p, ctypes.c_double, ctypes.c_int64,
+                      ctypes.c_int, ctypes.c_int, ctypes.c_int]
+        self.step = f
+        self._lib = lib
+
+
+def load_kernel() -> ContactKernel | None:
+    """The compiled contact kernel, built on first use; None (one warning per process) if it
+    is disabled or cannot be built or loaded."""
+    return load_compiled(_SRC, "contact_kernel", _cache, ContactKernel,
+                         lambda why: f"physcan.deformation: compiled contact kernel unavailable "
+                                     f"({why}); using the numpy contact step")
+
+
+def kernel_context(st) -> tuple[_Ctx, np.ndarray]:
+    """The C view of ContactState ``st`` (its array addresses) and a (3,) probe buffer.
+
+    Raises
+    ------
+    ValueError
+        If an array of ``st`` is not float64 (S: int64, in_S: bool) in the layout the kernel
+        reads (see ``_contact_kernel.c``).
+    """
+    for name in _PTRS:
+        a = getattr(st, name)
+        ok = a.flags.f_contiguous if name in _FORTRAN else a.flags.c_contiguous
+        if a.dtype != _DTYPE.get(name, np.float64) or not ok:
+            raise ValueError(f"ContactState.{name}: dtype {a.dtype}, "
+                             f"{'F' if name in _FORTRAN else 'C'}-contiguous={ok}; the kernel needs "
+                             f"{np.dtype(_DTYPE.get(name, np.float64))} in that layout")
+    ctx = _Ctx(len(st.X), st.smax, *(getattr(st, f).ctypes.data for f in _PTRS))
+    return ctx, np.zeros(3)
+
+
+def kernel_step(st, probe_position, displacement: bool, max_changes: int) -> np.ndarray:
+    """``step_contact`` on the compiled path (``st.backend == "c"``)."""
+    np.copyto(st.probe, probe_position, casting="unsafe")
+    r = st.kern.step(st.ctx_addr, st.probe_addr, st.radius, st.s, st.saturated, displacement, max_changes)
+    st.s = r >> 1
+    st.saturated = bool(r & 1)
+    return st.force
