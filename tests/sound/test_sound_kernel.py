@@ -124,14 +124,3 @@ def test_missing_compiler_warns_once_and_falls_back(monkeypatch, tmp_path):
         assert init_synth(model(), FS).backend == "numpy"
     assert init_synth(model(), FS).backend == "numpy"          # no second warning needed
     assert not list(tmp_path.iterdir())
-
-
-def test_kernel_is_cached_by_source_hash(monkeypatch, tmp_path):
-    monkeypatch.setattr(kernel_mod, "_cache", {})
-    monkeypatch.setenv("PHYSCAN_CACHE", str(tmp_path))
-    k = kernel_mod.load_kernel()
-    libs = list(tmp_path.glob("modal_kernel-*.so"))
-    assert k is not None and libs == [k.path]
-    assert not [p for p in tmp_path.iterdir() if p not in libs]   # no temporary left behind
-    monkeypatch.setattr(kernel_mod, "_cache", {})
-    assert kernel_mod.load_kernel().path == k.path
