@@ -29,6 +29,18 @@ RUB_ABS_TOL = 1e-12      # μ_e: the same float64 arithmetic in the same order
 DOCS_IMG = Path(__file__).parents[2] / "docs" / "img"
 
 
+def _drag_across_view(page, steps: int) -> None:
+    """Press near the view's centre and drag diagonally (mouse left down), as a person rubs."""
+    box = page.locator("#view").bounding_box()
+    cx, cy = box["x"] + box["width"] * 0.5, box["y"] + box["height"] * 0.45
+    page.mouse.move(cx, cy)
+    page.mouse.down()
+    for k in range(steps):
+        page.mouse.move(cx + 6 * k, cy + 3 * k)
+        page.wait_for_timeout(20)
+    page.wait_for_timeout(150)
+
+
 def f64(b64: str) -> np.ndarray:
     return np.frombuffer(base64.b64decode(b64), dtype=np.float64)
 
@@ -148,14 +160,7 @@ def test_poke_and_rub_screens(full_viewer, artifacts):
     page.screenshot(path=str(artifacts / "poke.png"))
     page.click("button[data-mode=rub]")
     page.evaluate("physcan.setOverlay('friction')")
-    box = page.locator("#view").bounding_box()
-    cx, cy = box["x"] + box["width"] * 0.5, box["y"] + box["height"] * 0.45
-    page.mouse.move(cx, cy)
-    page.mouse.down()
-    for k in range(12):
-        page.mouse.move(cx + 6 * k, cy + 3 * k)
-        page.wait_for_timeout(20)
-    page.wait_for_timeout(150)
+    _drag_across_view(page, steps=12)
     text = page.inner_text("#readout")
     page.screenshot(path=str(artifacts / "rub.png"))
     page.mouse.up()
@@ -306,14 +311,7 @@ def test_textured_tap_and_rub_pick_model_vertices(textured_viewer, full_viewer):
     # a live rub on the textured surface reads μ_e through the mapped ids
     page = textured_viewer.page
     page.click("button[data-mode=rub]")
-    box = page.locator("#view").bounding_box()
-    cx, cy = box["x"] + box["width"] * 0.5, box["y"] + box["height"] * 0.45
-    page.mouse.move(cx, cy)
-    page.mouse.down()
-    for k in range(8):
-        page.mouse.move(cx + 6 * k, cy + 3 * k)
-        page.wait_for_timeout(20)
-    page.wait_for_timeout(150)
+    _drag_across_view(page, steps=8)
     text = page.inner_text("#readout")
     page.mouse.up()
     assert "μ_e" in text and "friction" in text

@@ -81,8 +81,10 @@ export class VertexGraph {
     return n;
   }
 
-  /** As `normals`, into a caller's array (no allocation: safe in the frame loop). */
-  static normalsInto(vertices: ArrayLike<number>, faces: Uint32Array, count: number, n: Float32Array): void {
+  /** As `normals`, into a caller's array (no allocation: safe in the frame loop); a float64
+   * target gives the contact solver MultiresMesh.vertex_normals to float64 precision. */
+  static normalsInto(vertices: ArrayLike<number>, faces: ArrayLike<number>, count: number,
+    n: Float32Array | Float64Array): void {
     n.fill(0, 0, 3 * count);
     for (let f = 0; f < faces.length; f += 3) {
       const a = 3 * faces[f], b = 3 * faces[f + 1], c = 3 * faces[f + 2];

@@ -1,3 +1,4 @@
+import { VertexGraph } from '../model/VertexGraph';
 import type { DeformationData, MeshData } from '../model/BehaviorData';
 
 /**
@@ -98,19 +99,7 @@ export class ContactSolver {
   /** Area-weighted unit normals (float64) of a level, as MultiresMesh.vertex_normals. */
   static levelNormals(V: Float32Array, F: Uint32Array, count: number): Float64Array {
     const n = new Float64Array(3 * count);
-    for (let f = 0; f < F.length; f += 3) {
-      const a = 3 * F[f], b = 3 * F[f + 1], c = 3 * F[f + 2];
-      const ux = V[b] - V[a], uy = V[b + 1] - V[a + 1], uz = V[b + 2] - V[a + 2];
-      const vx = V[c] - V[a], vy = V[c + 1] - V[a + 1], vz = V[c + 2] - V[a + 2];
-      const x = uy * vz - uz * vy, y = uz * vx - ux * vz, z = ux * vy - uy * vx;
-      n[a] += x; n[a + 1] += y; n[a + 2] += z;
-      n[b] += x; n[b + 1] += y; n[b + 2] += z;
-      n[c] += x; n[c + 1] += y; n[c + 2] += z;
-    }
-    for (let v = 0; v < 3 * count; v += 3) {
-      const l = Math.max(Math.sqrt(n[v] * n[v] + n[v + 1] * n[v + 1] + n[v + 2] * n[v + 2]), 1e-30);
-      n[v] /= l; n[v + 1] /= l; n[v + 2] /= l;
-    }
+    VertexGraph.normalsInto(V, F, count, n);
     return n;
   }
 
