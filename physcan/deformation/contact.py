@@ -6,8 +6,8 @@ presses the free surface. Contact vertices S get frictionless normal constraints
 n_iᵀ u_i = t_i (t_i < 0: the inward move that puts vertex i on the sphere); with normal
 tractions p_i = λ_i n_i (Pa) the constrained system is the capacitance system
 C λ = t, C_ij = n_iᵀ U_ij n_j, and every displacement is u = U_:S (n λ)_S. S changes by one
-vertex at a time, with the inverse of C grown by a bordered (Sherman–Morrison–Woodbury)
-update and shrunk by the matching downdate, O(|S|²) each, never refactored.
+vertex at a time, with the inverse of C grown by a bordered (Sherman–Morrison–Woodbury,
+``capacitance.py``) update and shrunk by the matching downdate, O(|S|²) each, never refactored.
 
 State/step contract (JAX-MD style): ``init_contact`` → ``ContactState``; ``step_contact``
 mutates the state's preallocated buffers only, allocates no arrays and never raises. The
@@ -24,6 +24,7 @@ import numpy as np
 from threadpoolctl import threadpool_limits
 
 from ..geometry.model import MultiresMesh
+from .capacitance import add_contact, remove_contact
 from .kernel import kernel_context, kernel_step, load_kernel
 from .model import GreensFunction
 
@@ -167,68 +168,6 @@ def _probe_test_matrix(Xr: np.ndarray, N: np.ndarray) -> np.ndarray:
     return P
 
 
-def _add(st: ContactState, i: int) -> None:
-    """Bordered growth of C⁻¹ by vertex i (Schur complement of the new diagonal).
-
-    C is not symmetric in general (C_ij A_i is: reciprocity), so row and column differ:
-    C' = [[C, b], [cᵀ, d]], w = C⁻¹ b, yᵀ = cᵀ C⁻¹, σ = d − cᵀ w,
-    C'⁻¹ = [[C⁻¹ + w yᵀ/σ, −w/σ], [−yᵀ/σ, 1/σ]].
-    """
-    s = st.s
-    if s >= st.smax:
-        st.saturated = True
-        return
-    w, y = st.w[:s], st.y[:s]
-    if s:
-        bcol = st.GnR[i, :s]                      # C[S_k, i]
-        crow = st.Gn[i, :s]                       # C[i, S_k]
-        np.dot(st.Cinv[:s, :s], bcol, out=w)
-        np.dot(crow, st.Cinv[:s, :s], out=y)
-        sch = st.Cn[i, i] - float(np.dot(crow, w))
-    else:
-        sch = st.Cn[i, i]
-    if not sch > 0:
-        return                                    # dependent constraint: skip, never throw
-    if s:
-        o = st.outer[:s, :s]
-        np.outer(w, y, out=o)
-        o /= sch
-        st.Cinv[:s, :s] += o
-        np.multiply(w, -1.0 / sch, out=st.Cinv[:s, s])
-        np.multiply(y, -1.0 / sch, out=st.Cinv[s, :s])
-    st.Cinv[s, s] = 1.0 / sch
-    st.S[s] = i
-    st.Gn[:, s] = st.Cn[:, i]
-    st.GnR[:, s] = st.CnR[:, i]
-    st.Gu[:, s] = st.W[:, i]
-    np.multiply(st.N[i], -st.A[i], out=st.NAS[s])
-    st.in_S[i] = True
-    st.s = s + 1
-
-
-def _remove(st: ContactState, k: int) -> None:
-    """Drop the k-th active vertex: C⁻¹ ← C⁻¹ − e fᵀ / g with e, f, g the k-th column, row
-    and diagonal of C⁻¹ (this zeroes row and column k), then move the last slot into k."""
-    last = st.s - 1
-    s = st.s
-    g = st.Cinv[k, k]
-    if last:
-        o = st.outer[:s, :s]
-        np.outer(st.Cinv[:s, k], st.Cinv[k, :s], out=o)
-        o /= g
-        st.Cinv[:s, :s] -= o
-    st.in_S[st.S[k]] = False
-    if k != last:
-        st.S[k] = st.S[last]
-        st.Cinv[k, :s] = st.Cinv[last, :s]
-        st.Cinv[:s, k] = st.Cinv[:s, last]
-        st.Gn[:, k] = st.Gn[:, last]
-        st.GnR[:, k] = st.GnR[:, last]
-        st.Gu[:, k] = st.Gu[:, last]
-        st.NAS[k] = st.NAS[last]
-    st.s = last
-
-
 def step_contact(st: ContactState, probe_position, *, displacement: bool = True,
                  max_changes: int = 8) -> np.ndarray:
     """One haptic step: probe centre (3,) m → force (3,) N on the probe (``st.force``).
@@ -268,7 +207,7 @@ def step_contact(st: ContactState, probe_position, *, displacement: bool = True,
             np.take(disc, st.S[:s], out=st.row[:s], mode="clip")
             k = int(st.row[:s].argmin())
             if st.row[k] <= 0.0:              # its normal line misses the sphere: released
-                _remove(st, k)
+                remove_contact(st, k)
                 fresh = False
                 continue
             np.take(tlo, st.S[:s], out=st.target[:s], mode="clip")
@@ -276,7 +215,7 @@ def step_contact(st: ContactState, probe_position, *, displacement: bool = True,
             fresh = True
             k = int(lam.argmax())
             if lam[k] > 0.0:
-                _remove(st, k)
+                remove_contact(st, k)
                 fresh = False
                 continue
             np.dot(st.Gn[:, :s], lam, out=z)
@@ -293,7 +232,7 @@ def step_contact(st: ContactState, probe_position, *, displacement: bool = True,
         i = int(pen.argmax())
         if pen[i] <= eps or st.saturated:
             break
-        _add(st, i)
+        add_contact(st, i)
         fresh = False
     s = st.s
     if s:

@@ -6,8 +6,8 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
 from deformation_helpers import TOL
-from physcan.deformation.contact import (_add, _remove, init_contact, run_haptic, solve_contact_direct,
-                                         step_contact)
+from physcan.deformation.capacitance import add_contact, remove_contact
+from physcan.deformation.contact import init_contact, run_haptic, solve_contact_direct, step_contact
 from physcan.facility.truth.elasticity import _expand, fem_system, hat_load_matrix
 
 TOP = 0.04                                    # the block's top face, m
@@ -60,11 +60,11 @@ def test_incremental_inverse_equals_refactoring(state):
     n = len(state.X)
     for _ in range(60):
         if state.s and (rng.random() < 0.4 or state.s >= 20):
-            _remove(state, int(rng.integers(state.s)))
+            remove_contact(state, int(rng.integers(state.s)))
         else:
             i = int(rng.integers(n))
             if not state.in_S[i]:
-                _add(state, i)
+                add_contact(state, i)
         S = state.S[:state.s]
         if state.s:
             ref = np.linalg.inv(state.Cn[np.ix_(S, S)])
