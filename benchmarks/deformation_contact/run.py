@@ -6,9 +6,9 @@ numpy backend, and the compiled ``backend="c"`` step of _contact_kernel.c as "C"
 the full FEM with the same contact constraints (scikit-fem, K factorised once; on the
 model that has an FEM, ``--fem-steps`` steps per |S| since one step takes 0.1–1 s).
 Force-step latency median / p99 over ``--steps`` steps of a probe sliding 4 cm over the
-tiger's back while pressing (5 press cycles), |S| controlled by the probe radius (bisection
-so the median |S| hits the target); and the global deformation u = U_:S p_S. Models: see
-models.py. Goals (one core): p99 ≤ 50 µs for |S| ≤ 16, ≤ 0.2 ms at |S| = 32; u of 2,000
+tiger's back while pressing (5 press cycles), |S| controlled by the probe radius: the fixed
+``--radii`` plus, for each ``--targets`` value, the radius whose median |S| hits it
+(bisection); and the global deformation u = U_:S p_S. Models: see models.py. Goals (one core): p99 ≤ 50 µs for |S| ≤ 16, ≤ 0.2 ms at |S| = 32; u of 2,000
 free vertices at |S| = 32 within 2 ms; ≥ 1,000× faster than the FEM per step.
 Prints a markdown table; JSON to benchmarks/results/deformation_contact.json.
 """
@@ -62,30 +62,30 @@ def reset(st, radius):
     return st
 
 
-def _median_s(st, path, radius, depth, steps=200):
-    """Median |S| along the path decimated to ``steps`` points, 3 steps at each (so the
-    active set converges although the probe moves farther per step)."""
+def _median_s(st, path, radius, depth):
+    """Median |S| over the whole timed path (the same steps ``time_case`` takes)."""
     reset(st, radius)
     P = probe_centres(*path, radius, depth * radius)
-    idx = np.linspace(0, len(P) - 1, steps).astype(int)
-    s = []
-    for t in idx:
-        for _ in range(3):
-            step_contact(st, P[t], displacement=False)
-        s.append(st.s)
+    s = np.empty(len(P))
+    for t in range(len(P)):
+        step_contact(st, P[t], displacement=False)
+        s[t] = st.s
     return float(np.median(s))
 
 
-def calibrate_radius(st, path, depth, target):
-    """Probe radius (m) giving a median |S| ≈ target (log bisection; depth ∝ radius)."""
-    lo, hi = 1e-3, 0.5
-    for _ in range(11):
+def calibrate_radius(st, path, depth, target, lo=1e-3, hi=0.1):
+    """Probe radius (m) whose median |S| along the path is closest to ``target`` (log
+    bisection, depth ∝ radius; |S| can jump when the sphere reaches the back's flanks)."""
+    best = (np.inf, hi)
+    for _ in range(12):
         mid = np.sqrt(lo * hi)
-        if _median_s(st, path, mid, depth) < target:
+        m = _median_s(st, path, mid, depth)
+        best = min(best, (abs(m - target), mid))
+        if m < target:
             lo = mid
         else:
             hi = mid
-    return float(hi)
+    return float(best[1])
 
 
 def init_state(gf, mesh, backend):
@@ -211,6 +211,8 @@ def main():
     ap.add_argument("--steps", type=int, default=10_000, help="steps per probe radius")
     ap.add_argument("--fem-steps", type=int, default=8, help="FEM steps per probe radius")
     ap.add_argument("--radii", type=float, nargs="*", default=list(RADII))
+    ap.add_argument("--targets", type=int, nargs="*", default=[16, 32, 64],
+                    help="also time the probe radius whose median |S| hits each target (bisection)")
     ap.add_argument("--models", nargs="*", default=["tiger-L1", "tiger-L2-synth", "tiger-L3-synth"])
     ap.add_argument("--contact-file", default=None, help="time this contact.py instead")
     ap.add_argument("--out", default=str(ROOT / "benchmarks" / "results" / "deformation_contact.json"))
@@ -239,9 +241,13 @@ def main():
             st = init_state(gf, mesh, "numpy")
             stc = init_state(gf, mesh, "c")
             rows = []
-            for rel in args.radii:
-                row = time_case(st, path, rel * h, DEPTH, fem, args.fem_steps, stc)
+            radii = [(rel * h, None) for rel in args.radii]
+            radii += [(calibrate_radius(stc or st, path, DEPTH, t), t) for t in args.targets]
+            for radius, target in radii:
+                rel = round(radius / h, 2)
+                row = time_case(st, path, radius, DEPTH, fem, args.fem_steps, stc)
                 row["radius_over_edge"] = rel
+                row["target_S"] = target
                 rows.append(row)
                 print(f"  {name} n={n} R={rel}h: |S| median {row['S_median']:.0f}, "
                       f"{row['inc_us'][0]:.1f}/{row['inc_us'][1]:.1f} µs"
@@ -276,13 +282,13 @@ def print_table(res):
             print(f"| {name} | {m['free_vertices']} | {lo if lo == hi else f'{lo}–{hi}'} | {b['steps']} | "
                   f"{b['inc_us'][0]:.1f} / {b['inc_us'][1]:.1f} | {_c(b)} | {b['ref_us'][0]:.1f} / {b['ref_us'][1]:.1f} | {fem} | {sp_} |")
     print("\nPer probe radius (global deformation u = U_:S p_S timed at the step's final S):\n")
-    print("| model | R / edge | \\|S\\| median (min–max) | incr. µs med / p99 | C µs med / p99 | u µs med / p99 | "
+    print("| model | R / edge | target \\|S\\| | \\|S\\| median (min–max) | incr. µs med / p99 | C µs med / p99 | u µs med / p99 | "
           "max \\|F\\| (N) | max ΔF refactor (N) | max ΔF C (N) | FEM rel ΔF |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
     for name, m in res["models"].items():
         for r in m["radii"]:
             fe = f"{r['fem_vs_incremental_rel_dF']:.1e}" if "fem_vs_incremental_rel_dF" in r else "—"
-            print(f"| {name} | {r['radius_over_edge']} | {r['S_median']:.0f} ({r['S_min']}–{r['S_max']}) | "
+            print(f"| {name} | {r['radius_over_edge']} | {r.get('target_S') or '—'} | {r['S_median']:.0f} ({r['S_min']}–{r['S_max']}) | "
                   f"{r['inc_us'][0]:.1f} / {r['inc_us'][1]:.1f} | {_c(r)} | {r['u_us'][0]:.1f} / {r['u_us'][1]:.1f} | "
                   f"{r['max_force_N']:.2e} | {r['refactor_vs_incremental_max_dF_N']:.1e} | "
                   f"{r.get('c_vs_numpy_max_dF_N', float('nan')):.1e} | {fe} |")
