@@ -22,7 +22,9 @@ def write_report(model: BehaviorModel, bundle: ScanBundle | None, out_dir, *, pr
     """Write ``out_dir/index.html`` and its PNG figures; returns the HTML path.
 
     Figures: the geometry levels (paper Fig. 3) and each present behavior's figure; with a
-    bundle, the validation table (held-out measurements predicted from the model).
+    bundle, the validation table (held-out measurements predicted from the model). A bundle
+    of the virtual facility names its ground truth (``object.truth_recipe``); the deformation
+    figure then shows the FEM's answer to the same poke next to the model's (grading only).
     """
     from .geometry.figure import figure_geometry
     from .modelfile.summary import summarize_model
@@ -35,9 +37,14 @@ def write_report(model: BehaviorModel, bundle: ScanBundle | None, out_dir, *, pr
     sections.append(("Geometry (paper Fig. 3)", "geometry.png", summary["geometry_source"]))
     makers = _figure_makers()
     steps = [n for n in makers if getattr(model, n) is not None]
+    truth = None
+    if bundle is not None and model.deformation is not None:
+        from .facility.objects.registry import truth_from_manifest
+        truth = truth_from_manifest(bundle.manifest)
     for i, name in enumerate(steps):
         png = f"{name}.png"
-        makers[name](model, bundle, out_dir / png)
+        extra = {"truth": truth} if name == "deformation" and truth is not None else {}
+        makers[name](model, bundle, out_dir / png, **extra)
         sections.append((name.replace("_", " ").capitalize(), png, ""))
         if progress:
             progress((i + 1) / (len(steps) + 1), name)

@@ -166,7 +166,8 @@ def acquire_bundle(obj, *, seed: int = 0, modalities=None, levels: int = DEFAULT
     manifest = {
         "schema": "physcan-bundle",
         "schema_version": "1.0",
-        "object": {"name": obj.name, "description": f"virtual {obj.name} ({obj.material})"},
+        "object": {"name": obj.name, "description": f"virtual {obj.name} ({obj.material})",
+                   **({"truth_recipe": obj.recipe} if obj.recipe else {})},
         "units": {"length": "m", "force": "N", "torque": "N*m", "time": "s", "frequency": "Hz",
                   "pressure": "Pa", "mass": "kg", "angle": "rad"},
         "frame": {"handedness": "right", "up": "+z", "support_plane_z": 0.0},

@@ -4,7 +4,8 @@ Fig. 5: one measured displacement response U_:j p before filling (unestimated ve
 black) and after the Laplace fill, coloured by magnitude (red = largest, blue = least).
 Fig. 6: vertices whose responses were measured (even) or inferred (odd) on the model level.
 Poke: the finest surface deformed by a 1 N push on the back (``poke_vertex``; "poke the
-back, the head moves"), coloured by displacement magnitude.
+back, the head moves"), coloured by displacement magnitude; given the ground truth of a
+virtual scan, the FEM's answer to the same push beside it on the same colour scale.
 """
 from __future__ import annotations
 
@@ -43,8 +44,9 @@ def poke_vertex(v: np.ndarray, free: np.ndarray) -> int:
     return int(cand[np.argmax(v[cand, 2])])
 
 
-def figure_deformation(model, bundle, path) -> Path:
-    """Write the PNG to ``path``; returns it.
+def figure_deformation(model, bundle, path, *, truth=None) -> Path:
+    """Write the PNG to ``path``; returns it. ``truth`` (a VirtualObject, optional) adds the
+    FEM truth of the poke panel (grading only).
 
     Raises
     ------
@@ -76,14 +78,15 @@ def figure_deformation(model, bundle, path) -> Path:
     if unobs.any():   # look at the unobserved side (seen by no camera)
         d = v[unobs].mean(0) - v.mean(0)
         azim = float(np.degrees(np.arctan2(d[1], d[0])))
-    fig = plt.figure(figsize=(16, 4.8))
-    ax = fig.add_subplot(1, 4, 1, projection="3d")
+    panels = 4 if truth is None else 5
+    fig = plt.figure(figsize=(4 * panels, 4.8))
+    ax = fig.add_subplot(1, panels, 1, projection="3d")
     _surface(ax, v, f, mag, "jet", 0, mag.max(), black=unobs, azim=azim)
     ax.set_title(f"Fig. 5 left: response to 1 N at v{j}\nunestimated in black")
-    ax = fig.add_subplot(1, 4, 2, projection="3d")
+    ax = fig.add_subplot(1, panels, 2, projection="3d")
     _surface(ax, v, f, mag, "jet", 0, mag.max(), azim=azim)
     ax.set_title("Fig. 5 right: after Laplace fill (mm)")
-    ax = fig.add_subplot(1, 4, 3, projection="3d")
+    ax = fig.add_subplot(1, panels, 3, projection="3d")
     _surface(ax, v, f, None, "gray")
     fixed = np.asarray(gf.fixed_ids, dtype=np.int64)
     for flag, colr, lab in ((2, "gold", "measured (even)"), (1, "darkorange", "inferred (odd)"),
@@ -94,16 +97,30 @@ def figure_deformation(model, bundle, path) -> Path:
     ax.scatter(*v[fixed].T, s=4, c="gray", label="fixed")
     ax.legend(loc="lower left", fontsize=7)
     ax.set_title(f"Fig. 6: level {gf.level} sampling pattern")
-    ax = fig.add_subplot(1, 4, 4, projection="3d")
+    ax = fig.add_subplot(1, panels, 4, projection="3d")
     back = poke_vertex(v, free)
     ub = render_deformation(gf, point_force_load(gf, back, -normals[back]))
     ufine = displacement_at_level(gf, mesh, ub, -1)
     vf, ff = mesh.level(-1)
     vf = vf.astype(np.float64)
     mag_f = np.linalg.norm(ufine, axis=1) * 1e3
-    _surface(ax, vf + ufine, ff, mag_f, "viridis", 0, mag_f.max())
+    top = mag_f.max()
+    if truth is not None:
+        from ..facility.truth.elasticity import true_poke_displacement
+        ut = true_poke_displacement(truth, mesh, gf.level, back, -normals[back])
+        utf = displacement_at_level(gf, mesh, ut, -1)
+        mag_t = np.linalg.norm(utf, axis=1) * 1e3
+        top = max(top, mag_t.max())
+        err = np.linalg.norm(ufine - utf) / np.linalg.norm(utf)
+    _surface(ax, vf + ufine, ff, mag_f, "viridis", 0, top)
     ax.scatter(*v[back], s=40, c="red")
-    ax.set_title(f"poke the back, 1 N at v{back}: |u| max {mag_f.max():.2f} mm")
+    ax.set_title(f"model: poke the back, 1 N at v{back}\n|u| max {mag_f.max():.2f} mm")
+    if truth is not None:
+        ax = fig.add_subplot(1, panels, 5, projection="3d")
+        _surface(ax, vf + utf, ff, mag_t, "viridis", 0, top)
+        ax.scatter(*v[back], s=40, c="red")
+        ax.set_title(f"FEM truth, same push: |u| max {mag_t.max():.2f} mm\n"
+                     f"model vs truth: {100 * err:.0f} % (relative L2)")
     fig.subplots_adjust(left=0.01, right=0.99, top=0.86, bottom=0.02, wspace=0.02)
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(path.stem + ".tmp.png")

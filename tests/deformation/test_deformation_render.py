@@ -51,3 +51,11 @@ def test_figure_writes_png(fitted, scan, mesh, tmp_path):
     assert p.exists() and p.read_bytes()[:4] == b"\x89PNG"
     with pytest.raises(ValueError, match="deformation"):
         figure_deformation(BehaviorModel(name="x", mesh=mesh), None, tmp_path / "x.png")
+
+
+def test_figure_shows_the_fem_truth_of_the_poke_when_given(fitted, scan, mesh, block, tmp_path):
+    import matplotlib.image as mpimg
+    model = BehaviorModel(name="block", mesh=mesh, deformation=fitted)
+    plain = mpimg.imread(figure_deformation(model, scan[3], tmp_path / "a.png"))
+    graded = mpimg.imread(figure_deformation(model, scan[3], tmp_path / "b.png", truth=block))
+    assert graded.shape[1] > 1.2 * plain.shape[1]           # a fifth panel

@@ -1,6 +1,7 @@
 """Ground-truth objects by name ("tiger", "pot", "block") or by mesh file path."""
 from __future__ import annotations
 
+import dataclasses
 from pathlib import Path
 
 from physcan.facility.objects.block import make_block
@@ -29,8 +30,19 @@ def get_object(name_or_path, material=None, **params) -> VirtualObject:
                 raise ValueError(f"material={material!r} cannot be set for {key!r}; "
                                  "its material is fixed (use a mesh path or 'block')")
             params["material"] = material
-        return OBJECTS[key](**params)
+        return dataclasses.replace(OBJECTS[key](**params), recipe={"object": key, "params": dict(params)})
     if Path(key).suffix.lower() in SUFFIXES:
         return load_user_object(key, "plastic" if material is None else material)
     raise ValueError(f"unknown object {key!r}; allowed: {', '.join(OBJECTS)} or a mesh file "
                      f"path ending in {', '.join(SUFFIXES)}")
+
+
+def truth_from_manifest(manifest: dict) -> VirtualObject | None:
+    """The ground truth a virtual scan was made of (its manifest's ``object.truth_recipe``),
+    for grading a model in reports and benchmarks; None for real rigs or when absent."""
+    recipe = manifest.get("object", {}).get("truth_recipe")
+    if manifest.get("created_by", {}).get("facility") != "virtual" or not isinstance(recipe, dict):
+        return None
+    if recipe.get("object") not in OBJECTS:
+        return None
+    return get_object(recipe["object"], **dict(recipe.get("params") or {}))

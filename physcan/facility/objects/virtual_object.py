@@ -47,6 +47,9 @@ class VirtualObject:
     fixed_nodes : (Nn,) bool, nodes held by the fixture (on the support)
     maps : SurfaceMaps
     material : str, the material's name
+    recipe : dict or None, how to rebuild this object (``{"object": name, "params": {...}}``
+        for a built-in, set by ``get_object``); recorded in a virtual scan's manifest so a
+        report can grade the model against the truth. Estimators never read it.
     """
 
     name: str
@@ -62,3 +65,4 @@ class VirtualObject:
     fixed_nodes: np.ndarray
     maps: SurfaceMaps
     material: str
+    recipe: dict | None = None

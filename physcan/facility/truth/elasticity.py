@@ -120,3 +120,14 @@ def true_greens_function(obj: VirtualObject, mesh: MultiresMesh, level: int,
     return GreensFunction(level=level, free_ids=free.astype(np.uint32),
                           fixed_ids=fixed.astype(np.uint32), vertex_areas=areas.astype(np.float32),
                           U=U.astype(np.float32), measured=measured, diagnostics=diag)
+
+
+def true_poke_displacement(obj: VirtualObject, mesh: MultiresMesh, level: int, vertex: int,
+                           force) -> np.ndarray:
+    """FEM truth of a point force (3,) N at level vertex ``vertex``: displacements (n, 3) m
+    of the level's free vertices (order of ``support_vertices``' complement), from one hat
+    load (one column of the true U), for grading a fitted model's poke."""
+    gf = true_greens_function(obj, mesh, level, columns=[vertex])
+    k = int(np.searchsorted(gf.free_ids, vertex))
+    col = np.asarray(gf.U[:, 3 * k:3 * k + 3], dtype=np.float64)
+    return (col @ (np.asarray(force, dtype=np.float64) / float(gf.vertex_areas[k]))).reshape(-1, 3)

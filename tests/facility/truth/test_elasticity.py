@@ -56,3 +56,15 @@ def test_bad_columns_and_level_raise(setup):
         true_greens_function(obj, mesh, 1, columns=[int(g.fixed_ids[0])])
     with pytest.raises(ValueError, match="level"):
         true_greens_function(obj, mesh, 5)
+
+
+def test_true_poke_is_the_truth_column_times_the_traction(setup):
+    from physcan.facility.truth.elasticity import true_poke_displacement
+    obj, mesh, g = setup
+    j = int(g.free_ids[len(g.free_ids) // 2])
+    k = int(np.searchsorted(g.free_ids, j))
+    force = np.array([0.2, -0.1, -1.0])
+    u = true_poke_displacement(obj, mesh, 1, j, force)
+    want = g.U[:, 3 * k:3 * k + 3].astype(np.float64) @ (force / float(g.vertex_areas[k]))
+    assert u.shape == (len(g.free_ids), 3)
+    np.testing.assert_allclose(u.ravel(), want, rtol=1e-5, atol=1e-6 * np.abs(want).max())
