@@ -143,9 +143,11 @@ def validate(model: Path = typer.Argument(..., help="behavior model (.glb)"),
     """Predict the bundle's held-out measurements from the model and report the error per modality."""
     from .bundle import read_bundle
     from .modelfile import read_model
+    from .progress import rich_progress
     from .validation import validate_model
     try:
-        result = validate_model(read_model(model), read_bundle(bundle))
+        with rich_progress(enabled=not as_json) as stage:
+            result = validate_model(read_model(model), read_bundle(bundle), progress=stage("validate"))
     except (PhyscanError, ValueError, FileNotFoundError) as err:
         _fail(err)
     if as_json:
@@ -154,6 +156,8 @@ def validate(model: Path = typer.Argument(..., help="behavior model (.glb)"),
     for name, figures in result.items():
         typer.echo(f"{name}:")
         for key, value in figures.items():
+            if isinstance(value, list) and len(value) > 3:
+                value = f"{len(value)} entries (see --json)"
             typer.echo(f"  {key}: {value}")
 
 

@@ -17,7 +17,7 @@ def _validators():
             "sound": validate_sound}
 
 
-def validate_model(model: BehaviorModel, bundle: ScanBundle) -> dict:
+def validate_model(model: BehaviorModel, bundle: ScanBundle, *, progress=None) -> dict:
     """Per modality: the validator's error figures, or ``None`` with a reason when the model
     or the bundle lacks that modality.
 
@@ -25,6 +25,7 @@ def validate_model(model: BehaviorModel, bundle: ScanBundle) -> dict:
     -------
     dict mapping "deformation", "contact_texture", "sound" to a dict of figures, each with
     ``"status"``: ``"validated"`` or ``"skipped"`` (and ``"reason"``).
+    ``progress``: optional callable ``progress(fraction_done, message)``.
     """
     if model.mesh.level_vertex_counts[-1] != len(bundle.geometry.level_vertices):
         raise ValueError(
@@ -32,11 +33,16 @@ def validate_model(model: BehaviorModel, bundle: ScanBundle) -> dict:
             f"registration mesh has {len(bundle.geometry.level_vertices)}: they were not made from the "
             "same scan")
     out = {}
-    for name, validate in _validators().items():
+    validators = _validators()
+    for i, (name, validate) in enumerate(validators.items()):
+        if progress:
+            progress(i / len(validators), name.replace("_", " "))
         part, records = getattr(model, name), getattr(bundle, name)
         if part is None or records is None:
             lacking = "model" if part is None else "bundle"
             out[name] = {"status": "skipped", "reason": f"the {lacking} has no {name.replace('_', ' ')}"}
         else:
             out[name] = {"status": "validated", **validate(model, bundle)}
+    if progress:
+        progress(1.0, "done")
     return out
