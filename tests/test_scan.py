@@ -73,3 +73,30 @@ def test_reconstructed_geometry_stores_scans_and_images_and_colours_the_model(tm
     assert model.mesh.source == "reconstructed"
     assert model.mesh.vertex_colors is not None
     assert model.mesh.corner_uv is not None and model.mesh.texture_png.startswith(b"\x89PNG")
+
+
+def test_validate_and_report_commands_on_the_scan(two_scans, tmp_path):
+    from typer.testing import CliRunner
+
+    from physcan.cli import app
+    result, _, _ = two_scans
+    runner = CliRunner()
+    out = runner.invoke(app, ["validate", str(result.model_path), str(result.bundle_path)])
+    assert out.exit_code == 0, out.output
+    for name in ("deformation:", "contact_texture:", "sound:"):
+        assert name in out.output
+    assert "status: validated" in out.output
+    out = runner.invoke(app, ["report", str(result.model_path), str(result.bundle_path), "--out", str(tmp_path / "r")])
+    assert out.exit_code == 0, out.output
+    page = (tmp_path / "r" / "index.html").read_text()
+    for png in ("geometry.png", "deformation.png", "contact_texture.png", "sound.png"):
+        assert png in page and (tmp_path / "r" / png).stat().st_size > 10_000
+
+
+def test_a_virtual_scan_records_the_truth_it_was_made_of():
+    from physcan.facility.objects.registry import get_object, truth_from_manifest
+    from physcan.scan import acquire_bundle
+    obj = get_object("block", material="rubber", divisions=(4, 3, 2))
+    bundle = acquire_bundle(obj, modalities=(), levels=1, base_vertices=40)
+    assert bundle.manifest["object"]["truth_recipe"] == obj.recipe
+    assert truth_from_manifest(bundle.manifest).tets.shape == obj.tets.shape
