@@ -57,7 +57,7 @@ demo: install
 # One BLAS thread per test process: on a 2-core machine shared with other work, two
 # OpenBLAS threads contending for one core made some fits 50-100x slower.
 test: install browser
-	OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 $(VENV)/bin/python -m pytest -q
+	PHYSCAN_REQUIRE_BROWSER=1 OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 $(VENV)/bin/python -m pytest -q
 
 bench: install
 	@for b in benchmarks/*/run.py; do echo "== $$b"; $(VPY) $$b || exit 1; done

@@ -16,14 +16,19 @@ import viewer_models  # noqa: E402
 
 from physcan.contact_texture.render import init_texture, render_texture_path
 from physcan.deformation.contact import init_contact, step_contact
+from physcan.meshops import nearest_source
+from physcan.sound.render import BLOCK as SCRAPE_BLOCK
+from physcan.sound.render import locate_contacts, read_contact_path, render_scrape_wav
 from physcan.sound.synth import render_impact
 
 GOLDEN = Path(__file__).parents[1] / "golden"
 TAP = dict(face=(300, 301, 302), bary=(0.2, 0.3, 0.5), impulse_n_s=0.015, contact_time_s=5e-4,
            duration_s=0.25, fs=44100.0)
 RUB_SEED = 7
+SCRAPE = dict(seed=5, normal_force=2.0, fs=44100.0, tail_s=0.1, duration_s=0.3, points=31)
 POKE_VERTEX = 20       # free-vertex index the probe descends on
 POKE_STEPS = 12
+FINE_POKE = dict(radius=0.1, depth=0.015, slide_rad=0.08)   # m, m, rad per step
 
 
 def tap_face(model):
@@ -66,6 +71,46 @@ def poke_golden(model) -> dict:
             "radius": st.radius}
 
 
+def fine_model():
+    """The release-path poke's model: the Green's function on level 2 (143 free vertices), a
+    local kernel (0.15 R) and reciprocal, non-symmetric U (as a fitted model's)."""
+    return viewer_models.make_model("fineball", deformation_level=2, reciprocal=True, width=0.15 * viewer_models.RADIUS,
+                                    texture=False, sound=False)
+
+
+def fine_poke_path(st) -> np.ndarray:
+    """Probe centres for a wide probe (FINE_POKE["radius"]): press on the top vertex, slide along a great
+    circle at constant depth (vertices ahead enter S while those behind leave), then lift off."""
+    R, depth, dth = FINE_POKE["radius"], FINE_POKE["depth"], FINE_POKE["slide_rad"]
+    j = int(np.argmax(st.X[:, 2]))
+    c = np.array([0.0, 0.0, viewer_models.RADIUS])
+    u0 = (st.X[j] - c) / np.linalg.norm(st.X[j] - c)
+    t = np.cross(st.N[j], [1.0, 0.0, 0.0])
+    t /= np.linalg.norm(t)
+
+    def at(th, dep):
+        return c + (viewer_models.RADIUS + R - dep) * (np.cos(th) * u0 + np.sin(th) * t)
+    path = [at(0.0, depth * k / 6) for k in range(7)]
+    path += [at(dth * k, depth) for k in range(1, 13)]
+    path += [at(dth * 12, depth * (6 - k) / 6) for k in range(1, 8)]
+    return np.array(path)
+
+
+def fine_poke_golden(model) -> dict:
+    st = init_contact(model.deformation, model.mesh, radius=FINE_POKE["radius"])
+    path = fine_poke_path(st)
+    forces, us, active, sets = [], [], [], []
+    for p in path:
+        forces.append(step_contact(st, p).copy())
+        us.append(st.u.copy())
+        active.append(st.s)
+        S = np.full(st.smax, -1, np.int64)
+        S[:st.s] = np.sort(st.S[:st.s])
+        sets.append(S)
+    return {"centres": path, "force": np.array(forces), "u": np.array(us), "active": np.array(active),
+            "sets": np.array(sets), "radius": st.radius}
+
+
 def rub_path(model) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """A stroke over 40 finest faces crossing glazed → unglazed, uneven distances (m)."""
     f = model.mesh.level_faces[-1]
@@ -85,8 +130,56 @@ def rub_golden(model) -> dict:
     return {"faces": faces, "bary": bary, "distances": dist, "mu_e": mu_e, "seed": RUB_SEED}
 
 
+def scrape_path(model) -> np.ndarray:
+    """(T, 4) [t s, x y z m]: a stroke down a meridian from near the top (glazed) to below the
+    equator (unglazed), 1 mm above the surface (render_scrape_wav snaps it), accelerating from
+    rest so the scraping pitch rises (speed up to ~1 m/s)."""
+    T = SCRAPE["points"]
+    s = np.linspace(0.0, 1.0, T)
+    t = SCRAPE["duration_s"] * np.sqrt(s)                 # arc length ∝ t²: constant acceleration
+    polar = np.deg2rad(10 + 100 * s)
+    az = np.deg2rad(30.0)
+    r = viewer_models.RADIUS + 1e-3
+    xyz = np.stack([r * np.sin(polar) * np.cos(az), r * np.sin(polar) * np.sin(az),
+                    viewer_models.RADIUS + r * np.cos(polar)], axis=1)
+    return np.column_stack([t, xyz])
+
+
+def scrape_blocks(model, path) -> dict:
+    """The contact blocks render_scrape_wav forms for ``path`` (its own steps, repeated so the
+    viewer is handed the same inputs): block starts, mesh faces, texture faces, weights, speeds."""
+    fs = SCRAPE["fs"]
+    a = read_contact_path(path)
+    n_contact = int(np.floor((a[-1, 0] - a[0, 0]) * fs)) + 1
+    t = a[0, 0] + np.arange(n_contact) / fs
+    pos = np.stack([np.interp(t, a[:, 0], a[:, k]) for k in (1, 2, 3)], axis=1)
+    speed = np.linalg.norm(np.diff(pos, axis=0, prepend=pos[:1]), axis=1) * fs
+    starts = np.arange(0, n_contact, SCRAPE_BLOCK)
+    fv, bary, _ = locate_contacts(model.mesh, pos[np.minimum(starts + SCRAPE_BLOCK // 2, n_contact - 1)])
+    v, f = model.mesh.level(-1)
+    tex_ids = np.asarray(model.contact_texture.vertex_ids, np.int64)
+    near = nearest_source(np.asarray(f), len(v), tex_ids)
+    tex_vid = np.where(near >= 0, tex_ids[np.maximum(near, 0)], tex_ids[0])
+    return {"starts": starts, "faces": np.asarray(fv, np.int64), "tex_faces": tex_vid[fv], "bary": bary, "speeds": speed}
+
+
+def scrape_golden(model) -> dict:
+    import tempfile
+    from pathlib import Path as _P
+
+    path = scrape_path(model)
+    with tempfile.TemporaryDirectory() as tmp:
+        y = render_scrape_wav(model, path, _P(tmp) / "scrape.wav", normal_force=SCRAPE["normal_force"], fs=SCRAPE["fs"],
+                              tail_s=SCRAPE["tail_s"], seed=SCRAPE["seed"])
+    return {"path": path, "y": y, **scrape_blocks(model, path), "seed": SCRAPE["seed"],
+            "normal_force": SCRAPE["normal_force"], "fs": SCRAPE["fs"]}
+
+
 def all_golden(model) -> dict[str, dict]:
-    return {"viewer_tap": tap_golden(model), "viewer_poke": poke_golden(model), "viewer_rub": rub_golden(model)}
+    """Every golden file's arrays: ``model`` is the test model (make_model()); the release-path
+    poke uses fine_model()."""
+    return {"viewer_tap": tap_golden(model), "viewer_poke": poke_golden(model), "viewer_rub": rub_golden(model),
+            "viewer_poke_fine": fine_poke_golden(fine_model()), "viewer_scrape": scrape_golden(model)}
 
 
 if __name__ == "__main__":

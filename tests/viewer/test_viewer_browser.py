@@ -20,6 +20,7 @@ import pytest
 sys.path.insert(0, str(Path(__file__).parent))
 import make_viewer_golden as mg  # noqa: E402
 import viewer_models  # noqa: E402
+from viewer_pages import OpenViewer  # noqa: E402
 
 #: Tolerances, in one place. The worklet runs the complex one-pole per sample in float64 and
 #: outputs float32; Python's block form keeps the state in complex64: differences ~1e-7 of peak.
@@ -50,8 +51,11 @@ def test_viewer_golden_is_current():
     model = viewer_models.make_model()
     for name, data in mg.all_golden(model).items():
         stored = np.load(mg.GOLDEN / f"{name}.npz")
+        assert set(stored.files) == set(data), name
         for k, v in data.items():
-            np.testing.assert_allclose(stored[k], v, rtol=1e-6, atol=1e-12, err_msg=f"{name}.{k}")
+            # relative to the array's largest entry: the synth's C and numpy paths differ at float32 rounding
+            atol = 1e-6 * float(np.abs(stored[k]).max(initial=0.0)) + 1e-12
+            np.testing.assert_allclose(stored[k], v, rtol=1e-6, atol=atol, err_msg=f"{name}.{k}")
 
 
 def test_page_loads_model_with_mode_and_figures(full_viewer, artifacts):
@@ -63,6 +67,46 @@ def test_page_loads_model_with_mode_and_figures(full_viewer, artifacts):
     assert "642 vertices" in figures and "8 modes" in figures and "35 free" in figures
     assert page.inner_text("#missing").strip() == ""
     page.screenshot(path=str(artifacts / "tap.png"))
+
+
+def test_software_gl_draws_cheap_by_default(full_viewer, open_viewer, models):
+    """On SwiftShader the viewer defaults to no MSAA, one pixel per CSS pixel and per-vertex
+    Lambert (RenderOptions); the page's query overrides them (the fps benchmark's configurations)."""
+    info = full_viewer.page.evaluate("physcan.renderInfo()")
+    assert "SwiftShader" in info["gl"]
+    assert info["antialias"] is False and info["pixelRatio"] == 1 and info["material"] == "vertexlit"
+    assert info["width"] == 1100 - 300 and info["height"] == 700
+    assert full_viewer.page.evaluate("physcan.viewer.mesh.material.type") == "ShaderMaterial"
+    v = open_viewer(models["full"], query="material=standard&aa=1&dpr=2")
+    info = v.page.evaluate("physcan.renderInfo()")
+    assert info["antialias"] is True and info["material"] == "standard"
+    assert v.page.evaluate("physcan.viewer.mesh.material.type") == "MeshStandardMaterial"
+    assert v.errors == []
+
+
+def test_vertex_lit_looks_like_per_pixel_lambert(open_viewer, models, artifacts):
+    """The cheap default shading is three's Lambert evaluated per vertex: on the same view the
+    picture differs from per-pixel MeshLambertMaterial by about one level (sRGB 0–255) on
+    average; the largest differences (measured 13 levels at the 99th percentile on this
+    642-vertex sphere) sit inside triangles that span a colour step of the overlay, where
+    colour is interpolated after the sRGB transfer instead of before."""
+    import io
+
+    from PIL import Image
+
+    shots = {}
+    for m in ("vertexlit", "lambert"):
+        v = open_viewer(models["full"], query=f"material={m}")
+        v.page.evaluate("physcan.setOverlay('friction')")
+        v.page.wait_for_timeout(200)
+        png = v.page.locator("#view").screenshot()
+        (artifacts / f"shading-{m}.png").write_bytes(png)
+        shots[m] = np.asarray(Image.open(io.BytesIO(png)).convert("RGB"), dtype=np.float64)
+        assert v.errors == []
+    d = np.abs(shots["vertexlit"] - shots["lambert"])
+    lit = shots["lambert"].sum(-1) > 3 * 0x30          # pixels on the model (background is #20242a)
+    assert lit.mean() > 0.2
+    assert d[lit].mean() < 2.0 and np.percentile(d[lit], 99) < 20.0, (d[lit].mean(), np.percentile(d[lit], 99))
 
 
 def test_model_is_shown_in_the_scan_frame_z_up(full_viewer):
@@ -204,8 +248,6 @@ def test_gain_columns_match_the_viewer_for_unpinged_vertices(open_viewer, models
 
 @pytest.fixture(scope="module")
 def textured_viewer(browser, models):
-    from conftest import OpenViewer
-
     v = OpenViewer(browser, models["textured"])
     yield v
     v.close()
@@ -316,3 +358,24 @@ def test_textured_tap_and_rub_pick_model_vertices(textured_viewer, full_viewer):
     page.mouse.up()
     assert "μ_e" in text and "friction" in text
     assert textured_viewer.errors == []
+
+
+# -- the contact solver's release path: vertices enter and leave S (a finer, non-symmetric model) --
+
+def test_fine_poke_enters_and_releases_like_python(open_viewer, models):
+    """Press, slide along a great circle and lift off a wide probe on the 143-free-vertex model
+    with a non-symmetric U: every step's active set, force and u equal step_contact's."""
+    g = np.load(mg.GOLDEN / "viewer_poke_fine.npz")
+    sets = [set(r[r >= 0].tolist()) for r in g["sets"]]
+    grew_and_shrank = sum(1 for a, b in zip(sets, sets[1:]) if (b - a) and (a - b) and b)
+    assert g["active"].max() >= 5 and grew_and_shrank >= 2 and g["active"][-1] == 0   # the golden exercises it
+    v = open_viewer(models["fine"])
+    out = v.page.evaluate("([c, r]) => physcan.poke(c, r, 64)", [g["centres"].ravel().tolist(), float(g["radius"])])
+    assert out["n"] == g["u"].shape[1] // 3 == 143
+    np.testing.assert_array_equal(out["active"], g["active"])
+    assert [set(s) for s in out["sets"]] == sets
+    force = np.array(out["force"]).reshape(-1, 3)
+    u = f64(out["u"]).reshape(len(force), -1)
+    assert np.abs(force - g["force"]).max() <= POKE_REL_TOL * np.abs(g["force"]).max()
+    assert np.abs(u - g["u"]).max() <= POKE_REL_TOL * np.abs(g["u"]).max()
+    assert v.errors == []

@@ -26,14 +26,37 @@ RADIUS = 0.1
 DEFORMATION_LEVEL = 1
 
 
-def icosphere_levels(levels: int = 4):
+def icosahedron():
     t = (1 + 5 ** 0.5) / 2
     v = np.array([[-1, t, 0], [1, t, 0], [-1, -t, 0], [1, -t, 0], [0, -1, t], [0, 1, t], [0, -1, -t],
                   [0, 1, -t], [t, 0, -1], [t, 0, 1], [-t, 0, -1], [-t, 0, 1]], dtype=np.float64)
     f = np.array([[0, 11, 5], [0, 5, 1], [0, 1, 7], [0, 7, 10], [0, 10, 11], [1, 5, 9], [5, 11, 4],
                   [11, 10, 2], [10, 7, 6], [7, 1, 8], [3, 9, 4], [3, 4, 2], [3, 2, 6], [3, 6, 8],
                   [3, 8, 9], [4, 9, 5], [2, 4, 11], [6, 2, 10], [8, 6, 7], [9, 8, 1]], dtype=np.int64)
-    v /= np.linalg.norm(v, axis=1, keepdims=True)
+    return v / np.linalg.norm(v, axis=1, keepdims=True), f
+
+
+def fibonacci_sphere(count: int = 127):
+    """A closed unit sphere of ``count`` Fibonacci-lattice vertices (their convex hull, faces
+    outward): with a 127-vertex base, 3 subdivisions give the paper-scale 8,002 vertices."""
+    from scipy.spatial import ConvexHull
+
+    k = np.arange(count) + 0.5
+    z = 1 - 2 * k / count
+    phi = np.pi * (1 + 5 ** 0.5) * k
+    r = np.sqrt(1 - z * z)
+    v = np.stack([r * np.cos(phi), r * np.sin(phi), z], axis=1)
+    f = ConvexHull(v).simplices.astype(np.int64)
+    n = np.cross(v[f[:, 1]] - v[f[:, 0]], v[f[:, 2]] - v[f[:, 0]])
+    flip = np.einsum("ij,ij->i", n, v[f].mean(axis=1)) < 0
+    f[flip] = f[flip][:, ::-1]
+    return v, f
+
+
+def icosphere_levels(levels: int = 4, base: str = "icosahedron"):
+    """Vertices (V_L, 3) float32 m and faces per level; ``base`` "icosahedron" (12 → 42 →
+    162 → 642 → 2,562 → 10,242) or "fibonacci127" (127 → 502 → 2,002 → 8,002)."""
+    v, f = icosahedron() if base == "icosahedron" else fibonacci_sphere(127)
     faces = [f]
     for _ in range(levels - 1):
         v, f = subdivide_midpoint(v, f)
@@ -43,23 +66,30 @@ def icosphere_levels(levels: int = 4):
     return verts, tuple(fc.astype(np.uint32) for fc in faces)
 
 
-def make_mesh(levels: int = 4) -> MultiresMesh:
-    verts, faces = icosphere_levels(levels)
+def make_mesh(levels: int = 4, base: str = "icosahedron") -> MultiresMesh:
+    verts, faces = icosphere_levels(levels, base)
     colors = np.clip(0.55 + 0.35 * (verts - verts.mean(0)) / RADIUS, 0, 1).astype(np.float32)
     return MultiresMesh(vertices=verts, level_faces=faces, source="user-mesh", vertex_colors=colors)
 
 
-def make_deformation(mesh: MultiresMesh, level: int = DEFORMATION_LEVEL) -> GreensFunction:
+def make_deformation(mesh: MultiresMesh, level: int = DEFORMATION_LEVEL, reciprocal: bool = False,
+                     width: float = 0.8 * RADIUS) -> GreensFunction:
+    """A Gaussian-kernel Green's function of ``width`` m (smaller: a more local response).
+    ``reciprocal``: U_ij = K_ij / A_j, so that U_ij A_j (a force response) is symmetric and
+    U itself is not — as in a fitted model (Maxwell–Betti reciprocity holds for forces, not
+    for tractions on vertices of unequal area); else U = K ⊗ I (symmetric)."""
     v, _ = mesh.level(level)
     fixed = np.flatnonzero(v[:, 2] < 0.25 * RADIUS).astype(np.uint32)
     free = np.setdiff1d(np.arange(len(v)), fixed).astype(np.uint32)
     x = v[free].astype(np.float64)
     d2 = ((x[:, None] - x[None]) ** 2).sum(-1)
-    K = np.exp(-d2 / (0.8 * RADIUS) ** 2)
+    K = np.exp(-d2 / width ** 2)
     height = (x[:, 2] / (2 * RADIUS))[:, None] * (x[:, 2] / (2 * RADIUS))[None]   # stiffer near the fixture
     K = K * (0.3 + height)
-    U = np.kron(K, np.eye(3)) * 4e-6                                     # m/Pa
     areas = mesh.vertex_areas(level)[free].astype(np.float32)
+    if reciprocal:
+        K = K * (areas.mean() / areas.astype(np.float64))[None, :]
+    U = np.kron(K, np.eye(3)) * 4e-6                                     # m/Pa
     measured = np.where(np.arange(len(free)) % 3 == 0, 2, 1).astype(np.uint8)
     return GreensFunction(level=level, free_ids=free, fixed_ids=fixed, vertex_areas=areas,
                           U=U.astype(np.float32), measured=measured, diagnostics={"synthetic": True})
@@ -93,11 +123,12 @@ def make_sound(mesh: MultiresMesh, rng) -> ModalModel:
 
 
 def make_model(name: str = "testball", *, deformation=True, texture=True, sound=True, seed: int = 3,
-               levels: int = 4, deformation_level: int = DEFORMATION_LEVEL) -> BehaviorModel:
+               levels: int = 4, deformation_level: int = DEFORMATION_LEVEL, base: str = "icosahedron",
+               reciprocal: bool = False, width: float = 0.8 * RADIUS) -> BehaviorModel:
     rng = np.random.default_rng(seed)
-    mesh = make_mesh(levels)
+    mesh = make_mesh(levels, base)
     return BehaviorModel(name=name, mesh=mesh,
-                         deformation=make_deformation(mesh, deformation_level) if deformation else None,
+                         deformation=make_deformation(mesh, deformation_level, reciprocal, width) if deformation else None,
                          contact_texture=make_texture(mesh, rng) if texture else None,
                          sound=make_sound(mesh, np.random.default_rng(seed + 1)) if sound else None,
                          provenance={"created_by": "tests/viewer/viewer_models.py", "seed": seed})
@@ -151,4 +182,6 @@ def write_test_models(folder: Path) -> dict[str, Path]:
         "sparse_sound": write_model(sparse_sound_model(), folder / "sparse_sound.glb"),
         "textured": write_model(textured_model(), folder / "textured.glb"),
     }
+    import make_viewer_golden   # the release-path poke's model is defined beside its golden file
+    out["fine"] = write_model(make_viewer_golden.fine_model(), folder / "fineball.glb")
     return out

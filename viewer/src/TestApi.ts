@@ -29,6 +29,21 @@ export class TestApi {
   }
 
   setMode(m: Mode): void { this.viewer.setMode(m); }
+
+  private wave: Float32Array<ArrayBuffer> | null = null;
+
+  /** The live audio: context state and rate, strikes sent, and the peak |sample| of the
+   * AnalyserNode's latest window (what is playing now, in output units). */
+  audioState(): { state: string; sampleRate: number; strikes: number; peak: number } {
+    const a = this.viewer.audio, an = a.analyser;
+    let peak = 0;
+    if (an) {
+      if (!this.wave || this.wave.length !== an.fftSize) this.wave = new Float32Array(an.fftSize);
+      an.getFloatTimeDomainData(this.wave);
+      for (let i = 0; i < this.wave.length; i++) peak = Math.max(peak, Math.abs(this.wave[i]));
+    }
+    return { state: a.ctx?.state ?? 'none', sampleRate: a.ctx?.sampleRate ?? 0, strikes: a.strikes, peak };
+  }
   setOverlay(o: Overlay): void { this.viewer.setOverlay(o); }
 
   /** A strike through an OfflineAudioContext: (T,) float32 Pa as base64. */
@@ -43,22 +58,52 @@ export class TestApi {
 
   /**
    * Step the contact solver along probe centres (T·3 m, flattened) from no contact:
-   * forces (T·3) N and every step's u (T·3n) m as f64 base64, active-set sizes.
+   * forces (T·3) N and every step's u (T·3n) m as f64 base64, active-set sizes and sorted sets.
    */
-  poke(centres: number[], radius: number | null, maxContacts: number): { force: number[]; u: string; active: number[]; n: number } {
+  poke(centres: number[], radius: number | null, maxContacts: number): { force: number[]; u: string; active: number[]; sets: number[][]; n: number } {
     const v = this.viewer;
     if (!v.model?.deformation || !v.model.mesh) throw new Error('no deformation in this model');
     const s = new ContactSolver(v.model.deformation, v.model.mesh, radius ?? undefined, maxContacts);
     const T = centres.length / 3;
     const us = new Float64Array(T * 3 * s.n);
-    const force: number[] = [], active: number[] = [];
+    const force: number[] = [], active: number[] = [], sets: number[][] = [];
     for (let t = 0; t < T; t++) {
       const f = s.step(centres[3 * t], centres[3 * t + 1], centres[3 * t + 2], true);
       force.push(f[0], f[1], f[2]);
       active.push(s.s);
+      sets.push(Array.from(s.S.subarray(0, s.s)).sort((a, b) => a - b));
       us.set(s.u, t * 3 * s.n);
     }
-    return { force, u: toBase64(us), active, n: s.n };
+    return { force, u: toBase64(us), active, sets, n: s.n };
+  }
+
+  /**
+   * A scripted scrape through an OfflineAudioContext: per contact block (starts, samples) the
+   * mesh face (gains) and the texture face (vertex ids the texture rows are looked up by) with
+   * barycentric weights; per-sample speeds (m/s); normal force (N); the roughness seed.
+   * Returns (frames,) float32 Pa as base64.
+   */
+  async scrapeOffline(starts: number[], faces: number[][], texFaces: number[][], bary: number[][], speeds: number[],
+    force: number, seed: number, frames: number, fs: number): Promise<string> {
+    const v = this.viewer, snd = v.model?.sound, tex = v.model?.contactTexture;
+    if (!v.gainField || !snd || !tex) throw new Error('a scrape needs sound and a contact texture');
+    const nb = starts.length, N = snd.modeCount;
+    const mix = new TextureRenderer(tex, new RngNoise(seed));   // only its contact() mixing is used
+    const P = mix.P;
+    const script = {
+      starts: Int32Array.from(starts), gains: new Float32Array(nb * N), a: new Float64Array(nb * P), order: P,
+      mu: new Float64Array(nb), sigma: new Float64Array(nb), speeds: Float64Array.from(speeds), force, step: mix.step,
+    };
+    for (let b = 0; b < nb; b++) {
+      if (starts[b] % 128 !== 0) throw new Error(`scrape block ${b} starts at sample ${starts[b]}; must be a multiple of 128`);
+      const f = faces[b], t = texFaces[b], w = bary[b];
+      script.gains.set(v.gainField.at(f[0], f[1], f[2], w[0], w[1], w[2]), b * N);
+      mix.contact(t[0], t[1], t[2], w[0], w[1], w[2]);
+      script.a.set(mix.a, b * P);
+      script.mu[b] = mix.mu;
+      script.sigma[b] = mix.sigma;
+    }
+    return toBase64(await AudioEngine.renderScrapeOffline(v.processorUrl, snd, script, seed, frames, fs));
   }
 
   /** Show a poke on screen: free vertex `j` pushed `depth` m (mode switches to poke). */
@@ -93,11 +138,23 @@ export class TestApi {
     return { ints, normals };
   }
 
+  /** What the page draws with: the GL renderer's name, the render options, canvas pixels. */
+  renderInfo(): { gl: string; antialias: boolean; pixelRatio: number; material: string; width: number; height: number; vertices: number } {
+    const v = this.viewer, r = v.renderer, gl = r.getContext();
+    const ext = gl.getExtension('WEBGL_debug_renderer_info');
+    return {
+      gl: ext ? String(gl.getParameter(ext.UNMASKED_RENDERER_WEBGL)) : String(gl.getParameter(gl.RENDERER)),
+      antialias: gl.getContextAttributes()?.antialias ?? false, pixelRatio: r.getPixelRatio(),
+      material: v.options.material, width: gl.drawingBufferWidth, height: gl.drawingBufferHeight,
+      vertices: v.positions.length / 3,
+    };
+  }
+
   /**
    * Frames per second while a poke sweeps back and forth (`amplitude` m) at free vertex
    * `j`, for `seconds`: mean fps, and the mean / 95th-percentile time of the frame's own work.
    */
-  benchmarkPoke(j: number, amplitude: number, seconds: number): Promise<{ fps: number; frames: number; workMeanMs: number; workP95Ms: number }> {
+  benchmarkPoke(j: number, amplitude: number, seconds: number, deform = true): Promise<{ fps: number; frames: number; workMeanMs: number; workP95Ms: number }> {
     const v = this.viewer;
     this.showPoke(j, amplitude);
     const p = v.handlers.poke as PokeMode;
@@ -107,7 +164,8 @@ export class TestApi {
       let frames = 0;
       v.onFrame = (now) => {
         const t = (now - t0) / 1000;
-        p.push(amplitude * (0.5 + 0.5 * Math.sin(2 * Math.PI * t)));   // every frame deforms anew
+        // every frame deforms anew (deform = false: a held poke, the rasteriser's floor)
+        if (deform) p.push(amplitude * (0.5 + 0.5 * Math.sin(2 * Math.PI * t)));
         work.push(v.lastWorkMs);
         frames++;
         if (now - t0 >= seconds * 1000) {

@@ -22,6 +22,8 @@ import { FpsMeter } from './ui/FpsMeter';
 import { Overlay, OverlayColors } from './ui/OverlayColors';
 import { Panel } from './ui/Panel';
 import { Spectrum } from './ui/Spectrum';
+import { RenderOptions, defaultRenderOptions } from './render/RenderOptions';
+import { VertexLitMaterial } from './render/VertexLitMaterial';
 
 /** Seed of the live rub's noise (the tests pass their own noise stream). */
 export const RUB_SEED = 1;
@@ -68,9 +70,9 @@ export class Viewer {
   solver: ContactSolver | null = null;
   field: DisplacementField | null = null;
   texture: TextureRenderer | null = null;
-  // Lambert on a software rasteriser (a fraction of PBR's per-pixel cost), PBR on a GPU
-  private vertexMaterial: Material = Viewer.softwareGl() ? new MeshLambertMaterial({ vertexColors: true })
-    : new MeshStandardMaterial({ vertexColors: true, roughness: 0.8, metalness: 0 });
+  /** How this viewer draws (RenderOptions: cheap defaults on a software rasteriser). */
+  readonly options: RenderOptions;
+  private readonly vertexMaterial: Material;
   private originalMaterial: Material | null = null;
   private readonly raycaster = new Raycaster();
   private readonly ndc = new Vector2();
@@ -81,15 +83,23 @@ export class Viewer {
   /** Called after each frame (tests and the benchmark). */
   onFrame: ((now: number) => void) | null = null;
 
-  constructor(readonly canvas: HTMLCanvasElement, panelRoot: HTMLElement, readonly processorUrl: string) {
-    this.renderer = new WebGLRenderer({ canvas, antialias: !Viewer.softwareGl(), powerPreference: "high-performance" });
-    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
+  constructor(readonly canvas: HTMLCanvasElement, panelRoot: HTMLElement, readonly processorUrl: string,
+    options?: RenderOptions) {
+    this.options = options ?? defaultRenderOptions(Viewer.softwareGl());
+    const o = this.options;
+    this.renderer = new WebGLRenderer({ canvas, antialias: o.antialias, powerPreference: 'high-performance' });
+    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, o.maxPixelRatio));
     this.scene.background = new Color(0x20242a);
     this.camera.up.set(0, 0, 1);
-    this.scene.add(new AmbientLight(0xffffff, 0.7));
+    const ambient = new AmbientLight(0xffffff, 0.7);
     const sun = new DirectionalLight(0xffffff, 2.2);
-    sun.position.set(1, -1.5, 2);
-    this.scene.add(sun);
+    sun.position.set(1, -1.5, 2);      // toward the light from the origin (its target)
+    this.scene.add(ambient, sun);
+    this.vertexMaterial = o.material === 'vertexlit'
+      ? new VertexLitMaterial(sun.position, sun.color.clone().multiplyScalar(sun.intensity),
+        ambient.color.clone().multiplyScalar(ambient.intensity))
+      : o.material === 'lambert' ? new MeshLambertMaterial({ vertexColors: true })
+        : new MeshStandardMaterial({ vertexColors: true, roughness: 0.8, metalness: 0 });
     this.arrow.visible = false;
     this.marker.visible = false;
     this.scene.add(this.arrow, this.marker);

@@ -1,10 +1,13 @@
 import { TestApi } from './TestApi';
 import { Viewer } from './Viewer';
+import { renderOptionsFrom } from './render/RenderOptions';
 
 /** Entry: build the viewer, load `?model=` (default `model.glb`), accept dropped .glb files. */
 const canvas = document.querySelector<HTMLCanvasElement>('#view')!;
 const panel = document.querySelector<HTMLElement>('#panel')!;
-const viewer = new Viewer(canvas, panel, new URL('modal-synth-processor.js', document.baseURI).href);
+const params = new URLSearchParams(location.search);
+const viewer = new Viewer(canvas, panel, new URL('modal-synth-processor.js', document.baseURI).href,
+  renderOptionsFrom(params, Viewer.softwareGl()));
 const api = new TestApi(viewer);
 (window as unknown as { physcan: TestApi }).physcan = api;
 
@@ -15,7 +18,6 @@ function fail(e: unknown): void {
   console.warn(msg);
 }
 
-const params = new URLSearchParams(location.search);
 const url = params.get('model') ?? 'model.glb';
 viewer.load(url, decodeURIComponent(url.split('/').pop() ?? url))
   .then(() => { document.body.dataset.state = 'ready'; })

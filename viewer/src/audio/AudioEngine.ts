@@ -1,5 +1,5 @@
 import type { SoundData } from '../model/BehaviorData';
-import { PROCESSOR_NAME, ScrapeMessage, StrikeMessage, SynthOptions } from './SynthMessages';
+import { PROCESSOR_NAME, ScrapeMessage, ScrapeScript, StrikeMessage, SynthOptions } from './SynthMessages';
 
 /**
  * Main-thread side of the modal synth: an AudioContext (made on the first gesture), the
@@ -13,9 +13,11 @@ export class AudioEngine {
   private starting: Promise<void> | null = null;
   private sound: SoundData | null = null;
   private scale = 1;
+  /** Strikes sent to the worklet (voices started) since the page loaded. */
+  strikes = 0;
   private readonly strikeMsg: StrikeMessage = { type: 'strike', gains: new Float32Array(0), widthS: 0, impulseNs: 0 };
   private readonly scrapeMsg: ScrapeMessage = {
-    type: 'scrape', gains: null, speed: 0, force: 0, a: new Float64Array(32), order: 0, sigma: 0, step: 1e-4,
+    type: 'scrape', gains: null, speed: 0, force: 0, a: new Float64Array(32), order: 0, mu: 0, sigma: 0, step: 1e-4,
   };
 
   constructor(private readonly processorUrl: string) {}
@@ -60,11 +62,12 @@ export class AudioEngine {
     m.widthS = widthS;
     m.impulseNs = impulseNs;
     this.node.port.postMessage(m);
+    this.strikes++;
   }
 
-  /** Scraping: gains (or null to keep), speed m/s, normal force N, AR a (p,), σ, Δ m. Speed 0 stops. */
+  /** Scraping: gains (or null to keep), speed m/s, normal force N (0 ends the contact), AR a (p,), μ, σ, Δ m. */
   scrape(gains: Float32Array | null, speed: number, force: number, a: Float64Array, order: number,
-    sigma: number, step: number): void {
+    mu: number, sigma: number, step: number): void {
     if (!this.node) return;
     const m = this.scrapeMsg;
     m.gains = gains;
@@ -72,9 +75,29 @@ export class AudioEngine {
     m.force = force;
     m.a.set(a.subarray(0, Math.min(order, 32)));
     m.order = Math.min(order, 32);
+    m.mu = mu;
     m.sigma = sigma;
     m.step = step;
     this.node.port.postMessage(m);
+  }
+
+  /**
+   * Render a scripted scrape offline (OfflineAudioContext, the same worklet and exciter):
+   * (frames,) float32 Pa. Used by the browser tests against physcan.sound.render.render_scrape_wav.
+   */
+  static async renderScrapeOffline(processorUrl: string, sound: SoundData, script: ScrapeScript, seed: number,
+    frames: number, fs: number): Promise<Float32Array> {
+    const ctx = new OfflineAudioContext(1, frames, fs);
+    await ctx.audioWorklet.addModule(processorUrl);
+    const opts: SynthOptions = {
+      scale: 1, seed,
+      model: { type: 'model', frequencies: sound.frequencies, decayRates: sound.decayRates },
+      scrapeScript: script,
+    };
+    const node = new AudioWorkletNode(ctx, PROCESSOR_NAME, { numberOfInputs: 0, outputChannelCount: [1], processorOptions: opts });
+    node.connect(ctx.destination);
+    const buf = await ctx.startRendering();
+    return buf.getChannelData(0);
   }
 
   /**

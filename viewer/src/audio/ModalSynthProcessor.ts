@@ -1,7 +1,7 @@
 import { ImpactPulse } from './ImpactPulse';
 import { ModalBank } from './ModalBank';
 import { ScrapeExciter } from './ScrapeExciter';
-import { MAX_MODES, PROCESSOR_NAME, SynthMessage, SynthOptions } from './SynthMessages';
+import { MAX_MODES, PROCESSOR_NAME, ScrapeScript, SynthMessage, SynthOptions } from './SynthMessages';
 
 const BLOCK = 128;
 
@@ -19,6 +19,10 @@ class ModalSynthProcessor extends AudioWorkletProcessor {
   private readonly exc = new Float64Array(BLOCK);
   private readonly scr = new Float64Array(BLOCK);
   private scale = 1;
+  /** Samples rendered so far; the scripted scrape (offline tests) and its next block. */
+  private frame = 0;
+  private script: ScrapeScript | null = null;
+  private nextBlock = 0;
 
   constructor(options: AudioWorkletNodeOptions) {
     super(options);
@@ -27,6 +31,7 @@ class ModalSynthProcessor extends AudioWorkletProcessor {
     if (opts.scale !== undefined) this.scale = opts.scale;
     if (opts.model) this.handle(opts.model);
     if (opts.strike) this.handle(opts.strike);
+    if (opts.scrapeScript) this.script = opts.scrapeScript;
     this.port.onmessage = (e: MessageEvent<SynthMessage>) => this.handle(e.data);
   }
 
@@ -45,7 +50,7 @@ class ModalSynthProcessor extends AudioWorkletProcessor {
         if (m.gains) this.bank.setGains(m.gains);
         this.scrape.speed = m.speed;
         this.scrape.force = m.force;
-        this.scrape.setTexture(m.a, m.order, m.sigma, m.step);
+        this.scrape.setTexture(m.a, m.order, m.mu, m.sigma, m.step);
         break;
       case 'scale':
         this.scale = m.value;
@@ -61,11 +66,26 @@ class ModalSynthProcessor extends AudioWorkletProcessor {
     const exc = this.exc;
     const p = this.pulse;
     for (let k = 0; k < B; k++) exc[k] = this.pulsePos < p.length ? p.samples[this.pulsePos++] : 0;
-    if (this.scrape.fill(this.scr, B, sampleRate)) for (let k = 0; k < B; k++) exc[k] += this.scr[k];
+    if (this.script) this.scripted(B);
+    else if (this.scrape.fill(this.scr, B, sampleRate)) for (let k = 0; k < B; k++) exc[k] += this.scr[k];
     out.fill(0);
     this.bank.process(exc, out, this.scale);
     for (let c = 1; c < channels.length; c++) channels[c].set(out);
+    this.frame += B;
     return true;
+  }
+
+  /** The scripted scrape's excitation for this quantum into `exc` (blocks start on quantum boundaries). */
+  private scripted(B: number): void {
+    const sc = this.script!, ex = this.scrape, N = this.bank.modeCount, P = sc.order;
+    while (this.nextBlock < sc.starts.length && sc.starts[this.nextBlock] <= this.frame) {
+      const b = this.nextBlock++;
+      this.bank.setGains(sc.gains.subarray(b * N, (b + 1) * N));
+      ex.setTexture(sc.a.subarray(b * P, (b + 1) * P), P, sc.mu[b], sc.sigma[b], sc.step);
+      ex.force = sc.force;
+    }
+    const n = Math.max(0, Math.min(B, sc.speeds.length - this.frame));
+    if (n > 0 && ex.fill(this.scr, n, sampleRate, sc.speeds, this.frame)) for (let k = 0; k < n; k++) this.exc[k] += this.scr[k];
   }
 }
 

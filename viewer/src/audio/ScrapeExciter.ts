@@ -1,66 +1,92 @@
 import { PortableRng } from '../physics/PortableRng';
 
+const BURN_IN = 64;
+
 /**
- * Scraping excitation at audio rate (DESIGN.md "Rendering"): the contact texture's AR
- * roughness μ̃ is advanced by distance — one AR step per Δ travelled — so its spectrum
- * slides up with the probe speed (pitch follows speed); the force into the modal bank is
- * F_n·μ̃ per sample, x[k] = F_n μ̃(s_k) / fs (N·s), μ̃ linearly interpolated in distance.
- * AR in direct form μ̃(k) = Σ a_i μ̃(k−i) + σε(k); at most `maxStepsPerSample` steps per
- * sample (a speed beyond Δ·fs·that is clamped). Preallocated; `fill` never allocates.
+ * Scraping excitation at audio rate (paper §7; DESIGN.md "Rendering"): a line-by-line port of
+ * physcan/contact_texture/render.py `scrape_excitation`. The contact texture's AR roughness
+ * μ̃ runs on the spatial step Δ and is advanced by the distance travelled, speed/fs per
+ * sample, so its spectrum slides up with the probe speed (pitch follows speed); μ_e = μ + μ̃
+ * is interpolated linearly between the two newest AR values at the exact position, and the
+ * force fluctuation into the modal bank is |f_n|(max(μ_e, 0) − μ) (N), x[k] = that / fs
+ * (N·s). The AR coefficients, μ and σ of the current contact come from the main thread
+ * (TextureRenderer.contact, the same barycentric mix in the reflection domain); the first
+ * contact generates BURN_IN values, as Python does; innovations are PortableRng(seed)'s
+ * normals, the stream Python's renderer draws for that seed. At most `maxStepsPerSample`
+ * AR steps per sample (faster than Δ·fs·that is clamped: the real-time bound; Python has
+ * none). Preallocated; `fill` never allocates or throws.
  */
 export class ScrapeExciter {
   static readonly MAX_ORDER = 32;
+  /** Probe speed (m/s) when no per-sample speeds are given; normal force |f_n| (N); 0 = no contact. */
   speed = 0;
   force = 0;
-  step = 1e-4;
+  mu = 0;
   sigma = 0;
   order = 0;
+  step = 1e-4;
   maxStepsPerSample = 8;
   private readonly a = new Float64Array(ScrapeExciter.MAX_ORDER);
-  private readonly hist = new Float64Array(ScrapeExciter.MAX_ORDER);
-  private prev = 0;
-  private cur = 0;
-  private frac = 0;
+  /** Past μ̃ values (any length ≥ max(P, 2) gives the same values as Python's max(P, 2) ring). */
+  private readonly ring = new Float64Array(ScrapeExciter.MAX_ORDER);
+  private head = 0;
+  private nGen = 0;
+  private pos = 0;
+  private started = false;
   private readonly rng: PortableRng;
 
   constructor(seed: number) {
     this.rng = new PortableRng(seed);
   }
 
-  /** Set AR coefficients a (p,), σ, Δ (m); keeps the AR history. */
-  setTexture(a: ArrayLike<number>, order: number, sigma: number, step: number): void {
-    this.order = Math.min(order, ScrapeExciter.MAX_ORDER);
+  /** The contact's AR coefficients a (p,) (x(k) = Σ a_i x(k−i) + σε), μ, σ and Δ (m); keeps the AR history. */
+  setTexture(a: ArrayLike<number>, order: number, mu: number, sigma: number, step: number): void {
+    this.order = Math.min(Math.max(order, 0), ScrapeExciter.MAX_ORDER);
     for (let i = 0; i < this.order; i++) this.a[i] = a[i];
+    this.mu = mu;
     this.sigma = sigma;
     this.step = step > 0 ? step : 1e-4;
   }
 
-  private advance(): void {
-    const p = this.order;
-    const h = this.hist;
-    let v = this.sigma * this.rng.normal();
-    for (let i = 0; i < p; i++) v += this.a[i] * h[i];
-    for (let i = p - 1; i > 0; i--) h[i] = h[i - 1];
-    if (p > 0) h[0] = v;
-    this.prev = this.cur;
-    this.cur = v;
+  private generate(count: number): void {
+    const ring = this.ring, a = this.a, R = ring.length, P = this.order;
+    for (let c = 0; c < count; c++) {
+      let v = this.sigma * this.rng.normal();
+      const h = this.head;
+      for (let i = 0; i < P; i++) v += a[i] * ring[(((h - i) % R) + R) % R];
+      this.head = (h + 1) % R;
+      ring[this.head] = v;
+    }
+    this.nGen += count;
   }
 
-  /** Write `count` excitation samples (N·s) for rate fs into `out`; returns true if any is non-zero. */
-  fill(out: Float64Array, count: number, fs: number): boolean {
-    if (!(this.speed > 0) || !(this.force > 0)) {
+  /**
+   * Write `count` excitation samples (N·s) for rate fs into `out`; per-sample speeds (m/s)
+   * from `speeds[offset + k]` when given, else `speed`. Returns false (and zeros) when there
+   * is no contact (force ≤ 0).
+   */
+  fill(out: Float64Array, count: number, fs: number, speeds: Float64Array | null = null, offset = 0): boolean {
+    if (!(this.force > 0)) {
       for (let k = 0; k < count; k++) out[k] = 0;
       return false;
     }
-    const ds = Math.min(this.speed / fs / this.step, this.maxStepsPerSample);
-    const scale = this.force / fs;
+    if (!this.started) {
+      this.generate(BURN_IN);
+      this.nGen = 1;
+      this.started = true;
+    }
+    const ring = this.ring, R = ring.length, mu = this.mu, f = this.force, maxInc = this.maxStepsPerSample;
     for (let k = 0; k < count; k++) {
-      this.frac += ds;
-      while (this.frac >= 1) {
-        this.frac -= 1;
-        this.advance();
-      }
-      out[k] = scale * (this.prev + (this.cur - this.prev) * this.frac);
+      const sp = speeds ? speeds[offset + k] : this.speed;
+      let inc = (sp >= 0 ? sp : 0) / fs / this.step;
+      if (inc > maxInc) inc = maxInc;
+      this.pos += inc;
+      const fl = Math.floor(this.pos);
+      const need = fl + 1 - this.nGen;
+      if (need > 0) this.generate(need);
+      const frac = this.pos - fl;
+      const muE = mu + (1.0 - frac) * ring[(((this.head - 1) % R) + R) % R] + frac * ring[this.head];
+      out[k] = (f * ((muE > 0 ? muE : 0) - mu)) / fs;
     }
     return true;
   }

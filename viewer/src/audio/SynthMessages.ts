@@ -3,7 +3,17 @@ export interface ModelMessage { type: 'model'; frequencies: Float32Array; decayR
 export interface StrikeMessage { type: 'strike'; gains: Float32Array; widthS: number; impulseNs: number }
 export interface ScrapeMessage {
   type: 'scrape'; gains: Float32Array | null; speed: number; force: number;
-  a: Float64Array; order: number; sigma: number; step: number;
+  a: Float64Array; order: number; mu: number; sigma: number; step: number;
+}
+/**
+ * A scripted scrape for offline rendering (the Python comparison): contact blocks starting at
+ * `starts` (samples, multiples of the 128-frame render quantum), each with its gains (N,),
+ * AR coefficients (order,), μ and σ, flattened block-major; per-sample speeds (m/s) for the
+ * `speeds.length` samples in contact, after which the contact ends; normal force (N), Δ (m).
+ */
+export interface ScrapeScript {
+  starts: Int32Array; gains: Float32Array; a: Float64Array; order: number;
+  mu: Float64Array; sigma: Float64Array; speeds: Float64Array; force: number; step: number;
 }
 export interface ScaleMessage { type: 'scale'; value: number }
 export type SynthMessage = ModelMessage | StrikeMessage | ScrapeMessage | ScaleMessage;
@@ -11,6 +21,7 @@ export type SynthMessage = ModelMessage | StrikeMessage | ScrapeMessage | ScaleM
 export interface SynthOptions {
   model?: ModelMessage;
   strike?: StrikeMessage;
+  scrapeScript?: ScrapeScript;
   /** Output = scale × pressure (Pa); 1 gives pascal (the offline golden test). */
   scale?: number;
   seed?: number;

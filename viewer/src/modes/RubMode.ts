@@ -70,8 +70,8 @@ export class RubMode implements ModeHandler {
     }
     if (v.gainField) {
       const g = v.gainField.at(h.i0, h.i1, h.i2, h.b0, h.b1, h.b2);
-      if (tex) v.audio.scrape(g, this.speed, fn, tex.a, tex.P, tex.sigma, tex.step);
-      else v.audio.scrape(g, this.speed, fn, v.flatAr, 0, 0.05, 1e-4);
+      if (tex) v.audio.scrape(g, this.speed, fn, tex.a, tex.P, tex.mu, tex.sigma, tex.step);
+      else v.audio.scrape(g, this.speed, fn, v.flatAr, 0, 0.5, 0.05, 1e-4);   // white roughness about μ = 0.5
     }
   }
 
@@ -84,14 +84,14 @@ export class RubMode implements ModeHandler {
     this.active = false;
     this.speed = 0;
     this.v.arrow.visible = false;
-    this.v.audio.scrape(null, 0, 0, this.v.flatAr, 0, 0, 1e-4);
+    this.v.audio.scrape(null, 0, 0, this.v.flatAr, 0, 0, 0, 1e-4);
   }
 
   frame(now: number): void {
     // the probe has stopped moving: let the speed (and the scrape) decay
     if (this.active && now - this.lastMoveT > 120 && this.speed > 0) {
       this.speed = 0;
-      if (this.v.gainField) this.v.audio.scrape(null, 0, 0, this.v.flatAr, 0, 0, 1e-4);
+      if (this.v.gainField) this.v.audio.scrape(null, 0, 0, this.v.flatAr, 0, 0, 0, 1e-4);
     }
   }
 

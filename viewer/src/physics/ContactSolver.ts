@@ -36,6 +36,8 @@ export class ContactSolver {
   private readonly Gu: Float64Array;
   private readonly target: Float64Array;
   private readonly w: Float64Array;
+  private readonly y: Float64Array;
+  private readonly bcol: Float64Array;
   private readonly r2: Float64Array;
   private readonly b: Float64Array;
   private readonly disc: Float64Array;
@@ -75,6 +77,8 @@ export class ContactSolver {
     this.lam = new Float64Array(smax);
     this.target = new Float64Array(smax);
     this.w = new Float64Array(smax);
+    this.y = new Float64Array(smax);
+    this.bcol = new Float64Array(smax);
     this.Cinv = new Float64Array(smax * smax);
     this.Gn = new Float64Array(n * smax);
     this.Gu = new Float64Array(3 * n * smax);
@@ -111,35 +115,53 @@ export class ContactSolver {
     this.force.fill(0);
   }
 
-  /** Bordered growth of C⁻¹ by vertex i (Schur complement of the new diagonal). */
+  /**
+   * Bordered growth of C⁻¹ by vertex i (Schur complement of the new diagonal). C is not
+   * symmetric in general (C_ij A_i is: reciprocity), so its new row and column differ:
+   * C' = [[C, b], [cᵀ, d]], w = C⁻¹ b, yᵀ = cᵀ C⁻¹, σ = d − cᵀ w,
+   * C'⁻¹ = [[C⁻¹ + w yᵀ/σ, −w/σ], [−yᵀ/σ, 1/σ]] (contact.py's `_add`).
+   */
   private add(i: number): void {
     const s = this.s, n = this.n, N3 = 3 * n, sm = this.smax;
     if (s >= sm) { this.saturated = true; return; }
-    const { Cinv, Gn, Gu, w } = this;
-    let bw = 0;
-    for (let a = 0; a < s; a++) {
-      let t = 0;
-      for (let q = 0; q < s; q++) t += Cinv[a * sm + q] * Gn[q * n + i];
-      w[a] = t;
-    }
-    for (let a = 0; a < s; a++) bw += Gn[a * n + i] * w[a];
-    const sch = this.Cdiag[i] - (s ? bw : 0);
-    if (!(sch > 0)) return;
-    for (let a = 0; a < s; a++) for (let q = 0; q < s; q++) Cinv[a * sm + q] += (w[a] * w[q]) / sch;
-    for (let a = 0; a < s; a++) {
-      const v = w[a] / -sch;
-      Cinv[a * sm + s] = v;
-      Cinv[s * sm + a] = v;
-    }
-    Cinv[s * sm + s] = 1.0 / sch;
-    this.S[s] = i;
-    // Gu[:, s] = W[:, i] = U[:, 3i:3i+3] n_i ;  Gn[:, s] = Cn[:, i] = (n_j · W[3j:3j+3, i])_j
+    const { Cinv, Gn, Gu, w, y, S } = this;
+    // Gu[:, s] = W[:, i] = U[:, 3i:3i+3] n_i (needed first: it holds the new column b of C)
     const U = this.U, N = this.N, gu = s * N3, gn = s * n;
     const n0 = N[3 * i], n1 = N[3 * i + 1], n2 = N[3 * i + 2];
     for (let r = 0; r < N3; r++) {
       const o = r * N3 + 3 * i;
       Gu[gu + r] = U[o] * n0 + U[o + 1] * n1 + U[o + 2] * n2;
     }
+    let sch = this.Cdiag[i];
+    if (s) {
+      // b_q = C[S_q, i] = n_{S_q} · W[S_q, i];  c_q = C[i, S_q] = Gn[q, i]
+      const b = this.bcol;
+      for (let q = 0; q < s; q++) {
+        const r = 3 * S[q];
+        b[q] = Gu[gu + r] * N[r] + Gu[gu + r + 1] * N[r + 1] + Gu[gu + r + 2] * N[r + 2];
+      }
+      for (let a = 0; a < s; a++) {
+        let t = 0, u = 0;
+        for (let q = 0; q < s; q++) {
+          t += Cinv[a * sm + q] * b[q];
+          u += Gn[q * n + i] * Cinv[q * sm + a];
+        }
+        w[a] = t;
+        y[a] = u;
+      }
+      let cw = 0;
+      for (let q = 0; q < s; q++) cw += Gn[q * n + i] * w[q];
+      sch -= cw;
+    }
+    if (!(sch > 0)) return;                   // dependent constraint: skip, never throw
+    for (let a = 0; a < s; a++) for (let q = 0; q < s; q++) Cinv[a * sm + q] += (w[a] * y[q]) / sch;
+    for (let a = 0; a < s; a++) {
+      Cinv[a * sm + s] = w[a] * (-1.0 / sch);
+      Cinv[s * sm + a] = y[a] * (-1.0 / sch);
+    }
+    Cinv[s * sm + s] = 1.0 / sch;
+    S[s] = i;
+    // Gn[:, s] = C[:, i] = (n_j · W[3j:3j+3, i])_j
     for (let j = 0; j < n; j++) {
       Gn[gn + j] = Gu[gu + 3 * j] * N[3 * j] + Gu[gu + 3 * j + 1] * N[3 * j + 1] + Gu[gu + 3 * j + 2] * N[3 * j + 2];
     }
@@ -147,7 +169,7 @@ export class ContactSolver {
     this.s = s + 1;
   }
 
-  /** Drop the k-th active vertex: swap it last, then C⁻¹ ← A − e eᵀ / g. */
+  /** Drop the k-th active vertex: swap it last, then C⁻¹ ← C⁻¹ − e fᵀ / g (e, f, g: its column, row, diagonal). */
   private remove(k: number): void {
     const last = this.s - 1, n = this.n, N3 = 3 * n, sm = this.smax;
     const { Cinv, Gn, Gu, S } = this;
@@ -161,7 +183,7 @@ export class ContactSolver {
     const g = Cinv[last * sm + last];
     for (let a = 0; a < last; a++) {
       const ea = Cinv[a * sm + last];
-      for (let q = 0; q < last; q++) Cinv[a * sm + q] -= (ea * Cinv[q * sm + last]) / g;
+      for (let q = 0; q < last; q++) Cinv[a * sm + q] -= (ea * Cinv[last * sm + q]) / g;
     }
     this.inS[S[last]] = 0;
     this.s = last;
