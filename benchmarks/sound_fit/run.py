@@ -14,7 +14,8 @@ Cases (targets from issue 3):
 3. a close pair one linewidth apart (Δf = d/π) at 40 dB: resolved, within 2× the CRB;
 4. 50 modes over 50 Hz–18 kHz at 40 dB: ≥ 49 found, no spurious mode;
 5. the virtual pot: every truth mode ≥ 20 dB above the noise floor recovered, per-vertex
-   gains within 1 dB;
+   gains within 1 dB (strictly per mode, and with near-degenerate clusters graded as summed
+   responses, ``pot_case.py``);
 and the wall time of each method on each job.
 """
 from __future__ import annotations
@@ -201,6 +202,11 @@ def render_table(res) -> str:
             ("pot: gain error median / p95 / worst, dB", "≤ 1", lambda r: "{:.2f} / {:.2f} / {:.1f}".format(
                 r["pot"]["gain_db_median"], r["pot"]["gain_db_p95"], r["pot"]["gain_db_max"])),
             ("pot: gain error median above 18 kHz, dB", "≤ 1", lambda r: _fmt(r["pot"]["gain_db_median_above_18k"], ".2f")),
+            (f"pot, near-degenerate clusters (Δf < {res[ms[0]]['pot'].get('degenerate_lw', 0.25):g}·d/π) graded "
+             "as summed responses: within 1 dB", "all",
+             lambda r: f"{100 * r['pot'].get('clustered_gain_within_1db', float('nan')):.1f} %"),
+            ("pot, clustered: gain error p95 / worst, dB", "≤ 1", lambda r: "{:.2f} / {:.1f}".format(
+                r["pot"].get("clustered_gain_db_p95", float("nan")), r["pot"].get("clustered_gain_db_max", float("nan")))),
         ]
     rows += [("wall time: clean / 40 dB (all draws) / pair / 50 modes, s", "≤ harminv", lambda r: " / ".join(
         f"{r[c]['time_s']:.2f}" for c in ("clean", "snr40", "pair", "fifty")))]

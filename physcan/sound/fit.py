@@ -4,7 +4,9 @@
 recording, the pinger's nominal pulse and trigger. Repeats at one vertex are averaged
 (their poles are identical), poles are estimated by ``method``:
 - ``"pencil"`` (default, see benchmarks/sound_fit): banded matrix pencil, poles shared by
-  all vertices (``pencil.py``);
+  all vertices (``pencil.py``), then refined on the full-band signal by variable projection
+  (Levenberg–Marquardt on the poles, gains eliminated by least squares: no filter leakage)
+  and near-degenerate pairs split (``refine.py``);
 - ``"paper"``: peak picking + Steiglitz–McBride trajectories, as in the paper (``paper.py``);
 then the gains by linear least squares on those poles: from the individual strikes, each
 corrected for its own pulse width estimated from the modal phases (``strikes.py``), or,
@@ -24,11 +26,15 @@ from .model import ModalModel
 from .paper import paper_poles
 from .peaks import noise_lines
 from .pencil import pencil_poles
+from .refine import refine_poles, split_poles
 from .strikes import estimate_pulse_widths, strike_gains, strike_locking
 
 #: A mode must be locked to the strikes (``strikes.strike_locking``; hum gives ≈ 0.5)
 LOCK_MIN = 0.8
 METHODS = {"pencil": pencil_poles, "paper": paper_poles}
+#: The joint refinement costs O(T N²) per step: above this many modes (real recordings with
+#: hundreds of partials) the pencil's poles are kept as they are
+REFINE_MAX_MODES = 160
 
 
 def _noise_psd_fn(background, fs, repeats, floor):
@@ -44,7 +50,8 @@ def _noise_psd_fn(background, fs, repeats, floor):
 def fit_recordings(Y: np.ndarray, fs: float, *, trigger_index: int = 0, background=None,
                    repeats: int = 1, pulse_width_s: float | None = None, impulse_n_s: float = 1.0,
                    width_jitter: float = 0.0, method: str = "pencil", f_range=(20.0, 20000.0),
-                   snr_min_db: float = 15.0, strikes=None, strike_groups=None, progress=None) -> dict:
+                   snr_min_db: float = 15.0, strikes=None, strike_groups=None, refine: bool | None = None,
+                   progress=None) -> dict:
     """Fit Eq. 3 to recordings Y (K, T) in Pa (row k: the mean of ``repeats`` pings at vertex k).
 
     Parameters
@@ -57,6 +64,8 @@ def fit_recordings(Y: np.ndarray, fs: float, *, trigger_index: int = 0, backgrou
         its modal phases and the gains are fitted to the strikes (``strikes.py``)
     method : "pencil" | "paper", or a pole estimator with the signature of
         ``pencil.pencil_poles`` (used by benchmarks/sound_fit for harminv); f_range : (lo, hi) Hz; snr_min_db : mode acceptance
+    refine : refine the accepted poles on the full-band signal by variable projection and
+        split near-degenerate pairs (``refine.py``); None (default): only for "pencil"
 
     Returns
     -------
@@ -94,6 +103,17 @@ def fit_recordings(Y: np.ndarray, fs: float, *, trigger_index: int = 0, backgrou
     snr = modal_snr(c, poles, noise_psd, duration_s=Yv.shape[1] / fs)
     keep = np.max(snr, axis=0, initial=0.0) >= 10 ** (snr_min_db / 10) if poles.size else np.zeros(0, bool)
     poles = poles[keep]
+    do_refine = (method == "pencil" if refine is None else refine) and poles.size
+    if do_refine and len(poles) > REFINE_MAX_MODES:
+        diag = {**diag, "refine_skipped": f"{len(poles)} modes > REFINE_MAX_MODES={REFINE_MAX_MODES}"}
+    elif do_refine:
+        poles, rdiag = refine_poles(Yv, t, poles, lines, f_range=f_range)
+        poles, sdiag = split_poles(Yv, t, poles, lambda f: noise_psd(f) * fs / 2, lines, f_range=f_range)
+        if sdiag["split_kept_hz"]:
+            c, _ = fit_amplitudes(Yv, t, poles, lines)
+            snr = modal_snr(c, poles, noise_psd, duration_s=Yv.shape[1] / fs)
+            poles = poles[np.max(snr, axis=0) >= 10 ** (snr_min_db / 10)]
+        diag = {**diag, **rdiag, **sdiag}
     c, resid = fit_amplitudes(Yv, t, poles, lines)
     extra = {}
     if strikes is not None and pulse_width_s and poles.size:

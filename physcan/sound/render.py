@@ -17,6 +17,10 @@ roughness process by the distance travelled (``scrape_excitation``): the force f
 interpolated barycentrically over the triangle under the contact and change only what is
 injected from then on (no clicks).
 
+Wave-table scrape (``render_wavetable_scrape``): the same path drives a recorded
+excitation pitch-shifted to the sliding speed and scaled by the frictional power
+(``wavetable.py``, FoleyAutomatic [39]).
+
 Where: a vertex id of the finest mesh level, or a 3-D point (m) snapped to the closest
 point of the finest mesh (triangle + barycentric weights). Any vertex sounds with its own
 gain column or the nearest pinged vertex's (``synth.gain_columns``).
@@ -159,6 +163,30 @@ def read_contact_path(path_csv_or_array) -> np.ndarray:
     return a
 
 
+def _contact_track(model, path_csv_or_array, fs, tail_s):
+    """A contact path at the audio rate: (n_contact, T total samples, speed (n_contact,) m/s,
+    block starts (nb,), face vertex ids (nb, 3) and barycentric weights (nb, 3) per block)."""
+    a = read_contact_path(path_csv_or_array)
+    if not (np.isfinite(tail_s) and tail_s >= 0):
+        raise ValueError(f"tail_s={tail_s!r} s; must be ≥ 0")
+    n_contact = int(np.floor((a[-1, 0] - a[0, 0]) * fs)) + 1
+    T = n_contact + int(round(tail_s * fs))
+    t = a[0, 0] + np.arange(n_contact) / fs
+    pos = np.stack([np.interp(t, a[:, 0], a[:, k]) for k in (1, 2, 3)], axis=1)
+    step = np.linalg.norm(np.diff(pos, axis=0, prepend=pos[:1]), axis=1)
+    speed = step * fs                                          # m/s per audio sample
+    starts = np.arange(0, n_contact, BLOCK)
+    centres = pos[np.minimum(starts + BLOCK // 2, n_contact - 1)]
+    fv, bary, dist = locate_contacts(model.mesh, centres)
+    v, _ = model.mesh.level(-1)
+    diag = float(np.linalg.norm(np.ptp(np.asarray(v, np.float64), axis=0)))
+    if np.any(dist > MAX_POINT_DISTANCE * diag):
+        k = int(np.argmax(dist))
+        raise ValueError(f"contact path point {centres[k].tolist()} is {dist[k]:.4g} m from the mesh "
+                         f"(> {MAX_POINT_DISTANCE:g} × diagonal {diag:.4g} m); coordinates are in metres")
+    return n_contact, T, speed, starts, fv, bary
+
+
 def render_scrape_wav(model, path_csv_or_array, path, *, normal_force: float = 1.0,
                       fs: float = 44100.0, tail_s: float = 0.5, seed: int = 0,
                       fmt: str = "pcm16") -> np.ndarray:
@@ -188,22 +216,8 @@ def render_scrape_wav(model, path_csv_or_array, path, *, normal_force: float = 1
         raise ValueError(f"model {model.name!r} has no contact texture; a scrape needs its roughness")
     if not (np.isfinite(normal_force) and normal_force > 0):
         raise ValueError(f"normal_force={normal_force!r} N; must be > 0")
-    a = read_contact_path(path_csv_or_array)
-    n_contact = int(np.floor((a[-1, 0] - a[0, 0]) * fs)) + 1
-    T = n_contact + int(round(tail_s * fs))
-    t = a[0, 0] + np.arange(n_contact) / fs
-    pos = np.stack([np.interp(t, a[:, 0], a[:, k]) for k in (1, 2, 3)], axis=1)
-    step = np.linalg.norm(np.diff(pos, axis=0, prepend=pos[:1]), axis=1)
-    speed = step * fs                                          # m/s per audio sample
-    starts = np.arange(0, n_contact, BLOCK)
-    centres = pos[np.minimum(starts + BLOCK // 2, n_contact - 1)]
-    fv, bary, dist = locate_contacts(model.mesh, centres)
+    n_contact, T, speed, starts, fv, bary = _contact_track(model, path_csv_or_array, fs, tail_s)
     v, f = model.mesh.level(-1)
-    diag = float(np.linalg.norm(np.ptp(np.asarray(v, np.float64), axis=0)))
-    if np.any(dist > MAX_POINT_DISTANCE * diag):
-        k = int(np.argmax(dist))
-        raise ValueError(f"contact path point {centres[k].tolist()} is {dist[k]:.4g} m from the mesh "
-                         f"(> {MAX_POINT_DISTANCE:g} × diagonal {diag:.4g} m); coordinates are in metres")
     tex = model.contact_texture
     tex_ids = np.asarray(tex.vertex_ids, np.int64)
     near = nearest_source(np.asarray(f), len(v), tex_ids)       # finest vertex → texture row
@@ -222,6 +236,66 @@ def render_scrape_wav(model, path_csv_or_array, path, *, normal_force: float = 1
                                   normal_force=normal_force)
         x[:e - s] = force / fs                                  # N → N·s per sample
         synth_block(state, x[:e - s], out[s:e], gains=g)
+    if T > n_contact:
+        synth_block(state, None, out[n_contact:])
+    write_rendered_wav(path, out, fs, fmt=fmt)
+    return out
+
+
+def render_wavetable_scrape(model, path_csv_or_array, path, table, *, normal_force: float = 1.0,
+                            fs: float = 44100.0, tail_s: float = 0.5, fmt: str = "pcm16") -> np.ndarray:
+    """Scrape ``model`` along a contact path with a recorded wave-table excitation, write a WAV.
+
+    The table (``wavetable.py``, FoleyAutomatic [39]) is pitch-shifted by linear
+    interpolation to the contact speed and scaled by the frictional power μ F v relative to
+    its reference; μ is the contact texture's, interpolated over the triangle under the
+    contact (the table's reference μ when the model has no contact texture). Gains are
+    interpolated barycentrically per ``BLOCK`` samples, as for ``render_scrape_wav``.
+
+    Parameters
+    ----------
+    path_csv_or_array : (T, 4) [t, x, y, z] (s, m), or a CSV of those columns
+    path : output WAV (written atomically, peak at −1 dBFS)
+    table : ``WaveTable`` (``make_wavetable`` / ``read_wavetable``)
+    normal_force : N; tail_s : s of ringing after the contact ends
+
+    Returns
+    -------
+    (T_a,) float32 sound pressure, Pa: the path's duration plus ``tail_s`` at ``fs``.
+
+    Raises
+    ------
+    ValueError
+        No sound part, a table that is not a ``WaveTable``, a bad path, a point off the mesh,
+        normal_force ≤ 0, or fs ≤ 2 f_max.
+    """
+    from .wavetable import WaveTable, init_wavetable, wavetable_block
+    snd = _sound(model)
+    if not isinstance(table, WaveTable):
+        raise ValueError(f"table={type(table).__name__}; need a WaveTable (make_wavetable or read_wavetable)")
+    if not (np.isfinite(normal_force) and normal_force > 0):
+        raise ValueError(f"normal_force={normal_force!r} N; must be > 0")
+    n_contact, T, speed, starts, fv, bary = _contact_track(model, path_csv_or_array, fs, tail_s)
+    tex = getattr(model, "contact_texture", None)
+    mu_at = None
+    if tex is not None:
+        v, f = model.mesh.level(-1)
+        tex_ids = np.asarray(tex.vertex_ids, np.int64)
+        near = nearest_source(np.asarray(f), len(v), tex_ids)
+        mu_v = np.asarray(tex.mu, np.float64)[np.where(near >= 0, near, 0)]   # finest vertex → μ
+        mu_at = np.sum(mu_v[fv] * bary, axis=1)
+    cols = gain_columns(snd, model.mesh)
+    state = init_synth(snd, fs, max_block=BLOCK)
+    player = init_wavetable(table, fs, max_block=BLOCK)
+    out = np.zeros(T, np.float32)
+    force = np.zeros(BLOCK, np.float32)
+    for b, s in enumerate(starts):
+        e = min(s + BLOCK, n_contact)
+        g = contact_gains(snd, (fv[b], bary[b]), columns=cols)
+        wavetable_block(player, speed[s:e], force[:e - s], normal_force=normal_force,
+                        friction=None if mu_at is None else float(mu_at[b]))
+        force[:e - s] *= 1.0 / fs                                # N → N·s per sample
+        synth_block(state, force[:e - s], out[s:e], gains=g)
     if T > n_contact:
         synth_block(state, None, out[n_contact:])
     write_rendered_wav(path, out, fs, fmt=fmt)
