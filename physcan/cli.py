@@ -201,12 +201,19 @@ def render(model: Path = typer.Argument(..., help="behavior model (.glb) with so
            hardness: str = typer.Option("hard", "--hardness", help="striker: metal, hard, wood, plastic, rubber, felt, or E* in Pa"),
            normal_force: float = typer.Option(1.0, "--normal-force", help="scrape normal force, N"),
            fs: float = typer.Option(44100.0, "--fs", help="sample rate, Hz"),
-           duration: float = typer.Option(1.5, "--duration", help="impact length, s")):
+           duration: float = typer.Option(1.5, "--duration", help="impact length, s"),
+           wavetable: Optional[Path] = typer.Option(
+               None, "--wavetable", help="with --scrape: a WAV of a contact recorded at --table-speed, "
+               "pitch-shifted to the contact speed (FoleyAutomatic) instead of the AR roughness"),
+           table_speed: float = typer.Option(0.1, "--table-speed", help="the wave-table's recording speed, m/s"),
+           play: bool = typer.Option(False, "--play", help="also play the result on the audio output device")):
     """Render an impact or a scrape of the model to a WAV file (paper §7)."""
     from .modelfile import read_model
-    from .sound.render import render_impact_wav, render_scrape_wav
+    from .sound.render import render_impact_wav, render_scrape_wav, render_wavetable_scrape
     if (impact is None) == (scrape is None):
         _fail(PhyscanError("give exactly one of --impact VERTEX|x,y,z and --scrape PATH.csv"))
+    if wavetable is not None and scrape is None:
+        _fail(PhyscanError("--wavetable drives a scrape: give --scrape PATH.csv with it"))
     try:
         m = read_model(model)
         if impact is not None:
@@ -216,11 +223,21 @@ def render(model: Path = typer.Argument(..., help="behavior model (.glb) with so
                 hard = hardness
             y = render_impact_wav(m, _parse_where(impact), out, speed_m_s=speed, hardness=hard, fs=fs,
                                   duration_s=duration)
+        elif wavetable is not None:
+            from .sound.wavetable import read_wavetable
+            table = read_wavetable(wavetable, reference_speed_m_s=table_speed)
+            y = render_wavetable_scrape(m, scrape, out, table, normal_force=normal_force, fs=fs)
         else:
             y = render_scrape_wav(m, scrape, out, normal_force=normal_force, fs=fs)
     except (PhyscanError, ValueError, FileNotFoundError) as err:
         _fail(err)
     typer.echo(f"wrote {out}: {len(y) / fs:.2f} s, peak {float(abs(y).max()):.3g} Pa")
+    if play:
+        from .sound.playback import play as play_samples
+        try:
+            play_samples(y, int(fs))
+        except RuntimeError as err:       # no device: the WAV is written, say why it is silent
+            typer.echo(f"not played: {err}", err=True)
 
 
 @bundle_app.command("import-sound")

@@ -103,3 +103,26 @@ def test_import_sound_rejects_a_tap_without_a_vertex(tmp_path):
                                  "--background", str(tmp_path / "bg.wav"), "--out", str(tmp_path / "b")])
     assert result.exit_code == 2 and "WAV=VERTEX" in result.output
     assert not (tmp_path / "b").exists()
+
+
+def test_render_wavetable_scrape_and_play_without_a_device(sound_only_model, tmp_path, monkeypatch):
+    from physcan.sound.wav import read_rendered_wav, write_rendered_wav
+    fs = 44100
+    table = tmp_path / "table.wav"
+    write_rendered_wav(table, 0.5 * np.sin(2 * np.pi * 300.0 * np.arange(fs // 2) / fs), fs, fmt="float32")
+    t = np.linspace(0.0, 0.5, 26)                                      # 0.5 s along one face
+    a, b = np.array([0.05, 0, 0]), np.array([0, 0.05, 0])
+    pts = a + np.outer(np.linspace(0.2, 0.8, len(t)), b - a) + np.array([0, 0, 0.01])
+    path = tmp_path / "path.csv"
+    np.savetxt(path, np.column_stack([t, pts]), delimiter=",", header="t,x,y,z", comments="")
+    monkeypatch.setitem(__import__("sys").modules, "sounddevice", None)     # no audio stack here
+    out = tmp_path / "scrape.wav"
+    result = runner.invoke(app, ["render", str(sound_only_model), "--scrape", str(path), "--wavetable", str(table),
+                                 "--out", str(out), "--play"])
+    assert result.exit_code == 0, result.output
+    assert "not played: no audio output device" in result.output
+    x, rate, gain = read_rendered_wav(out)
+    assert rate == fs and np.abs(x).max() > 0
+    bad = runner.invoke(app, ["render", str(sound_only_model), "--impact", "2", "--wavetable", str(table),
+                              "--out", str(tmp_path / "y.wav")])
+    assert bad.exit_code == 2 and "--scrape" in bad.output and not (tmp_path / "y.wav").exists()
