@@ -3,13 +3,17 @@
 "Models are initially sampled over the object surface at a low resolution, with further,
 higher resolution sampling in areas where the model parameters change significantly."
 Round 0 rubs the vertices of a coarse mesh level (at most half the budget; a farthest-point
-subset if the level is larger). Each later round scores every unrubbed
-finest-level vertex by how much its nearest rubbed neighbours disagree — |Δμ| / ``tau_mu``
-or the log-spectral distance of their AR roughness spectra / ``tau_lsd_db``, or the size of a
-friction step found inside a rub within one path length / ``tau_mu`` — times its
-distance to the nearest rub (so the rubs bisect the gaps across a change), and rubs the
-best-scoring, mutually separated candidates. It stops at ``budget`` rubs or when no pair of
-neighbours differs significantly. Only measurements are used: the instrument is a callable.
+subset if the level is larger). Each later round compares, around every unrubbed
+finest-level vertex, the friction the rubs measured along their paths (every homogeneous
+stretch of a rub, ``profile.stretch_profile``, on the same side of the surface within ``reach``
+path lengths): a change is significant when |Δμ| exceeds ``z_crit`` standard errors of the
+two stretches' own means and ``min_step`` (or when the AR roughness spectra of the nearest
+rubbed vertices differ by more than ``tau_lsd_db``). Candidates are ranked by that change
+times their distance to the nearest measured point (so new rubs fill the unresolved gaps
+across a change), rubbed at least ``separation`` path lengths apart, each along the
+direction across the change (toward the most different stretch), so one rub sees both
+sides and locates the boundary. It stops at ``budget`` rubs or when nothing differs
+significantly. Only measurements are used: the instrument is a callable.
 """
 from __future__ import annotations
 
@@ -23,6 +27,7 @@ from physcan.contact_texture.ar import ar_spectrum, fit_ar_covariance, select_or
 from physcan.contact_texture.fit import DEFAULT_STEP_M, analyze_rub
 
 NEIGHBOURS = 4
+PROFILE_NEIGHBOURS = 48
 _FREQS = np.linspace(0.01, 0.5, 64)
 
 
@@ -36,6 +41,54 @@ def log_spectrum(mu_e, mu, pieces=None) -> np.ndarray:
     p = select_order(segs, max(1, min(4, n // 8)), "bic")
     ar = fit_ar_covariance(segs, p)
     return 10 * np.log10(ar_spectrum(ar.a, max(ar.sigma, 1e-12), _FREQS))
+
+
+def profile_scores(Xc, Nc, pts, *, reach: float, z_crit: float = 3.0, min_step: float = 0.02):
+    """Where the measured friction changes: for candidate vertices Xc (C, 3) m with normals
+    Nc (C, 3), the rub-profile points (``profile.stretch_profile`` fields, concatenated) within
+    ``reach`` m on the same side of the surface are compared with the nearest one. A change
+    is significant when |Δμ| > z_crit·√(var₁ + var₂) (each stretch's own variance of its mean)
+    and |Δμ| > ``min_step``. Returns score (C,) (largest |Δμ| / min_step among significant
+    changes, 0 if none), the distance (C,) m to the nearest profile point, and the direction
+    (C, 3) from the nearest point toward the most different one (to rub across the change)."""
+    C = len(Xc)
+    score, direc = np.zeros(C), np.zeros((C, 3))
+    dist = np.full(C, reach)
+    P = pts["points"]
+    if len(P) == 0:
+        return score, dist, direc
+    k = min(PROFILE_NEIGHBOURS, len(P))
+    d, j = cKDTree(P).query(Xc, k=k)
+    d, j = d.reshape(C, k), j.reshape(C, k)
+    ok = (np.einsum("ckx,cx->ck", pts["normal"][j], Nc) > 0) & (d <= reach)
+    d = np.where(ok, d, np.inf)
+    first = np.argmin(d, axis=1)
+    has = np.isfinite(d[np.arange(C), first])
+    j0 = j[np.arange(C), first]
+    dist = np.where(has, d[np.arange(C), first], reach)
+    dmu = np.abs(pts["mu"][j] - pts["mu"][j0][:, None])
+    z = dmu / np.sqrt(pts["var"][j] + pts["var"][j0][:, None] + 1e-12)
+    sig = ok & has[:, None] & (z > z_crit) & (dmu > min_step)
+    val = np.where(sig, dmu / min_step, 0.0)
+    best = np.argmax(val, axis=1)
+    score = val[np.arange(C), best]
+    jb = j[np.arange(C), best]
+    direc = np.where((score > 0)[:, None], P[jb] - P[j0], 0.0)
+    return score, dist, direc
+
+
+def spectrum_scores(X, ids, cand, mu, spec) -> np.ndarray:
+    """Largest log-spectral distance (dB) between the AR spectra of a candidate's nearest rubbed
+    vertices (the roughness changes there)."""
+    k = min(NEIGHBOURS, len(ids))
+    m_sp = np.array([np.mean(spec[v], axis=0) for v in ids])
+    _, nb = cKDTree(X[ids]).query(X[cand], k=k)
+    nb = nb.reshape(len(cand), k)
+    out = np.zeros(len(cand))
+    for i in range(k):
+        for j in range(i + 1, k):
+            out = np.maximum(out, np.sqrt(np.mean((m_sp[nb[:, i]] - m_sp[nb[:, j]]) ** 2, axis=1)))
+    return out
 
 
 def explored_plan(records: ContactTextureRecords, *, seed: int = 0, holdout_fraction: float = 0.0) -> dict:
@@ -54,7 +107,8 @@ def explored_plan(records: ContactTextureRecords, *, seed: int = 0, holdout_frac
 
 
 def explore_contact_texture(obj, mesh, *, seed: int, budget: int, progress=None, instrument=None,
-                            initial_level: int = 0, tau_mu: float = 0.03, tau_lsd_db: float = 6.0,
+                            initial_level: int = 0, min_step: float = 0.02, z_crit: float = 3.0,
+                            tau_lsd_db: float = 6.0, separation: float = 1.6, reach: float = 2.5,
                             step: float = DEFAULT_STEP_M, plan_options: dict | None = None,
                             ) -> ContactTextureRecords:
     """Rub ``mesh`` adaptively with at most ``budget`` rubs.
@@ -67,7 +121,11 @@ def explore_contact_texture(obj, mesh, *, seed: int, budget: int, progress=None,
     instrument : callable(plan) → (ContactTextureRecords, instruments dict), default the
         virtual rubber on ``obj``
     initial_level : mesh level rubbed in round 0
-    tau_mu, tau_lsd_db : what counts as a significant change of μ and of the spectrum (dB)
+    min_step, z_crit : a friction change between rub stretches is significant when |Δμ| >
+        ``min_step`` and > ``z_crit`` standard errors (``profile_scores``)
+    tau_lsd_db : a significant change of the roughness spectrum (dB)
+    reach : profile points up to this many path lengths from a candidate are compared
+    separation : refinement rubs of one round are at least this many path lengths apart
     plan_options : extra keyword arguments of ``plan_rubs_at`` (path_length, speed, normal_force)
 
     Returns
@@ -98,15 +156,16 @@ def explore_contact_texture(obj, mesh, *, seed: int, budget: int, progress=None,
             d = np.minimum(d, np.linalg.norm(X[:n0] - X[first[-1]], axis=1))
         first = np.array(first)
     rubs, mu, spec, done, failed = [], {}, {}, np.zeros(V, bool), []
-    steps = []    # (point (3,), |Δμ|) of friction steps found inside rubs: re-rub around them
+    prof = {k: [] for k in ("points", "mu", "var", "normal")}
+    path_length = float(opts.get("path_length", 0.01))
 
     def made():   # every rub costs budget, usable or not
         return len(rubs) + len(failed)
-    manifest, plan_last = {}, {}
+    manifest = {}
 
-    def run(vertices, rnd):
-        plan = plan_rubs_at(mesh, vertices, seed=seed + 7919 * rnd, first_rub_id=made(), **opts)
-        plan_last.update(plan)
+    def run(vertices, rnd, directions=None):
+        plan = plan_rubs_at(mesh, vertices, seed=seed + 7919 * rnd, first_rub_id=made(),
+                            directions=directions, **opts)
         recs, inst = instrument(plan)
         manifest["instruments"] = inst
         for r in recs.rubs:
@@ -119,11 +178,8 @@ def explore_contact_texture(obj, mesh, *, seed: int, budget: int, progress=None,
             rubs.append(dataclasses.replace(r, rub_id=len(rubs)))
             mu.setdefault(e.vertex, []).append(e.mu)
             spec.setdefault(e.vertex, []).append(log_spectrum(e.mu_e, e.mu, e.pieces))
-            path = np.asarray(r.path, float)
-            d = (path[-1] - path[0]) / max(np.linalg.norm(path[-1] - path[0]), 1e-30)
-            for c in e.changes:
-                if c["kind"] == "mu_step":
-                    steps.append((path[0] + c["s_m"] * d, abs(c["mu_right"] - c["mu_left"])))
+            for k in prof:
+                prof[k].append(e.profile[k])
 
     run(first, 0)
     rnd = 0
@@ -132,42 +188,28 @@ def explore_contact_texture(obj, mesh, *, seed: int, budget: int, progress=None,
         if progress is not None:
             progress(len(rubs) / budget, f"active exploration round {rnd}: {len(rubs)} rubs")
         ids = np.array(sorted(mu), dtype=np.int64)
-        if len(ids) == 0:
-            break
-        m_mu = np.array([np.mean(mu[v]) for v in ids])
-        m_sp = np.array([np.mean(spec[v], axis=0) for v in ids])
         cand = np.flatnonzero(~done)
-        if len(cand) == 0:
+        if len(ids) == 0 or len(cand) == 0:
             break
-        k = min(NEIGHBOURS, len(ids))
-        dist, nb = cKDTree(X[ids]).query(X[cand], k=k)
-        dist, nb = dist.reshape(len(cand), k), nb.reshape(len(cand), k)
-        score = np.zeros(len(cand))
-        for i in range(k):
-            for j in range(i + 1, k):
-                dmu = np.abs(m_mu[nb[:, i]] - m_mu[nb[:, j]]) / tau_mu
-                lsd = np.sqrt(np.mean((m_sp[nb[:, i]] - m_sp[nb[:, j]]) ** 2, axis=1)) / tau_lsd_db
-                score = np.maximum(score, np.maximum(dmu, lsd))
-        if steps:   # a rub that crossed a region boundary: its neighbourhood needs more rubs
-            reach = float(np.linalg.norm(np.asarray(plan_last["paths"][0][-1])
-                                         - np.asarray(plan_last["paths"][0][0])))
-            sp, sz = np.array([q for q, _ in steps]), np.array([z for _, z in steps])
-            dq, iq = cKDTree(sp).query(X[cand])
-            score = np.maximum(score, np.where(dq < reach, sz[iq] / tau_mu, 0.0))
+        pts = {k: np.concatenate(v) for k, v in prof.items()}
+        score, dist, direc = profile_scores(X[cand], normals[cand], pts, reach=reach * path_length,
+                                            z_crit=z_crit, min_step=min_step)
+        lsd = spectrum_scores(X, ids, cand, mu, spec) / tau_lsd_db
+        score = np.maximum(score, np.where(lsd > 1, lsd, 0.0))
         signif = score > 1
         if not np.any(signif):
             break
-        pri = np.where(signif, score * dist[:, 0], -np.inf)
+        pri = np.where(signif, np.minimum(score, 3.0) * dist, -np.inf)
         order = np.argsort(-pri)
         batch = min(budget - made(), max(8, budget // 10))
-        picks, sep = [], 0.5 * np.median(dist[signif, 0])
+        picks, sep = [], separation * path_length
         for c in order:
             if not np.isfinite(pri[c]) or len(picks) >= batch:
                 break
             p = X[cand[c]]
-            if all(np.linalg.norm(p - X[q]) >= sep for q in picks):
-                picks.append(int(cand[c]))
-        run(np.array(picks), rnd)
+            if all(np.linalg.norm(p - X[cand[q]]) >= sep for q in picks):
+                picks.append(int(c))
+        run(cand[picks], rnd, direc[picks])
     if progress is not None:
         progress(1.0, f"active exploration: {len(rubs)} rubs in {rnd + 1} rounds")
     return ContactTextureRecords(rubs=tuple(rubs))

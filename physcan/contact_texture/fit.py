@@ -1,10 +1,17 @@
 """Contact texture estimation from rubs: μ, normals, μ_e, AR roughness per vertex (paper §6).
 
 Per rub: split and match strokes (``strokes``), μ = tan(θ/2) (``friction``), the normal model
-n(s) (``normal``), μ_e on the step Δ (``roughness``). Per rubbed vertex: μ the mean of its
-rubs, μ̃ = μ_e − μ, AR order by BIC and coefficients by the covariance method (``ar``),
-stored as reflection coefficients. Unrubbed vertices of the finest level: harmonic
-geodesic inverse-distance interpolation in the reflection domain (``interpolate``). Reads only the bundle.
+n(s) (``normal``), μ_e on the step Δ with its sensor-noise variance (``roughness``), and the
+friction profile of every homogeneous stretch along the path. Per rubbed vertex: μ the mean
+of its rubs, μ̃ = μ_e − μ, AR order by BIC and coefficients by the noise-compensated
+covariance method (``ar_noise``), stored as reflection coefficients. Unrubbed vertices of
+the finest level: μ from the nearest rub stretch, roughness from rubbed vertices of the same
+friction (``interpolate``; or the plain geodesic 1/d² fill). Reads only the bundle.
+
+Limit (per rub μ): one rub's μ is the path mean of μ_e, which carries the path mean of the
+roughness itself — for an AR process with Σa near 1 that is a floor no estimator of one rub
+beats (std ≈ σ / ((1 − Σa) √K); 0.014 on the paper's rough band over 10 mm). The region mean
+over many rubs is then the accurate figure.
 """
 from __future__ import annotations
 
@@ -12,19 +19,24 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from physcan.contact_texture.ar import fit_ar_covariance, select_order, stable_reflection
+from physcan.contact_texture.ar import select_order, stable_reflection
+from physcan.contact_texture.ar_noise import fit_ar_noisy
 from physcan.contact_texture.friction import estimate_mu, estimate_mu_naive, mu_from_angle
-from physcan.meshops import edge_lengths, geodesic_fill
+from physcan.contact_texture.interpolate import profile_fill, region_aware_fill
 from physcan.contact_texture.model import ContactTexture
 from physcan.contact_texture.normal import eval_normal_model, fit_normal_model
-from physcan.contact_texture.roughness import effective_friction
+from physcan.contact_texture.profile import stretch_profile
+from physcan.contact_texture.roughness import effective_friction_with_noise
 from physcan.contact_texture.segment import SPIKE_K, bisectors, find_changes, spike_mask, stretches
 from physcan.contact_texture.strokes import split_rub
+from physcan.meshops import edge_lengths, geodesic_fill
 
 DEFAULT_STEP_M = 1e-4
 DEFAULT_MAX_ORDER = 6
 MIN_STRETCH_BINS = 20          # shortest homogeneous stretch a rub may contribute (2 mm at Δ)
 MIN_PIECE_BINS = 12            # shortest gap-free run of μ_e given to the AR fit
+PROFILE_RADIUS_M = 0.015       # farthest rub stretch an unrubbed vertex takes its μ from
+REGION_MU_TOL = 0.03           # rubbed vertices within this μ count as the same region (roughness fill)
 NORMAL_OUTLIER_MIN_DEG = 2.0   # a bin's bisector this far off n(s) (and > SPIKE_K robust σ) is dropped
 
 
@@ -35,7 +47,10 @@ class RubEstimate:
     stretch used; pieces: contiguous runs of μ_e between rejected bins (AR data never
     spans a gap); normal_coef (see ``normal``); changes: creases / μ steps found in the rub
     (``segment.Change.as_dict``); span (2,) m the stretch of s used; n_rejected: spike or
-    normal-outlier bins dropped inside it; n_bins: matched bins of the whole rub."""
+    normal-outlier bins dropped inside it; n_bins: matched bins of the whole rub; noise_var
+    (K,) the sensor-noise variance of each μ_e bin and noise_pieces its runs matching
+    ``pieces`` (for the noise-compensated AR fit, ``ar_noise``); profile: the friction of
+    every homogeneous stretch of the rub where it was measured (``profile``)."""
 
     rub_id: int
     vertex: int
@@ -49,11 +64,15 @@ class RubEstimate:
     span: tuple = (0.0, 0.0)
     n_rejected: int = 0
     n_bins: int = 0
+    noise_var: np.ndarray | None = None
+    noise_pieces: tuple = ()
+    profile: dict | None = None
 
 
 @dataclass(frozen=True, eq=False)
 class VertexFit:
-    """mu; order p; a (p,), a_ci (p, 2); sigma, sigma_ci (2,); reflection (p,)."""
+    """mu; order p; a (p,), a_ci (p, 2); sigma, sigma_ci (2,); reflection (p,); noise_limited:
+    the roughness was below the sensor-noise floor (plain coefficients kept, see ``ar_noise``)."""
 
     mu: float
     order: int
@@ -62,6 +81,7 @@ class VertexFit:
     sigma: float
     sigma_ci: np.ndarray
     reflection: np.ndarray
+    noise_limited: bool = False
 
 
 def _choose_stretch(spans, s_bin, s_center):
@@ -124,31 +144,52 @@ def analyze_rub(rub, manifest: dict, step: float = DEFAULT_STEP_M, mesh_normal=N
     mu = estimate_mu(fp[keep], fm[keep])
     naive = (estimate_mu_naive(fp[keep], fm[keep], mesh_normal, sig.direction)
              if mesh_normal is not None else float("nan"))
-    s, mu_e = effective_friction(sig, coef, step, (sb[0] - step / 4, sb[-1] + step / 4))
+    noise_std = manifest.get("instruments", {}).get("force_sensor", {}).get("noise_std")
+    s, mu_e, nvar = effective_friction_with_noise(sig, coef, step, (sb[0] - step / 4, sb[-1] + step / 4),
+                                                  noise_std)
     bad_bins = sb[~keep]
     ok = ~spike_mask(mu_e)
     if len(bad_bins):
         ok &= np.min(np.abs(s[:, None] - bad_bins[None]), axis=1) > step / 4
-    pieces = tuple(mu_e[r] for r in _runs(s, ok, step))
+    runs = _runs(s, ok, step)
+    pieces = tuple(mu_e[r] for r in runs)
     return RubEstimate(rub_id=sig.rub_id, vertex=sig.vertex, mu=mu, mu_naive=naive, s=s[ok],
                        mu_e=mu_e[ok], normal_coef=coef, pieces=pieces,
                        changes=tuple(c.as_dict() for c in changes),
                        span=(float(sb[0]), float(sb[-1])),
-                       n_rejected=int(np.sum(~keep) + np.sum(~ok)), n_bins=int(K))
+                       n_rejected=int(np.sum(~keep) + np.sum(~ok)), n_bins=int(K),
+                       noise_var=nvar[ok], noise_pieces=tuple(nvar[r] for r in runs),
+                       profile=stretch_profile(sig, mu_k, b, stretches(K, changes), span, mu))
+
+
+def roughness_segments(estimates, mu: float, min_bins: int = MIN_PIECE_BINS):
+    """μ̃ pieces (μ_e − ``mu``) of rub estimates, never across a gap, and their noise variances."""
+    segs, nvar = [], []
+    for e in estimates:
+        pieces = e.pieces or (e.mu_e,)
+        npieces = e.noise_pieces if len(e.noise_pieces) == len(pieces) else tuple(
+            np.zeros(len(p)) for p in pieces)
+        for p, v in zip(pieces, npieces):
+            if len(p) >= min_bins:
+                segs.append(p - mu)
+                nvar.append(v)
+    if not segs:
+        segs = [e.mu_e - mu for e in estimates]
+        nvar = [e.noise_var if e.noise_var is not None else np.zeros(len(e.mu_e)) for e in estimates]
+    return segs, nvar
 
 
 def fit_vertex(estimates, *, max_order: int = DEFAULT_MAX_ORDER, criterion: str = "bic") -> VertexFit:
-    """The model of one vertex from its rub estimates (AR on μ̃ pieces, never across a gap)."""
+    """The model of one vertex from its rub estimates: AR on μ̃ pieces (never across a gap),
+    order by ``criterion``, coefficients by the noise-compensated covariance method."""
     mu = float(np.mean([e.mu for e in estimates]))
-    segs = [p - mu for e in estimates for p in (e.pieces or (e.mu_e,)) if len(p) >= MIN_PIECE_BINS]
-    if not segs:
-        segs = [e.mu_e - mu for e in estimates]
+    segs, nvar = roughness_segments(estimates, mu)
     n = sum(len(s) for s in segs)
     mo = max(1, min(int(max_order), n // (6 * len(estimates))))
     p = select_order(segs, mo, criterion)
-    ar = fit_ar_covariance(segs, p)
+    ar = fit_ar_noisy(segs, nvar, p)
     return VertexFit(mu=mu, order=p, a=ar.a, a_ci=ar.ci, sigma=ar.sigma, sigma_ci=ar.sigma_ci,
-                     reflection=stable_reflection(ar.a))
+                     reflection=stable_reflection(ar.a), noise_limited=ar.noise_limited)
 
 
 def holdout_ids(manifest: dict) -> set:
@@ -156,8 +197,26 @@ def holdout_ids(manifest: dict) -> set:
     return set(int(h) for h in manifest.get("plan", {}).get("contact_texture", {}).get("holdout", []))
 
 
+def _profile_interpolation(mesh, lengths, ids, vals, estimates):
+    """Unrubbed vertices: μ from the nearest rub stretch, roughness region-aware (``interpolate``)."""
+    X = np.asarray(mesh.vertices, dtype=np.float64)
+    Xn = mesh.vertex_normals(-1)
+    prof = [e.profile for e in estimates if e.profile is not None and len(e.profile["mu"])]
+    geo = geodesic_fill(lengths, ids, vals[:, :1])[:, 0]
+    mu = geo
+    if prof:
+        pm, found, _ = profile_fill(np.concatenate([p["points"] for p in prof]),
+                                    np.concatenate([p["mu"] for p in prof]),
+                                    np.concatenate([p["normal"] for p in prof]), X, Xn, PROFILE_RADIUS_M)
+        mu = np.where(found, pm, geo)
+    mu[ids] = vals[:, 0]
+    rest = region_aware_fill(lengths, ids, vals[:, 1:], vals[:, 0], mu, tol=REGION_MU_TOL)
+    return np.column_stack([mu, rest])
+
+
 def fit_contact_texture(bundle, mesh, *, progress=None, step: float = DEFAULT_STEP_M,
-                        max_order: int = DEFAULT_MAX_ORDER, criterion: str = "bic") -> ContactTexture:
+                        max_order: int = DEFAULT_MAX_ORDER, criterion: str = "bic",
+                        interpolation: str = "profile") -> ContactTexture:
     """Estimate a ContactTexture for every vertex of ``mesh``'s finest level.
 
     Parameters
@@ -166,6 +225,8 @@ def fit_contact_texture(bundle, mesh, *, progress=None, step: float = DEFAULT_ST
     mesh : MultiresMesh, the registration mesh (rub vertex ids in its finest numbering)
     step : float, m, the spatial step Δ of the AR model
     max_order : int, largest AR order tried; criterion : "bic" | "aic"
+    interpolation : "profile" (unrubbed vertices from the nearest rub stretch, region-aware
+        roughness, see ``interpolate``) | "geodesic" (1/d² mean of the nearest rubbed vertices)
 
     Raises
     ------
@@ -179,6 +240,8 @@ def fit_contact_texture(bundle, mesh, *, progress=None, step: float = DEFAULT_ST
     """
     if bundle.contact_texture is None or not bundle.contact_texture.rubs:
         raise ValueError("bundle has no contact_texture rubs to fit")
+    if interpolation not in ("profile", "geodesic"):
+        raise ValueError(f"interpolation={interpolation!r}; allowed: 'profile', 'geodesic'")
     if not (np.isfinite(step) and step > 0):
         raise ValueError(f"step={step!r} m; must be > 0")
     hold = holdout_ids(bundle.manifest)
@@ -208,7 +271,11 @@ def fit_contact_texture(bundle, mesh, *, progress=None, step: float = DEFAULT_ST
     for i, f in enumerate(fits):
         K[i, : f.order] = f.reflection
     vals = np.column_stack([[f.mu for f in fits], [f.sigma for f in fits], K])
-    full = geodesic_fill(edge_lengths(mesh, -1), ids, vals)
+    L = edge_lengths(mesh, -1)
+    if interpolation == "geodesic":
+        full = geodesic_fill(L, ids, vals)
+    else:
+        full = _profile_interpolation(mesh, L, ids, vals, [e for v in ids for e in by_vertex[v]])
     V = len(full)
     measured = np.zeros(V, np.uint8)
     measured[ids] = 1
@@ -223,6 +290,7 @@ def fit_contact_texture(bundle, mesh, *, progress=None, step: float = DEFAULT_ST
             "mu_naive": [float(np.mean([e.mu_naive for e in by_vertex[v]])) for v in ids],
             "a": [f.a.tolist() for f in fits], "a_ci": [f.a_ci.tolist() for f in fits],
             "sigma_ci": [f.sigma_ci.tolist() for f in fits],
+            "n_noise_limited": int(sum(f.noise_limited for f in fits)), "interpolation": interpolation,
             "rejected_samples": {str(e.rub_id): e.n_rejected for v in ids for e in by_vertex[v]
                                  if e.n_rejected},
             "n_rejected_samples": int(sum(e.n_rejected for v in ids for e in by_vertex[v])),

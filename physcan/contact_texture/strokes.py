@@ -11,18 +11,21 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.signal import savgol_coeffs, savgol_filter
 
 from physcan.bundle.calibration import calibrate_force
 
 MIN_OVERLAP_FRACTION = 0.5     # of the planned path length
 MIN_SAMPLES_PER_BIN = 1
+SMOOTH_WINDOW = 21             # samples (21 µm at 10 mm/s and 1 kHz)
 
 
 @dataclass(frozen=True, eq=False)
 class RubSignals:
     """rub_id, vertex; direction (3,) unit planned path axis; origin (3,) m path start;
     per sample: s (T,) m, position (T, 3) m, force (T, 3) N, stroke (T,) ±1;
-    matched bins: s_bin (K,) m bin centres, x_bin (K, 3) m, f_plus (K, 3) N, f_minus (K, 3) N."""
+    matched bins: s_bin (K,) m bin centres, x_bin (K, 3) m, f_plus (K, 3) N, f_minus (K, 3) N;
+    s_std: m, the standard deviation the encoder noise leaves in the smoothed s."""
 
     rub_id: int
     vertex: int
@@ -36,6 +39,7 @@ class RubSignals:
     x_bin: np.ndarray
     f_plus: np.ndarray
     f_minus: np.ndarray
+    s_std: float = 0.0
 
 
 def _bin_mean(values, idx, n):
@@ -44,6 +48,18 @@ def _bin_mean(values, idx, n):
     for j in range(values.shape[1]):
         out[:, j] = np.bincount(idx, weights=values[:, j], minlength=n)
     return out / np.maximum(cnt, 1)[:, None], cnt
+
+
+def smooth_arc(s) -> np.ndarray:
+    """Encoder noise removed from one stroke's arc coordinates s (T,) m, in sample order.
+
+    Encoder noise would blur the Δ bins (an MA part in μ_e that biases a1 up and a2 down);
+    a global quadratic s(t) is not enough, because the tip follows the curved, faceted true
+    surface (47 µm rms, up to 0.5 mm off on the pot). A Savitzky–Golay filter (order 2,
+    ``SMOOTH_WINDOW`` samples) keeps 3 µm rms (Savitzky & Golay 1964)."""
+    s = np.asarray(s, dtype=np.float64)
+    w = min(SMOOTH_WINDOW, len(s) - (1 - len(s) % 2))
+    return savgol_filter(s, w, 2) if w >= 5 else s
 
 
 def split_rub(rub, manifest: dict, step: float) -> RubSignals:
@@ -82,10 +98,8 @@ def split_rub(rub, manifest: dict, step: float) -> RubSignals:
         raise ValueError(f"{rid}: planned path has zero length")
     d /= length
     s = (pos - path[0]) @ d
-    t = np.asarray(rub.t, dtype=np.float64)
-    for m in (fwd, rev):   # constant controlled speed: a smooth s(t) removes encoder noise, which
-        c = np.polyfit(t[m] - t[m].mean(), s[m], 2)   # would otherwise blur the Δ bins (an MA bias)
-        s[m] = np.polyval(c, t[m] - t[m].mean())
+    for m in (fwd, rev):
+        s[m] = smooth_arc(s[m])
     if np.median(np.abs(np.linalg.norm(f, axis=1))) < 1e-3 * rub.normal_force:
         raise ValueError(f"{rid}: measured contact force is ~0 N (no contact?)")
     lo = max(s[fwd].min(), s[rev].min())
@@ -108,4 +122,6 @@ def split_rub(rub, manifest: dict, step: float) -> RubSignals:
     sb = lo + (np.arange(nb) + 0.5) * step
     return RubSignals(rub_id=int(rub.rub_id), vertex=int(rub.vertex), direction=d,
                       origin=path[0], s=s, position=pos, force=f, stroke=stroke,
-                      s_bin=sb[ok], x_bin=xb[ok], f_plus=fp[ok], f_minus=fm[ok])
+                      s_bin=sb[ok], x_bin=xb[ok], f_plus=fp[ok], f_minus=fm[ok],
+                      s_std=float(manifest.get("instruments", {}).get("rubber", {}).get("position_noise_m", 0.0))
+                      * float(np.sqrt(np.sum(savgol_coeffs(SMOOTH_WINDOW, 2) ** 2))))

@@ -6,10 +6,10 @@ import pytest
 
 from ct_fixtures import GLAZED, ROUGH, surface_mesh, top_vertices
 from physcan.bundle.records import ContactTextureRecords, ScanBundle
-from physcan.contact_texture.ar import fit_ar_covariance
+from physcan.contact_texture.ar_noise import fit_ar_noisy
 from physcan.contact_texture.explore import explore_contact_texture
 from physcan.contact_texture.figure import figure_contact_texture
-from physcan.contact_texture.fit import analyze_rub, fit_contact_texture
+from physcan.contact_texture.fit import analyze_rub, fit_contact_texture, roughness_segments
 from physcan.contact_texture.validate import validate_contact_texture
 from physcan.facility.instruments.rubber import acquire_rubs, plan_rubs_at
 from physcan.facility.truth.texture import true_contact_texture
@@ -19,7 +19,6 @@ from physcan.modelfile.behavior import BehaviorModel
 MU_TOL_GLAZED = 0.005
 MU_TOL_ROUGH = 0.03        # one 10 mm rub averages only ~5 independent stretches of μ̃
 SIGMA_REL_TOL = 0.35
-AR_CI_SLACK = 2.0
 
 
 @pytest.fixture(scope="module")
@@ -48,17 +47,16 @@ def test_fit_round_trip_mu_and_sigma(block, scan):
 
 
 def test_rough_ar_within_own_confidence_intervals(scan):
-    """AR(2) on all rough-region rubs pooled (one segment each): the truth inside the 95 % CIs
-    widened by AR_CI_SLACK — sensor noise and per-rub mean removal bias a2 low by ~0.05,
-    which the least-squares interval does not cover (known gap, see the report)."""
+    """AR(2) on all rough-region rubs pooled about their pooled μ, compensated for the sensor
+    noise (``fit_ar_noisy``): the truth inside the estimator's own 95 % intervals."""
     mesh, bundle, model, _ = scan
     est = [analyze_rub(r, bundle.manifest) for r in bundle.contact_texture.rubs
            if mesh.vertices[r.vertex, 0] > 0.006]
-    fit = fit_ar_covariance([e.mu_e - e.mu for e in est], 2)
+    segs, nvar = roughness_segments(est, float(np.mean([e.mu for e in est])))
+    fit = fit_ar_noisy(segs, nvar, 2)
     a_true = np.array(ROUGH["rough"][:2])
-    half = (fit.ci[:, 1] - fit.ci[:, 0]) / 2
-    assert np.all(np.abs(fit.a - a_true) <= AR_CI_SLACK * half), (fit.a, fit.ci)
-    assert fit.sigma_ci[0] * 0.9 <= ROUGH["rough"][2] <= fit.sigma_ci[1] * 1.1, (fit.sigma, fit.sigma_ci)
+    assert np.all((fit.ci[:, 0] <= a_true) & (a_true <= fit.ci[:, 1])), (fit.a, fit.ci)
+    assert fit.sigma_ci[0] <= ROUGH["rough"][2] <= fit.sigma_ci[1], (fit.sigma, fit.sigma_ci)
 
 
 def test_validation_predicts_held_out_rubs(scan):

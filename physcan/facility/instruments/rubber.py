@@ -37,8 +37,12 @@ def _tangent_directions(normals: np.ndarray, rng: np.random.Generator) -> np.nda
 
 
 def plan_rubs_at(mesh, vertices, *, seed: int = 0, first_rub_id: int = 0, path_length=0.01,
-                 speed=0.01, normal_force=0.5, holdout=()) -> dict:
+                 speed=0.01, normal_force=0.5, holdout=(), directions=None) -> dict:
     """A rub plan for an arbitrary list of vertex ids (finest-level numbering; repeats allowed).
+
+    ``directions`` (R, 3), optional: the wanted path direction per rub (e.g. across a
+    suspected region boundary), projected onto the mesh tangent plane; rows of zeros (or a
+    direction along the normal) keep the default random tangent direction.
 
     Returns the JSON-serialisable plan: ``rub_ids``, ``vertices``, ``paths`` (R, 21, 3) m
     (straight, centred on the vertex, in the mesh tangent plane), ``speed`` m/s,
@@ -53,6 +57,11 @@ def plan_rubs_at(mesh, vertices, *, seed: int = 0, first_rub_id: int = 0, path_l
             raise ValueError(f"{name}={val!r}; must be a finite number > 0 (SI units)")
     normals = mesh.vertex_normals(-1)[verts]
     dirs = _tangent_directions(normals, np.random.default_rng([seed, first_rub_id]))
+    if directions is not None:
+        want = np.asarray(directions, dtype=np.float64).reshape(len(verts), 3)
+        want = want - np.sum(want * normals, axis=1, keepdims=True) * normals
+        size = np.linalg.norm(want, axis=1, keepdims=True)
+        dirs = np.where(size > 1e-9, want / np.maximum(size, 1e-30), dirs)
     c = np.asarray(mesh.vertices, dtype=np.float64)[verts]
     u = np.linspace(-0.5, 0.5, _PLAN_POINTS) * path_length
     paths = c[:, None, :] + u[None, :, None] * dirs[:, None, :]
@@ -86,11 +95,13 @@ def rubber_instruments(sensor: ForceSensor | None = None) -> dict:
                        "tip": "rigid point probe"}}
 
 
-def _stroke(obj, a, b, n_samples, registration):
-    """True contact positions and normals along the chord a → b (n_samples)."""
+def _stroke(obj, a, b, n_samples, registration, facing=None):
+    """True contact positions and normals along the chord a → b (n_samples); the probe
+    presses along −``facing`` (the planned mesh normal), so it touches the side of a thin
+    wall that faces it, never the far side."""
     w = np.linspace(0.0, 1.0, max(_PLAN_POINTS, 41))
     chord = a[None] + w[:, None] * (b - a)[None] + registration[None]
-    pts, nrm = true_surface_frame(obj, chord)
+    pts, nrm = true_surface_frame(obj, chord, facing)
     ws = np.linspace(0.0, 1.0, n_samples)
     P = np.stack([np.interp(ws, w, pts[:, j]) for j in range(3)], axis=1)
     N = np.stack([np.interp(ws, w, nrm[:, j]) for j in range(3)], axis=1)
@@ -111,6 +122,7 @@ def acquire_rubs(obj, mesh, plan: dict, *, seed: int, progress=None,
     speed, fn0 = float(plan["speed"]), float(plan["normal_force"])
     rubs = []
     n_rubs = len(plan["rub_ids"])
+    mesh_normals = mesh.vertex_normals(-1)
     for i, (rid, v, path) in enumerate(zip(plan["rub_ids"], plan["vertices"], plan["paths"])):
         rng = np.random.default_rng([seed, int(rid), 17])
         path = np.asarray(path, dtype=np.float64)
@@ -119,7 +131,7 @@ def acquire_rubs(obj, mesh, plan: dict, *, seed: int, progress=None,
         n_s = max(int(round(length / speed * sensor.rate_hz)), 8)
         d = (b - a) / length
         reg = rng.standard_normal(3) * REGISTRATION_STD_M
-        P, N = _stroke(obj, a, b, n_s, reg)
+        P, N = _stroke(obj, a, b, n_s, reg, mesh_normals[int(v)])
         pos = np.concatenate([P, P[::-1]])
         nrm = np.concatenate([N, N[::-1]])
         stroke = np.concatenate([np.ones(n_s, np.int8), -np.ones(n_s, np.int8)])

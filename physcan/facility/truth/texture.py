@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import numpy as np
 import trimesh
+from scipy.spatial import cKDTree
 
 from physcan.contact_texture.ar import ar_to_reflection, stable_reflection
 from physcan.contact_texture.model import ContactTexture
@@ -26,6 +27,7 @@ from physcan.contact_texture.model import ContactTexture
 GROOVE_AMPLITUDE_PER_SIGMA = 2.0
 CREASE_ANGLE_DEG = 30.0
 _BURN_IN = 200
+_FACING_CANDIDATES = 48    # nearest faces (by centroid) searched for one turned toward the probe
 _CACHE: dict = {}
 
 
@@ -52,15 +54,50 @@ def _surface(obj):
     return _CACHE[key]
 
 
-def true_surface_frame(obj, points) -> tuple[np.ndarray, np.ndarray]:
+def _frame(tm, corner, tri, closest):
+    bary = trimesh.triangles.points_to_barycentric(tm.triangles[tri], closest)
+    n = np.einsum("tc,tcj->tj", np.clip(bary, 0, 1), corner[tri])
+    return n / np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-30)
+
+
+def _closest_facing(tm, pts, facing):
+    """Closest points on faces whose normal has a positive component along ``facing`` (T, 3)."""
+    key = ("centroids", id(tm))
+    if key not in _CACHE:
+        _CACHE[key] = cKDTree(np.asarray(tm.triangles_center))
+    k = min(_FACING_CANDIDATES, len(tm.faces))
+    _, cand = _CACHE[key].query(pts, k=k)
+    cand = cand.reshape(len(pts), k)
+    fn = np.asarray(tm.face_normals)
+    T = len(pts)
+    tris = tm.triangles[cand.ravel()]
+    cp = trimesh.triangles.closest_point(tris, np.repeat(pts, k, axis=0)).reshape(T, k, 3)
+    dist = np.linalg.norm(cp - pts[:, None], axis=2)
+    dist[np.einsum("tkj,tj->tk", fn[cand], facing) <= 0] = np.inf
+    j = np.argmin(dist, axis=1)
+    ok = np.isfinite(dist[np.arange(T), j])
+    return cp[np.arange(T), j], cand[np.arange(T), j], ok
+
+
+def true_surface_frame(obj, points, facing=None) -> tuple[np.ndarray, np.ndarray]:
     """Closest points (T, 3) m on the true surface to ``points`` (T, 3) m and the true unit
-    normals (T, 3) there (smooth within faces, sharp across creases > 30°)."""
+    normals (T, 3) there (smooth within faces, sharp across creases > 30°).
+
+    ``facing`` (3,) or (T, 3): the side the probe comes from (e.g. the mesh normal). Where the
+    closest point's normal points away from it — the far side of a thin wall, the pot's rim —
+    the closest point on a face turned toward ``facing`` is taken instead."""
     tm, corner = _surface(obj)
     pts = np.asarray(points, dtype=np.float64).reshape(-1, 3)
     closest, _, tri = trimesh.proximity.closest_point(tm, pts)
-    bary = trimesh.triangles.points_to_barycentric(tm.triangles[tri], closest)
-    n = np.einsum("tc,tcj->tj", np.clip(bary, 0, 1), corner[tri])
-    n /= np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-30)
+    n = _frame(tm, corner, tri, closest)
+    if facing is not None:
+        fac = np.broadcast_to(np.asarray(facing, dtype=np.float64).reshape(-1, 3), pts.shape)
+        bad = np.flatnonzero(np.sum(n * fac, axis=1) <= 0)
+        if len(bad):
+            cp, ft, ok = _closest_facing(tm, pts[bad], fac[bad])
+            b = bad[ok]
+            closest[b], tri[b] = cp[ok], ft[ok]
+            n[b] = _frame(tm, corner, tri[b], closest[b])
     return closest, n
 
 
