@@ -21,6 +21,11 @@ ARGS = ("--no-sandbox", "--disable-gpu", "--disable-background-networking", "--d
         "--no-first-run", "--disable-sync", "--disable-quic", "--autoplay-policy=no-user-gesture-required")
 #: present frames as fast as they are made (no 60 Hz pacing): for frame-rate measurements only
 UNPACED_ARGS = ("--disable-frame-rate-limit", "--disable-gpu-vsync")
+#: WebGL and compositing both in the GPU process on SwiftShader (ANGLE's Vulkan backend), instead
+#: of ``--disable-gpu``'s software compositing, which reads every WebGL frame back to the CPU
+#: compositor; Chromium asks for ``--enable-unsafe-swiftshader`` to allow SwiftShader WebGL this way.
+#: Use with ``without=("--disable-gpu",)``; benchmarks/viewer_fps compares the two.
+SWIFTSHADER_GPU_ARGS = ("--use-angle=swiftshader", "--enable-unsafe-swiftshader")
 
 
 def browser_unavailable() -> str | None:
@@ -35,8 +40,9 @@ def browser_unavailable() -> str | None:
 
 
 @contextmanager
-def launched_chromium(extra_args=(), *, headless: bool = True):
-    """Yield a Playwright ``Browser`` on Debian's Chromium with ``ARGS`` (+ ``extra_args``).
+def launched_chromium(extra_args=(), *, headless: bool = True, without=()):
+    """Yield a Playwright ``Browser`` on Debian's Chromium with ``ARGS`` (less the flags in
+    ``without``) + ``extra_args``.
 
     Raises
     ------
@@ -49,7 +55,7 @@ def launched_chromium(extra_args=(), *, headless: bool = True):
     from playwright.sync_api import sync_playwright
 
     with sync_playwright() as p:
-        b = p.chromium.launch(executable_path=CHROMIUM, headless=headless, args=[*ARGS, *extra_args])
+        b = p.chromium.launch(executable_path=CHROMIUM, headless=headless, args=[*(a for a in ARGS if a not in without), *extra_args])
         try:
             yield b
         finally:

@@ -7,6 +7,7 @@ Python renderers still reproduce them (so a change on either side is caught).
 from __future__ import annotations
 
 import sys
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -130,6 +131,27 @@ def rub_golden(model) -> dict:
     return {"faces": faces, "bary": bary, "distances": dist, "mu_e": mu_e, "seed": RUB_SEED}
 
 
+def texture_vertex(model) -> np.ndarray:
+    """(V_L,) texture vertex id each finest-level vertex uses: itself when textured, else the
+    nearest textured vertex along mesh edges (physcan.sound.render.render_scrape_wav's rule)."""
+    v, f = model.mesh.level(-1)
+    tex_ids = np.asarray(model.contact_texture.vertex_ids, np.int64)
+    near = nearest_source(np.asarray(f), len(v), tex_ids)
+    return np.where(near >= 0, tex_ids[np.maximum(near, 0)], tex_ids[0])
+
+
+def sparse_rub_golden(model) -> dict:
+    """A rub over a texture on 42 of 642 vertices: vertices without a model use the nearest
+    textured one. ``mu_e_row0`` is the same rub with the other rule (unknown ids → texture
+    row 0, step_texture's own fallback), kept to show the test tells the two apart."""
+    faces, bary, dist = rub_path(model)
+    mu_e = render_texture_path(init_texture(model.contact_texture, RUB_SEED), texture_vertex(model)[faces], bary, dist)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)
+        row0 = render_texture_path(init_texture(model.contact_texture, RUB_SEED), faces, bary, dist)
+    return {"faces": faces, "bary": bary, "distances": dist, "mu_e": mu_e, "mu_e_row0": row0, "seed": RUB_SEED}
+
+
 def scrape_path(model) -> np.ndarray:
     """(T, 4) [t s, x y z m]: a stroke down a meridian from near the top (glazed) to below the
     equator (unglazed), 1 mm above the surface (render_scrape_wav snaps it), accelerating from
@@ -156,10 +178,7 @@ def scrape_blocks(model, path) -> dict:
     speed = np.linalg.norm(np.diff(pos, axis=0, prepend=pos[:1]), axis=1) * fs
     starts = np.arange(0, n_contact, SCRAPE_BLOCK)
     fv, bary, _ = locate_contacts(model.mesh, pos[np.minimum(starts + SCRAPE_BLOCK // 2, n_contact - 1)])
-    v, f = model.mesh.level(-1)
-    tex_ids = np.asarray(model.contact_texture.vertex_ids, np.int64)
-    near = nearest_source(np.asarray(f), len(v), tex_ids)
-    tex_vid = np.where(near >= 0, tex_ids[np.maximum(near, 0)], tex_ids[0])
+    tex_vid = texture_vertex(model)
     return {"starts": starts, "faces": np.asarray(fv, np.int64), "tex_faces": tex_vid[fv], "bary": bary, "speeds": speed}
 
 
@@ -177,13 +196,21 @@ def scrape_golden(model) -> dict:
 
 def all_golden(model) -> dict[str, dict]:
     """Every golden file's arrays: ``model`` is the test model (make_model()); the release-path
-    poke uses fine_model()."""
+    poke uses fine_model(), the sparse-texture rub viewer_models.sparse_texture_model()."""
     return {"viewer_tap": tap_golden(model), "viewer_poke": poke_golden(model), "viewer_rub": rub_golden(model),
-            "viewer_poke_fine": fine_poke_golden(fine_model()), "viewer_scrape": scrape_golden(model)}
+            "viewer_poke_fine": fine_poke_golden(fine_model()), "viewer_scrape": scrape_golden(model),
+            "viewer_rub_sparse": sparse_rub_golden(viewer_models.sparse_texture_model())}
 
 
 if __name__ == "__main__":
     GOLDEN.mkdir(exist_ok=True)
     for name, data in all_golden(viewer_models.make_model()).items():
-        np.savez_compressed(GOLDEN / f"{name}.npz", **data)
-        print("wrote", GOLDEN / f"{name}.npz")
+        out = GOLDEN / f"{name}.npz"
+        if out.exists():   # unchanged up to BLAS rounding: keep the stored file (no churn)
+            old = np.load(out)
+            if set(old.files) == set(data) and all(old[k].shape == np.shape(v) and np.allclose(old[k], v, rtol=1e-12, atol=1e-15)
+                                                    for k, v in data.items()):
+                print("unchanged", out)
+                continue
+        np.savez_compressed(out, **data)
+        print("wrote", out)

@@ -147,6 +147,19 @@ def sparse_sound_model() -> BehaviorModel:
     return BehaviorModel(name="sparse", mesh=full.mesh, sound=sound, provenance=full.provenance)
 
 
+def sparse_texture_model() -> BehaviorModel:
+    """Contact texture on the level-1 vertices only (42 of 642, shuffled order), as a model whose
+    rubs were not interpolated to every vertex: a rub over finest faces looks up the nearest
+    textured vertex for the others (physcan.sound.render's rule, ported to the viewer)."""
+    full = make_model("sparsetex", deformation=False, sound=False)
+    k = full.mesh.level_vertex_counts[1]
+    ids = np.random.default_rng(9).permutation(k)
+    t = full.contact_texture
+    tex = dataclasses.replace(t, vertex_ids=ids.astype(np.uint32), mu=t.mu[ids], reflection=t.reflection[ids],
+                              order=t.order[ids], sigma=t.sigma[ids], measured=t.measured[ids])
+    return dataclasses.replace(full, contact_texture=tex)
+
+
 def atlas(faces: np.ndarray, size: int = 64) -> tuple[np.ndarray, bytes]:
     """A per-corner atlas as physcan.geometry.texture_map lays it out: every triangle its own
     cell (so every vertex is split at every triangle, the hardest case for the viewer's map),
@@ -181,6 +194,7 @@ def write_test_models(folder: Path) -> dict[str, Path]:
         "geometry": write_model(make_model("bare", deformation=False, texture=False, sound=False), folder / "bare.glb"),
         "sparse_sound": write_model(sparse_sound_model(), folder / "sparse_sound.glb"),
         "textured": write_model(textured_model(), folder / "textured.glb"),
+        "sparse_texture": write_model(sparse_texture_model(), folder / "sparsetex.glb"),
     }
     import make_viewer_golden   # the release-path poke's model is defined beside its golden file
     out["fine"] = write_model(make_viewer_golden.fine_model(), folder / "fineball.glb")

@@ -1,6 +1,8 @@
 import { AudioEngine } from './audio/AudioEngine';
 import type { Mode } from './modes/Mode';
+import { Vector3 } from 'three';
 import type { PokeMode } from './modes/PokeMode';
+import type { RubMode } from './modes/RubMode';
 import { ContactSolver } from './physics/ContactSolver';
 import { PortableRng } from './physics/PortableRng';
 import { RngNoise } from './physics/NoiseSource';
@@ -88,7 +90,7 @@ export class TestApi {
     const v = this.viewer, snd = v.model?.sound, tex = v.model?.contactTexture;
     if (!v.gainField || !snd || !tex) throw new Error('a scrape needs sound and a contact texture');
     const nb = starts.length, N = snd.modeCount;
-    const mix = new TextureRenderer(tex, new RngNoise(seed));   // only its contact() mixing is used
+    const mix = new TextureRenderer(tex, new RngNoise(seed), v.textureRows);   // only its contact() mixing is used
     const P = mix.P;
     const script = {
       starts: Int32Array.from(starts), gains: new Float32Array(nb * N), a: new Float64Array(nb * P), order: P,
@@ -115,12 +117,13 @@ export class TestApi {
     p.push(depth);
   }
 
-  /** The μ_e sequence for a contact path from the portable generator seeded with `seed`
-   * (the same stream physcan.contact_texture.render draws for that seed). */
+  /** The μ_e sequence for a contact path (model vertex ids; a vertex without a texture model
+   * uses the nearest textured one, as physcan.sound.render does) from the portable generator
+   * seeded with `seed` (the same stream physcan.contact_texture.render draws for that seed). */
   rub(seed: number, faces: number[][], bary: number[][], distances: number[]): number[] {
     const tex = this.viewer.model?.contactTexture;
     if (!tex) throw new Error('no contact texture in this model');
-    const r = new TextureRenderer(tex, new RngNoise(seed));
+    const r = new TextureRenderer(tex, new RngNoise(seed), this.viewer.textureRows);
     const out: number[] = [];
     for (let t = 0; t < distances.length; t++) {
       const f = faces[t], b = bary[t];
@@ -138,8 +141,10 @@ export class TestApi {
     return { ints, normals };
   }
 
-  /** What the page draws with: the GL renderer's name, the render options, canvas pixels. */
-  renderInfo(): { gl: string; antialias: boolean; pixelRatio: number; material: string; width: number; height: number; vertices: number } {
+  /** What the page draws with: the GL renderer's name, the render options, canvas pixels, and
+   * the last drawn frame's draw calls and triangles (three's renderer.info), frames drawn so far. */
+  renderInfo(): { gl: string; antialias: boolean; pixelRatio: number; material: string; width: number; height: number;
+    vertices: number; drawnVertices: number; calls: number; triangles: number; renders: number; indexed: boolean } {
     const v = this.viewer, r = v.renderer, gl = r.getContext();
     const ext = gl.getExtension('WEBGL_debug_renderer_info');
     return {
@@ -147,25 +152,51 @@ export class TestApi {
       antialias: gl.getContextAttributes()?.antialias ?? false, pixelRatio: r.getPixelRatio(),
       material: v.options.material, width: gl.drawingBufferWidth, height: gl.drawingBufferHeight,
       vertices: v.positions.length / 3,
+      drawnVertices: (v.mesh?.geometry as { getAttribute(n: string): { count: number } } | undefined)?.getAttribute('position').count ?? 0,
+      calls: r.info.render.calls, triangles: r.info.render.triangles,
+      renders: v.renders, indexed: !!v.geometry?.index,
     };
   }
 
+  /** The live rub's μ_e: last shown, its source ('sound': the worklet's exciter), how many were
+   * shown, the worklet's reports, and whether the main thread's own AR process ever ran. */
+  rubState(): { muE: number; source: string; shown: number; reports: number; soundMuE: number; textureStarted: boolean } {
+    const v = this.viewer, r = v.handlers.rub as RubMode;
+    return { muE: r.muE, source: r.muESource, shown: r.shownMuE, reports: v.audio.muEReports, soundMuE: v.audio.muE,
+      textureStarted: v.texture?.startedAny ?? false };
+  }
+
   /**
-   * Frames per second while a poke sweeps back and forth (`amplitude` m) at free vertex
-   * `j`, for `seconds`: mean fps, and the mean / 95th-percentile time of the frame's own work.
+   * Frame rate for `seconds` of one case: 'poke' (free vertex `j` pushed in and out by up to
+   * `amplitude` m, deforming every frame), 'orbit' (the camera circles the model, one turn in
+   * 4 s; no deformation) or 'idle' (nothing happens: frames drawn should be 0 — render on
+   * demand). Mean fps over drawn frames, frames, and the mean / 95th-percentile time of the
+   * frame's own work (mode update, deformation, render call).
    */
-  benchmarkPoke(j: number, amplitude: number, seconds: number, deform = true): Promise<{ fps: number; frames: number; workMeanMs: number; workP95Ms: number }> {
+  benchmark(kind: 'poke' | 'orbit' | 'idle', j: number, amplitude: number, seconds: number): Promise<{ fps: number; frames: number; workMeanMs: number; workP95Ms: number }> {
     const v = this.viewer;
-    this.showPoke(j, amplitude);
+    if (kind === 'idle') {
+      const r0 = v.renders, t0 = performance.now();
+      return new Promise((resolve) => setTimeout(() => {
+        const frames = v.renders - r0;
+        resolve({ fps: (1000 * frames) / (performance.now() - t0), frames, workMeanMs: 0, workP95Ms: 0 });
+      }, seconds * 1000));
+    }
     const p = v.handlers.poke as PokeMode;
+    if (kind === 'poke') this.showPoke(j, amplitude);
+    const axis = new Vector3(0, 0, 1), target = v.controls.target;
     const work: number[] = [];
     return new Promise((resolve) => {
       const t0 = performance.now();
-      let frames = 0;
+      let frames = 0, last = t0;
       v.onFrame = (now) => {
         const t = (now - t0) / 1000;
-        // every frame deforms anew (deform = false: a held poke, the rasteriser's floor)
-        if (deform) p.push(amplitude * (0.5 + 0.5 * Math.sin(2 * Math.PI * t)));
+        if (kind === 'poke') p.push(amplitude * (0.5 + 0.5 * Math.sin(2 * Math.PI * t)));
+        else {
+          v.camera.position.sub(target).applyAxisAngle(axis, (2 * Math.PI * (now - last)) / 4000).add(target);
+          v.controls.update();
+        }
+        last = now;
         work.push(v.lastWorkMs);
         frames++;
         if (now - t0 >= seconds * 1000) {
@@ -175,6 +206,12 @@ export class TestApi {
           resolve({ fps: (1000 * frames) / (now - t0), frames, workMeanMs: mean, workP95Ms: work[Math.floor(0.95 * (work.length - 1))] });
         }
       };
+      v.invalidate();
     });
+  }
+
+  /** The poke case of {@link benchmark} (kept for callers of the earlier API; `deform` false: orbit). */
+  benchmarkPoke(j: number, amplitude: number, seconds: number, deform = true): Promise<{ fps: number; frames: number; workMeanMs: number; workP95Ms: number }> {
+    return this.benchmark(deform ? 'poke' : 'orbit', j, amplitude, seconds);
   }
 }

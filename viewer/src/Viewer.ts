@@ -54,7 +54,15 @@ export class Viewer {
   model: BehaviorData | null = null;
   fileName = '';
   mesh: Mesh | null = null;
+  /** The display primitive (V_R vertices: split at texture seams when the model has an atlas). */
   geometry: BufferGeometry | null = null;
+  /**
+   * A textured model's mesh on its V_L model vertices (indexed, shared corners; null without
+   * an atlas): drawn whenever the texture is not shown (every overlay but the textured
+   * surface), so the per-vertex work is V_L, not the atlas's up to 3 vertices per triangle.
+   * Its attributes view the first V_L entries of the display arrays (the same memory).
+   */
+  vertexGeometry: BufferGeometry | null = null;
   rest = new Float32Array(0);
   positions = new Float32Array(0);
   private normals = new Float32Array(0);
@@ -70,6 +78,8 @@ export class Viewer {
   solver: ContactSolver | null = null;
   field: DisplacementField | null = null;
   texture: TextureRenderer | null = null;
+  /** (V_L,) texture row of each model vertex: the nearest textured vertex along mesh edges (−1: none). */
+  textureRows: Int32Array<ArrayBufferLike> = new Int32Array(0);
   /** How this viewer draws (RenderOptions: cheap defaults on a software rasteriser). */
   readonly options: RenderOptions;
   private readonly vertexMaterial: Material;
@@ -112,13 +122,47 @@ export class Viewer {
     this.panel.onMode = (m) => this.setMode(m);
     this.panel.onOverlay = (o) => this.setOverlay(o);
     this.panel.setMode(this.mode);
-    canvas.addEventListener('pointerdown', (e) => this.pointerDown(e));
-    canvas.addEventListener('pointermove', (e) => this.capturing && this.handlers[this.mode].move(e));
-    window.addEventListener('pointerup', (e) => this.pointerUp(e));
+    canvas.addEventListener('pointerdown', (e) => { this.pointerDown(e); this.invalidate(); });
+    canvas.addEventListener('pointermove', (e) => {
+      if (!this.capturing) return;
+      this.handlers[this.mode].move(e);
+      this.invalidate();
+    });
+    window.addEventListener('pointerup', (e) => { if (this.capturing) { this.pointerUp(e); this.invalidate(); } });
     window.addEventListener('resize', () => this.resize());
+    this.controls.addEventListener('change', () => this.invalidate());
     this.resize();
-    this.renderer.setAnimationLoop((t) => this.frame(t));
   }
+
+  /**
+   * Render on demand: the scene is drawn in the next animation frame only after something
+   * changed (camera, deformation, overlay, mode, marker or arrow), and the animation loop
+   * itself stops when nothing is left to do — an idle viewer costs no CPU that the
+   * AudioWorklet could need. Every change to what is shown calls this.
+   */
+  invalidate(): void {
+    this.needsRender = true;
+    this.wake();
+  }
+
+  /** Run the animation loop (without forcing a redraw): a mode or the spectrum has work. */
+  wake(): void {
+    if (this.looping) return;
+    this.looping = true;
+    this.renderer.setAnimationLoop(this.frameCallback);
+  }
+
+  /** Sound was started: keep the loop running for the live spectrum while it plays. */
+  soundStarted(): void {
+    this.spectrum.wake();
+    this.wake();
+  }
+
+  /** Frames drawn since the page loaded (render on demand: idle frames are not drawn). */
+  renders = 0;
+  private needsRender = false;
+  private looping = false;
+  private readonly frameCallback = (t: number): void => this.frame(t);
 
   /** True on a software rasteriser (SwiftShader: headless Chromium), where MSAA costs most of a frame. */
   static softwareGl(): boolean {
@@ -133,6 +177,7 @@ export class Viewer {
     this.renderer.setSize(w, h, false);
     this.camera.aspect = w / h;
     this.camera.updateProjectionMatrix();
+    this.invalidate();
   }
 
   /** Load a .glb from a URL or from bytes (drag-and-drop). */
@@ -180,6 +225,17 @@ export class Viewer {
     this.scene.add(mesh);
     geom.computeBoundingSphere();
     const bs = geom.boundingSphere as Sphere;
+    this.vertexGeometry?.dispose();
+    this.vertexGeometry = null;
+    if (V < pos.count) {
+      const vg = new BufferGeometry();
+      vg.setIndex(new BufferAttribute(Uint32Array.from(this.modelFaces), 1));
+      vg.setAttribute('position', new BufferAttribute(this.positions.subarray(0, 3 * V), 3));
+      vg.setAttribute('normal', new BufferAttribute(this.normals.subarray(0, 3 * V), 3));
+      vg.setAttribute('color', new BufferAttribute(((geom.getAttribute('color') as BufferAttribute).array as Float32Array).subarray(0, 3 * V), 3));
+      vg.boundingSphere = bs.clone();
+      this.vertexGeometry = vg;
+    }
     this.diameter = 2 * bs.radius;
     this.marker.scale.setScalar(0.012 * this.diameter);
     this.frameCamera(bs);
@@ -187,8 +243,9 @@ export class Viewer {
     this.gainField = model.sound && model.sound.vertexCount > 0 ? new GainField(model.sound, g) : null;
     this.solver = model.deformation && model.mesh && model.deformation.freeCount > 0 ? new ContactSolver(model.deformation, model.mesh!) : null;
     this.field = this.solver ? new DisplacementField(model.mesh!, model.deformation!) : null;
+    this.textureRows = model.contactTexture ? g.nearestSource(model.contactTexture.vertexIds) : new Int32Array(0);
     this.texture = model.contactTexture && model.contactTexture.vertexIds.length > 0
-      ? new TextureRenderer(model.contactTexture, new RngNoise(RUB_SEED)) : null;
+      ? new TextureRenderer(model.contactTexture, new RngNoise(RUB_SEED), this.textureRows) : null;
     this.overlays = new OverlayColors(model, this.modelFaces, V, base);
     if (this.gainField) {
       const J1 = 2 * 0.01 * 1.0;  // the loudest 1 m/s tap maps to about a quarter of full scale
@@ -198,6 +255,7 @@ export class Viewer {
     this.panel.showModel(model, name);
     this.panel.setStatus(`${name} loaded`);
     this.setMode(this.mode);
+    this.invalidate();
   }
 
   /**
@@ -239,10 +297,24 @@ export class Viewer {
     }
   }
 
-  /** Normals of the model mesh at the current positions, copied to seam copies. */
+  /** True when the drawn geometry is the split display primitive (seam copies must be kept current). */
+  private get copiesShown(): boolean {
+    return !this.vertexGeometry || this.mesh?.geometry !== this.vertexGeometry;
+  }
+
+  /** Normals of the model mesh at the current positions, copied to seam copies when they are drawn. */
   private updateNormals(): void {
     VertexGraph.normalsInto(this.positions, this.modelFaces, this.modelCount, this.normals);
-    this.spreadToCopies(this.normals);
+    if (this.copiesShown) this.spreadToCopies(this.normals);
+  }
+
+  /** Positions and normals changed: upload them for the drawn geometry. */
+  private markMoved(): void {
+    const g = this.mesh?.geometry as BufferGeometry | undefined;
+    if (!g) return;
+    g.getAttribute('position').needsUpdate = true;
+    g.getAttribute('normal').needsUpdate = true;
+    this.invalidate();
   }
 
   private frameCamera(bs: Sphere): void {
@@ -263,6 +335,7 @@ export class Viewer {
       : m === 'rub' ? (!this.texture ? 'no contact texture in this model' + (this.gainField ? ' (scraping sound only)' : '') : 'rub: drag along the surface')
       : (!this.gainField ? 'no sound in this model' : 'tap: click the surface');
     this.panel.readout.textContent = lacks;
+    this.invalidate();
   }
 
   setOverlay(o: Overlay): void {
@@ -277,7 +350,20 @@ export class Viewer {
     attr.needsUpdate = true;
     const textured = o === 'surface' && (this.originalMaterial as MeshStandardMaterial | null)?.map;
     this.mesh.material = textured ? this.originalMaterial! : this.vertexMaterial;
+    const g = textured || !this.vertexGeometry ? this.geometry : this.vertexGeometry;
+    if (this.mesh.geometry !== g) {
+      this.mesh.geometry = g;
+      // the arrays may have moved while this geometry was not drawn: bring copies and GL buffers up to date
+      if (g === this.geometry) {   // a seam copy sits where its model vertex is (rest and displacement)
+        this.spreadToCopies(this.positions);
+        this.spreadToCopies(this.normals);
+      }
+      g.getAttribute('position').needsUpdate = true;
+      g.getAttribute('normal').needsUpdate = true;
+    }
+    (g.getAttribute('color') as BufferAttribute).needsUpdate = true;
     this.panel.setOverlayInfo(this.overlays.info, o);
+    this.invalidate();
   }
 
   rayAt(clientX: number, clientY: number): Ray {
@@ -332,12 +418,11 @@ export class Viewer {
 
   /** Deform the display mesh by free-vertex displacements (3n,); returns max |u| (m). */
   showDeformation(uFree: Float64Array): number {
-    const field = this.field!, geom = this.geometry!;
+    const field = this.field!;
     field.prolong(uFree);
-    const maxU = field.apply(this.rest, this.positions);
+    const maxU = field.apply(this.rest, this.positions, 1, this.copiesShown ? Infinity : this.modelCount);
     this.updateNormals();
-    geom.getAttribute('position').needsUpdate = true;
-    geom.getAttribute('normal').needsUpdate = true;
+    this.markMoved();
     return maxU;
   }
 
@@ -345,14 +430,14 @@ export class Viewer {
     if (!this.geometry) return;
     this.positions.set(this.rest);
     this.updateNormals();
-    this.geometry.getAttribute('position').needsUpdate = true;
-    this.geometry.getAttribute('normal').needsUpdate = true;
+    this.markMoved();
   }
 
   private readonly arrowDir = new Vector3();
 
   /** Force arrow at a point (m) along (fx, fy, fz), length ∝ |f| (0.1 diameter per newton, capped). */
   showArrow(x: number, y: number, z: number, fx: number, fy: number, fz: number, mag: number): void {
+    this.invalidate();
     if (!(mag > 0)) { this.arrow.visible = false; return; }
     const len = Math.min(0.1 * this.diameter * mag, 0.6 * this.diameter);
     this.arrowDir.set(fx / mag, fy / mag, fz / mag);
@@ -370,23 +455,41 @@ export class Viewer {
   /** Live readout, written at most ten times a second. */
   readoutText(text: string): void {
     this.pendingReadout = text;
+    this.wake();
   }
 
   /** Time (ms) the last frame's own work took: mode update, deformation and render. */
   lastWorkMs = 0;
 
+  /**
+   * One animation frame: the mode's update (a poke deforms here), the render if anything
+   * changed, the readout (≤ 10 Hz) and the spectrum (≤ 30 Hz, only while something sounds).
+   * When nothing changed and nothing is pending the loop stops until the next `invalidate`.
+   */
   private frame(now: number): void {
     const w0 = performance.now();
-    this.handlers[this.mode].frame(now);
-    this.renderer.render(this.scene, this.camera);
+    const busy = this.handlers[this.mode].frame(now);
+    const drawn = this.needsRender;
+    if (drawn) {
+      this.needsRender = false;
+      this.renderer.render(this.scene, this.camera);
+      this.renders++;
+    }
     this.lastWorkMs = performance.now() - w0;
     if (this.pendingReadout && now - this.readoutAt > 100) {
       this.panel.readout.textContent = this.pendingReadout;
       this.pendingReadout = '';
       this.readoutAt = now;
     }
-    if (this.audio.analyser) this.spectrum.draw(this.audio.analyser);
-    this.fps.tick(now);
-    if (this.onFrame) this.onFrame(now);
+    const sounding = this.spectrum.draw(this.audio.analyser, now);
+    if (drawn) {
+      this.fps.tick(now);
+      if (this.onFrame) this.onFrame(now);
+    }
+    if (!busy && !sounding && !this.needsRender && !this.pendingReadout && !this.onFrame) {
+      this.looping = false;
+      this.renderer.setAnimationLoop(null);
+      this.fps.pause();
+    }
   }
 }

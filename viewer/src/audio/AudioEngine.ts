@@ -1,5 +1,5 @@
 import type { SoundData } from '../model/BehaviorData';
-import { PROCESSOR_NAME, ScrapeMessage, ScrapeScript, StrikeMessage, SynthOptions } from './SynthMessages';
+import { MuEMessage, PROCESSOR_NAME, ScrapeMessage, ScrapeScript, StrikeMessage, SynthOptions } from './SynthMessages';
 
 /**
  * Main-thread side of the modal synth: an AudioContext (made on the first gesture), the
@@ -15,9 +15,15 @@ export class AudioEngine {
   private scale = 1;
   /** Strikes sent to the worklet (voices started) since the page loaded. */
   strikes = 0;
+  /** The scrape exciter's μ_e reported by the worklet (NaN: none yet), and reports received. */
+  muE = NaN;
+  muEReports = 0;
+  /** Called with each μ_e the worklet reports (the rub's friction readout). */
+  onMuE: ((muE: number, mu: number) => void) | null = null;
   private readonly strikeMsg: StrikeMessage = { type: 'strike', gains: new Float32Array(0), widthS: 0, impulseNs: 0 };
   private readonly scrapeMsg: ScrapeMessage = {
     type: 'scrape', gains: null, speed: 0, force: 0, a: new Float64Array(32), order: 0, mu: 0, sigma: 0, step: 1e-4,
+    report: false,
   };
 
   constructor(private readonly processorUrl: string) {}
@@ -44,6 +50,12 @@ export class AudioEngine {
       const analyser = ctx.createAnalyser();
       analyser.fftSize = 2048;
       analyser.smoothingTimeConstant = 0.6;
+      node.port.onmessage = (e: MessageEvent<MuEMessage>) => {
+        if (e.data.type !== 'muE') return;
+        this.muE = e.data.muE;
+        this.muEReports++;
+        if (this.onMuE && e.data.muE === e.data.muE) this.onMuE(e.data.muE, e.data.mu);
+      };
       node.connect(analyser);
       analyser.connect(ctx.destination);
       this.ctx = ctx;
@@ -65,11 +77,20 @@ export class AudioEngine {
     this.strikes++;
   }
 
-  /** Scraping: gains (or null to keep), speed m/s, normal force N (0 ends the contact), AR a (p,), μ, σ, Δ m. */
+  /** True once the worklet runs (strikes and scrapes reach it). */
+  get running(): boolean {
+    return this.node !== null;
+  }
+
+  /**
+   * Scraping: gains (or null to keep), speed m/s, normal force N (0 ends the contact), AR a (p,), μ, σ, Δ m;
+   * `report`: the worklet answers with the μ_e it is sounding (`onMuE`).
+   */
   scrape(gains: Float32Array | null, speed: number, force: number, a: Float64Array, order: number,
-    mu: number, sigma: number, step: number): void {
+    mu: number, sigma: number, step: number, report = false): void {
     if (!this.node) return;
     const m = this.scrapeMsg;
+    m.report = report;
     m.gains = gains;
     m.speed = speed;
     m.force = force;

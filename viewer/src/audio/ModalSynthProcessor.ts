@@ -51,6 +51,9 @@ class ModalSynthProcessor extends AudioWorkletProcessor {
         this.scrape.speed = m.speed;
         this.scrape.force = m.force;
         this.scrape.setTexture(m.a, m.order, m.mu, m.sigma, m.step);
+        if (!(m.force > 0)) this.scrape.muE = NaN;
+        // outside process(): the reply may allocate
+        if (m.report) this.port.postMessage({ type: 'muE', muE: this.scrape.muE, mu: this.scrape.mu });
         break;
       case 'scale':
         this.scale = m.value;

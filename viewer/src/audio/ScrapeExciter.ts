@@ -26,6 +26,9 @@ export class ScrapeExciter {
   order = 0;
   step = 1e-4;
   maxStepsPerSample = 8;
+  /** μ_e (≥ 0) of the last sample written (NaN before the first, or after a contact ended):
+   * the value the viewer's friction readout shows, so the readout and the sound share this one process. */
+  muE = NaN;
   private readonly a = new Float64Array(ScrapeExciter.MAX_ORDER);
   /** Past μ̃ values (any length ≥ max(P, 2) gives the same values as Python's max(P, 2) ring). */
   private readonly ring = new Float64Array(ScrapeExciter.MAX_ORDER);
@@ -86,7 +89,9 @@ export class ScrapeExciter {
       if (need > 0) this.generate(need);
       const frac = this.pos - fl;
       const muE = mu + (1.0 - frac) * ring[(((this.head - 1) % R) + R) % R] + frac * ring[this.head];
-      out[k] = (f * ((muE > 0 ? muE : 0) - mu)) / fs;
+      const c = muE > 0 ? muE : 0;
+      out[k] = (f * (c - mu)) / fs;
+      this.muE = c;
     }
     return true;
   }

@@ -4,7 +4,11 @@ export interface StrikeMessage { type: 'strike'; gains: Float32Array; widthS: nu
 export interface ScrapeMessage {
   type: 'scrape'; gains: Float32Array | null; speed: number; force: number;
   a: Float64Array; order: number; mu: number; sigma: number; step: number;
+  /** Ask the worklet to answer with a {@link MuEMessage} (the μ_e now sounding). */
+  report: boolean;
 }
+/** Worklet → main thread: μ_e (≥ 0; NaN: not sounding yet) of the scrape exciter's last sample and its μ. */
+export interface MuEMessage { type: 'muE'; muE: number; mu: number }
 /**
  * A scripted scrape for offline rendering (the Python comparison): contact blocks starting at
  * `starts` (samples, multiples of the 128-frame render quantum), each with its gains (N,),

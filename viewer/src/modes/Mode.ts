@@ -15,8 +15,9 @@ export interface ModeHandler {
   down(hit: SurfaceHit, e: PointerEvent): boolean;
   move(e: PointerEvent): void;
   up(e: PointerEvent): void;
-  /** Once per animation frame (no allocation). */
-  frame(now: number): void;
+  /** Once per animation frame (no allocation); true while the mode needs further frames
+   * (render on demand: the viewer's loop stops when no mode, overlay or sound needs one). */
+  frame(now: number): boolean;
   /** Leaving this mode. */
   exit(): void;
 }

@@ -47,12 +47,14 @@ export class PokeMode implements ModeHandler {
     s.reset();
     this.depth = 0;
     this.dirty = true;
+    this.v.wake();
   }
 
   /** Push depth (m) along the inward normal (scripted pokes, the benchmark). */
   push(depth: number): void {
     this.depth = Math.min(Math.max(depth, 0), 0.15 * this.v.diameter);
     this.dirty = true;
+    this.v.wake();
   }
 
   move(e: PointerEvent): void {
@@ -75,8 +77,8 @@ export class PokeMode implements ModeHandler {
     this.v.readoutText('poke: drag the surface');
   }
 
-  frame(): void {
-    if (!this.dirty || this.contact < 0) return;
+  frame(): boolean {
+    if (!this.dirty || this.contact < 0) return false;
     this.dirty = false;
     const v = this.v, s = v.solver!;
     const d = this.depth;
@@ -92,6 +94,7 @@ export class PokeMode implements ModeHandler {
     v.marker.scale.setScalar(r);
     v.marker.visible = true;
     if (v.readoutDue()) v.readoutText(`poke: force ${fmag.toFixed(3)} N, max displacement ${(maxU * 1e3).toFixed(2)} mm, ${s.s} contacts`);
+    return false;
   }
 
   exit(): void {

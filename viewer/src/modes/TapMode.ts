@@ -27,7 +27,7 @@ export class TapMode implements ModeHandler {
     const speed = Number(v.panel.speedInput.value);
     const J = ImpactPulse.impulseOf(STRIKER.massKg, speed, STRIKER.restitution);
     const gains = v.gainField.at(hit.i0, hit.i1, hit.i2, hit.b0, hit.b1, hit.b2);
-    v.audio.start().then(() => v.audio.strike(gains, STRIKER.contactTimeS, J));
+    v.audio.start().then(() => { v.audio.strike(gains, STRIKER.contactTimeS, J); v.soundStarted(); });
     v.panel.readout.textContent = `tap at vertex ${hit.b0 >= hit.b1 && hit.b0 >= hit.b2 ? hit.i0 : hit.b1 >= hit.b2 ? hit.i1 : hit.i2}: `
       + `${speed.toFixed(2)} m/s, impulse ${(J * 1e3).toFixed(1)} mN·s`;
     return false;
@@ -35,6 +35,6 @@ export class TapMode implements ModeHandler {
 
   move(): void {}
   up(): void {}
-  frame(): void {}
+  frame(): boolean { return false; }
   exit(): void { this.v.marker.visible = false; }
 }

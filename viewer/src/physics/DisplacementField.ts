@@ -61,12 +61,14 @@ export class DisplacementField {
   }
 
   /**
-   * positions = rest + scale·u[toModel] (both (V_R·3), display vertices); returns max |u| in m.
+   * positions = rest + scale·u[toModel] (both (V_R·3), display vertices) for the first `count`
+   * display vertices (V_L: the model vertices only, when the seam copies are not drawn);
+   * returns max |u| in m.
    */
-  apply(rest: Float32Array, positions: Float32Array, scale = 1): number {
+  apply(rest: Float32Array, positions: Float32Array, scale = 1, count = this.displayCount): number {
     let max2 = 0;
-    const u = this.u, map = this.toModel;
-    for (let k = 0; k < this.displayCount; k++) {
+    const u = this.u, map = this.toModel, K = Math.min(count, this.displayCount);
+    for (let k = 0; k < K; k++) {
       const m = map ? map[k] : k;
       const x = u[3 * m], y = u[3 * m + 1], z = u[3 * m + 2];
       positions[3 * k] = rest[3 * k] + scale * x;

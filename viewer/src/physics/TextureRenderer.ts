@@ -24,7 +24,7 @@ export class TextureRenderer {
   sigma = 0;
   private readonly k: Float64Array;
   private readonly tmp: Float64Array;
-  private readonly row: Int32Array;
+  private readonly row: Int32Array<ArrayBufferLike>;
   private readonly ring: Float64Array;
   private readonly noise = new Float64Array(NOISE_BLOCK);
   private noiseI = 0;
@@ -32,17 +32,29 @@ export class TextureRenderer {
   private nGen = 0;
   private pos = 0;
   private started = false;
+  /** True once `stepTexture` ran (the live rub's test: with sound playing, only the worklet's process runs). */
+  startedAny = false;
 
-  constructor(private readonly tex: ContactTextureData, private readonly source: NoiseSource) {
+  /**
+   * @param rows (V,) texture row each mesh vertex uses (−1: none reachable, row 0) — the
+   *   nearest textured vertex along mesh edges (`VertexGraph.nearestSource(tex.vertexIds)`),
+   *   the rule of physcan/sound/render.py `render_scrape_wav` (physcan.meshops.nearest_source,
+   *   identical traversal). Without it a vertex not in the texture uses row 0, as
+   *   `physcan.contact_texture.render.step_texture` does for an unknown id.
+   */
+  constructor(private readonly tex: ContactTextureData, private readonly source: NoiseSource, rows?: Int32Array<ArrayBufferLike>) {
     this.P = tex.maxOrder;
     this.step = tex.step;
     this.a = new Float64Array(this.P);
     this.k = new Float64Array(this.P);
     this.tmp = new Float64Array(this.P);
-    let maxId = 0;
-    for (let i = 0; i < tex.vertexIds.length; i++) maxId = Math.max(maxId, tex.vertexIds[i]);
-    this.row = new Int32Array(maxId + 1).fill(-1);
-    for (let i = 0; i < tex.vertexIds.length; i++) this.row[tex.vertexIds[i]] = i;
+    if (rows) this.row = rows;
+    else {
+      let maxId = 0;
+      for (let i = 0; i < tex.vertexIds.length; i++) maxId = Math.max(maxId, tex.vertexIds[i]);
+      this.row = new Int32Array(maxId + 1).fill(-1);
+      for (let i = 0; i < tex.vertexIds.length; i++) this.row[tex.vertexIds[i]] = i;
+    }
     this.ring = new Float64Array(Math.max(this.P, 2));
     source.fill(this.noise);
   }
@@ -96,6 +108,7 @@ export class TextureRenderer {
   stepTexture(v0: number, v1: number, v2: number, b0: number, b1: number, b2: number, distance: number): number {
     this.contact(v0, v1, v2, b0, b1, b2);
     if (!this.started) {
+      this.startedAny = true;
       this.generate(BURN_IN);
       this.nGen = 1;
       this.started = true;

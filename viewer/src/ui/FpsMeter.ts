@@ -1,6 +1,8 @@
 /**
- * Frame-rate meter: frame intervals in a preallocated ring, shown as frames per second
- * (mean over the last `window` frames). `tick` allocates nothing.
+ * Frame-rate meter: intervals between drawn frames in a preallocated ring, shown as frames
+ * per second (mean over the last `window` frames). The viewer renders on demand, so `pause`
+ * marks the end of a run of frames (the idle gap is not counted) and the meter says "idle".
+ * `tick` allocates nothing.
  */
 export class FpsMeter {
   readonly intervals: Float64Array;
@@ -30,6 +32,13 @@ export class FpsMeter {
       if (this.el) this.el.textContent = `${this.fps.toFixed(0)} fps`;
       this.shownAt = now;
     }
+  }
+
+  /** No frames until the next `tick`: the gap is not an interval. */
+  pause(): void {
+    this.last = -1;
+    if (this.el) this.el.textContent = this.fps > 0 ? `idle (last ${this.fps.toFixed(0)} fps)` : 'idle';
+    this.shownAt = 0;
   }
 
   reset(): void {
