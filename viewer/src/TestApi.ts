@@ -187,23 +187,27 @@ export class TestApi {
     const axis = new Vector3(0, 0, 1), target = v.controls.target;
     const work: number[] = [];
     return new Promise((resolve) => {
-      const t0 = performance.now();
-      let frames = 0, last = t0;
+      // frames are the ones drawn (v.renders); the driver runs at the start of every loop
+      // iteration, so each frame's motion is drawn in that frame, and the orbit invalidates
+      // itself (OrbitControls reports no change for a step below its epsilon)
+      let t0 = -1, r0 = 0, last = 0;
       v.onFrame = (now) => {
+        if (t0 < 0) { t0 = now; last = now; r0 = v.renders; }
+        else work.push(v.lastWorkMs);
         const t = (now - t0) / 1000;
         if (kind === 'poke') p.push(amplitude * (0.5 + 0.5 * Math.sin(2 * Math.PI * t)));
         else {
           v.camera.position.sub(target).applyAxisAngle(axis, (2 * Math.PI * (now - last)) / 4000).add(target);
           v.controls.update();
+          v.invalidate();
         }
         last = now;
-        work.push(v.lastWorkMs);
-        frames++;
         if (now - t0 >= seconds * 1000) {
           v.onFrame = null;
+          const frames = v.renders - r0;
           work.sort((a, b) => a - b);
-          const mean = work.reduce((a, b) => a + b, 0) / work.length;
-          resolve({ fps: (1000 * frames) / (now - t0), frames, workMeanMs: mean, workP95Ms: work[Math.floor(0.95 * (work.length - 1))] });
+          const mean = work.length ? work.reduce((a, b) => a + b, 0) / work.length : 0;
+          resolve({ fps: (1000 * frames) / (now - t0), frames, workMeanMs: mean, workP95Ms: work.length ? work[Math.floor(0.95 * (work.length - 1))] : 0 });
         }
       };
       v.invalidate();

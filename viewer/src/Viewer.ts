@@ -91,6 +91,7 @@ export class Viewer {
   private readoutAt = 0;
   private pendingReadout = '';
   /** Called after each frame (tests and the benchmark). */
+  /** Called at the start of every loop iteration while set (drawn or not); keeps the loop running. */
   onFrame: ((now: number) => void) | null = null;
 
   constructor(readonly canvas: HTMLCanvasElement, panelRoot: HTMLElement, readonly processorUrl: string,
@@ -467,6 +468,7 @@ export class Viewer {
    * When nothing changed and nothing is pending the loop stops until the next `invalidate`.
    */
   private frame(now: number): void {
+    if (this.onFrame) this.onFrame(now);   // a scripted driver (the benchmark) moves things first
     const w0 = performance.now();
     const busy = this.handlers[this.mode].frame(now);
     const drawn = this.needsRender;
@@ -482,10 +484,7 @@ export class Viewer {
       this.readoutAt = now;
     }
     const sounding = this.spectrum.draw(this.audio.analyser, now);
-    if (drawn) {
-      this.fps.tick(now);
-      if (this.onFrame) this.onFrame(now);
-    }
+    if (drawn) this.fps.tick(now);
     if (!busy && !sounding && !this.needsRender && !this.pendingReadout && !this.onFrame) {
       this.looping = false;
       this.renderer.setAnimationLoop(null);
