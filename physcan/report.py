@@ -21,7 +21,8 @@ def _figure_makers():
 def write_report(model: BehaviorModel, bundle: ScanBundle | None, out_dir, *, progress=None) -> Path:
     """Write ``out_dir/index.html`` and its PNG figures; returns the HTML path.
 
-    Figures: the geometry levels (paper Fig. 3) and each present behavior's figure; with a
+    Figures: the geometry (paper Fig. 3: with a bundle of range scans the raw scan mesh, then
+    the base mesh, the finest level and the textured model) and each present behavior's figure; with a
     bundle, the validation table (held-out measurements predicted from the model). A bundle
     of the virtual facility names its ground truth (``object.truth_recipe``); the deformation
     figure then shows the FEM's answer to the same poke next to the model's (grading only).
@@ -33,7 +34,13 @@ def write_report(model: BehaviorModel, bundle: ScanBundle | None, out_dir, *, pr
     out_dir.mkdir(parents=True, exist_ok=True)
     summary = summarize_model(model)
     sections = []
-    figure_geometry(model.mesh, out_dir / "geometry.png")
+    raw = None
+    if bundle is not None and summary["geometry_source"] == "reconstructed":
+        from .geometry.from_bundle import raw_mesh_from_bundle
+        if progress:
+            progress(0.0, "raw scan mesh")
+        raw = raw_mesh_from_bundle(bundle)   # the scan's Poisson mesh, rebuilt (deterministic)
+    figure_geometry(model.mesh, out_dir / "geometry.png", reference=raw, reference_label="raw scan mesh")
     sections.append(("Geometry (paper Fig. 3)", "geometry.png", summary["geometry_source"]))
     makers = _figure_makers()
     steps = [n for n in makers if getattr(model, n) is not None]

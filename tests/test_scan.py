@@ -73,6 +73,16 @@ def test_reconstructed_geometry_stores_scans_and_images_and_colours_the_model(tm
     assert model.mesh.source == "reconstructed"
     assert model.mesh.vertex_colors is not None
     assert model.mesh.corner_uv is not None and model.mesh.texture_png.startswith(b"\x89PNG")
+    # the report's Fig. 3 leads with the raw scan mesh rebuilt from the bundle's range scans:
+    # raw, base, finest, textured = four 4-inch panels; without the bundle, three
+    from PIL import Image
+
+    from physcan.report import write_report
+    write_report(model, bundle, tmp_path / "with")
+    write_report(model, None, tmp_path / "without")
+    w_with = Image.open(tmp_path / "with" / "geometry.png").size[0]
+    w_without = Image.open(tmp_path / "without" / "geometry.png").size[0]
+    assert w_with == round(w_without * 4 / 3)
 
 
 def test_validate_and_report_commands_on_the_scan(two_scans, tmp_path):

@@ -16,8 +16,12 @@ from physcan.geometry.multires import build_multires
 from physcan.geometry.reconstruct import reconstruct_surface
 from physcan.geometry.texture_map import texture_map
 
-#: Sensor elevations (degrees): the top views see into open cavities.
-DEFAULT_ELEVATIONS_DEG = (20.0, 45.0, 75.0)
+#: Sensor elevations (degrees), 8 turntable stops each: the 5° ring sees under a body
+#: between its legs (the tiger's belly), the 55–85° rings look into an opening from
+#: several slants (a pot's inner belly under its neck is seen only from 55–70°, its floor
+#: from above). With (20, 45, 75) the tiger's belly and the pot's inner belly were unseen
+#: (benchmarks/geometry).
+DEFAULT_ELEVATIONS_DEG = (5.0, 20.0, 40.0, 55.0, 65.0, 75.0, 85.0)
 
 
 def acquire_and_reconstruct(obj, *, seed: int, levels: int = 2, base_vertices: int = 150,
@@ -31,7 +35,7 @@ def acquire_and_reconstruct(obj, *, seed: int, levels: int = 2, base_vertices: i
     seed : int, seeds the plan jitter, the range noise and the images
     levels, base_vertices : see ``build_multires``
     noise_m : range noise σ at 0.8 m, m
-    elevations_deg : sensor elevations; the top view (75°) sees into open cavities
+    elevations_deg : sensor elevations, degrees (see ``DEFAULT_ELEVATIONS_DEG``)
     texture : attach vertex colours sampled from the texture (the atlas itself is returned)
     progress : callable(fraction, message), optional
     timings : dict, optional, filled with seconds per stage

@@ -1,11 +1,13 @@
-"""The paper's Fig. 3: reference (raw) mesh, base level, finest level and the textured model.
+"""The paper's Fig. 3: the raw scan mesh, base level, finest level and the textured model.
 
 Off-screen matplotlib (Agg canvas, no pyplot state): each mesh is drawn as a
 ``Poly3DCollection`` of its front-facing triangles (back faces culled: the meshes are
 closed), flat shaded by one directional light, with equal axis scales. Per-vertex colours,
 when the model has them, are averaged per face and shaded the same way. A model with a
 per-corner texture atlas (``corner_uv`` + ``texture_png``) gets a fourth panel: the finest
-level coloured by the atlas texel under each triangle's centre.
+level coloured by the atlas texel under each triangle's centre. A raw scan mesh (screened
+Poisson output, ~10⁵ triangles) is drawn after quadric decimation to ``max_reference_faces``
+(fast-simplification) so the figure stays quick; its title gives the true counts.
 """
 from __future__ import annotations
 
@@ -30,6 +32,8 @@ def figure_geometry(
     path: str | os.PathLike,
     reference: tuple[np.ndarray, np.ndarray] | None = None,
     dpi: int = 110,
+    reference_label: str = "reference mesh",
+    max_reference_faces: int = 40000,
 ) -> Path:
     """Write a PNG of the reference mesh (if given), level 0, the finest level and, if the
     model has a texture atlas, the textured model.
@@ -44,6 +48,10 @@ def figure_geometry(
         The reference or raw scan mesh, drawn first.
     dpi : int
         Resolution; each panel is 4 × 4 inches.
+    reference_label : str
+        Title of the reference panel, e.g. "raw scan mesh".
+    max_reference_faces : int
+        A larger reference is decimated to about this many triangles for drawing only.
 
     Returns
     -------
@@ -62,15 +70,24 @@ def figure_geometry(
         rv, rf = np.asarray(reference[0], dtype=np.float64), np.asarray(reference[1], dtype=np.int64)
         if rv.ndim != 2 or rv.shape[1] != 3 or rf.ndim != 2 or rf.shape[1] != 3:
             raise ValueError(f"reference must be ((V, 3), (F, 3)); got {rv.shape}, {rf.shape}")
-        panels.append(("reference mesh", rv, rf, None, _BASE_RGB["reference"]))
+        title = f"{reference_label}\n{len(rv):,} vertices, {len(rf):,} faces"
+        if len(rf) > max_reference_faces:
+            import fast_simplification
+            rv, rf = fast_simplification.simplify(rv.astype(np.float32), rf.astype(np.int32),
+                                                  target_reduction=1.0 - max_reference_faces / len(rf))
+            rv, rf = np.asarray(rv, dtype=np.float64), np.asarray(rf, dtype=np.int64)
+        panels.append((title, rv, rf, None, _BASE_RGB["reference"]))
     levels = [0, mesh.levels - 1] if mesh.levels > 1 else [0]
     for l in levels:
         v, f = mesh.level(l)
         colors = None if mesh.vertex_colors is None else mesh.vertex_colors[: len(v)]
-        panels.append((f"level {l}", v.astype(np.float64), f.astype(np.int64), colors, _BASE_RGB["model"]))
+        name = f"level {l}" + (" (base mesh)" if l == 0 else "")
+        panels.append((f"{name}\n{len(v):,} vertices, {len(f):,} faces", v.astype(np.float64), f.astype(np.int64),
+                       colors, _BASE_RGB["model"]))
     if getattr(mesh, "corner_uv", None) is not None and mesh.texture_png is not None:
         v, f = mesh.level(-1)
-        panels.append(("textured model", v.astype(np.float64), f.astype(np.int64),
+        panels.append((f"textured model (level {mesh.levels - 1})\n{len(v):,} vertices, {len(f):,} faces",
+                       v.astype(np.float64), f.astype(np.int64),
                        ("faces", _face_texels(mesh)), _BASE_RGB["model"]))
 
     fig = Figure(figsize=(4.0 * len(panels), 4.3), dpi=dpi)
@@ -78,7 +95,7 @@ def figure_geometry(
     for k, (name, v, f, colors, rgb) in enumerate(panels):
         ax = fig.add_subplot(1, len(panels), k + 1, projection="3d")
         _draw(ax, v, f, colors, rgb)
-        ax.set_title(f"{name}\n{len(v):,} vertices, {len(f):,} faces", fontsize=10)
+        ax.set_title(name, fontsize=10)
     fig.subplots_adjust(left=0.0, right=1.0, bottom=0.0, top=0.9, wspace=0.0)
     out = Path(path)
     with atomic_path(out) as tmp:

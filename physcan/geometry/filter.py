@@ -8,7 +8,8 @@ Per scan (image neighbourhoods, ``normals.estimate_normals``), a sample is dropp
 - it belongs to the support: the height of its neighbours' centroid is below
   ``support_tol_m`` or 4 of its σ (the support plane z = 0 is known from the frame), or
   below twice that with a normal within 26° of vertical.
-Across scans, points with too few neighbours in 3-D are dropped as stray.
+Each kept sample is moved onto its neighbourhood's fitted plane (``project``). Across
+scans, points with too few neighbours in 3-D are dropped as stray.
 """
 from __future__ import annotations
 
@@ -41,6 +42,8 @@ def filter_scan(
     min_cos: float = 0.2,
     support_tol_m: float = 0.003,
     keep_support: bool = False,
+    fit=None,
+    project: bool = True,
 ) -> FilteredPoints:
     """Filter one range scan and move it to the world frame.
 
@@ -53,22 +56,24 @@ def filter_scan(
     min_cos : float, smallest cosine between the view ray and the fitted normal
     support_tol_m : float, m; neighbourhood-centroid heights below it are the support
     keep_support : bool, keep the support samples (for inspection)
+    fit : ScanNormals, optional, ``estimate_normals(scan)`` if already computed
+    project : bool, move each sample onto its neighbourhood's fitted plane (the plane's
+        position averages ~20 samples: on a block the median distance to the true surface
+        halved; the pot's 5.5 mm wall, seen with 2.5 mm noise, separates into its two
+        sheets only then)
 
     Returns
     -------
     FilteredPoints
     """
-    fit = estimate_normals(scan)
+    fit = estimate_normals(scan) if fit is None else fit
     p = np.asarray(scan.points, dtype=np.float64)
     ray = p / np.linalg.norm(p, axis=1, keepdims=True)
-    cos = -np.einsum("ij,ij->i", ray, fit.normals)
-    keep = (
-        (fit.neighbors >= min_neighbors)
-        & (fit.residual_m <= max_residual_sigmas * fit.sigma_m)
-        & (np.abs(fit.offset_m) <= max_offset_sigmas * fit.sigma_m)
-        & (cos >= min_cos)
-    )
+    keep = quality_mask(fit, p, min_neighbors=min_neighbors, max_residual_sigmas=max_residual_sigmas,
+                        max_offset_sigmas=max_offset_sigmas, min_cos=min_cos)
     R, t = np.asarray(scan.pose)[:3, :3], np.asarray(scan.pose)[:3, 3]
+    if project:
+        p = p - fit.offset_m[:, None] * fit.normals
     pw = p @ R.T + t
     nw = fit.normals @ R.T
     # height of the neighbours' centroid: its noise is σ(Z)·|ray z|/√n along the ray
@@ -82,6 +87,21 @@ def filter_scan(
         keep &= (z_mean >= tol) & ~flat_low
     return FilteredPoints(pw[keep], nw[keep], np.asarray(scan.confidence)[keep],
                           np.full(int(keep.sum()), view, dtype=np.int64))
+
+
+def quality_mask(fit, points: np.ndarray, *, min_neighbors: int = 12, max_residual_sigmas: float = 2.0,
+                 max_offset_sigmas: float = 3.0, min_cos: float = 0.2) -> np.ndarray:
+    """(N,) bool: the samples of one scan that pass the neighbour, plane-fit and grazing-angle
+    tests (support samples included). ``fit`` is ``estimate_normals(scan)``, ``points`` (N, 3)
+    m the scan's points in the sensor frame; the thresholds are those of ``filter_scan``."""
+    ray = points / np.linalg.norm(points, axis=1, keepdims=True)
+    cos = -np.einsum("ij,ij->i", ray, fit.normals)
+    return (
+        (fit.neighbors >= min_neighbors)
+        & (fit.residual_m <= max_residual_sigmas * fit.sigma_m)
+        & (np.abs(fit.offset_m) <= max_offset_sigmas * fit.sigma_m)
+        & (cos >= min_cos)
+    )
 
 
 def merge_filtered(parts: list, *, stray_radius_m: float = 0.006, stray_min: int = 10) -> FilteredPoints:

@@ -3,7 +3,7 @@
 A bundle may carry the range scans (point-cloud PLYs with poses) and calibrated colour
 images its geometry was built from (docs/bundle.md). ``reconstruct_from_bundle`` runs the
 whole reconstruction on them — filter, screened Poisson, base mesh, subdivision with
-piercing, texture atlas — and ``texture_from_bundle`` textures a given mesh (the stored
+piercing, texture atlas — ``raw_mesh_from_bundle`` only its raw mesh, and ``texture_from_bundle`` textures a given mesh (the stored
 levels) from the images alone. Neither reads any truth.
 """
 from __future__ import annotations
@@ -101,6 +101,19 @@ def reconstruct_from_bundle(bundle, *, levels: int | None = None, base_vertices:
         mesh = texture_from_bundle(bundle, mesh)
     report(1.0, "geometry reconstructed")
     return mesh
+
+
+def raw_mesh_from_bundle(bundle) -> tuple[np.ndarray, np.ndarray] | None:
+    """The raw scan mesh (screened Poisson, carved, closed on the support; before
+    simplification) rebuilt from the bundle's range scans, or None if it has none.
+
+    The raw mesh is not stored in a bundle or model; reconstruction is deterministic, so
+    this gives the mesh the stored levels were built from (for the report's Fig. 3).
+    """
+    scans = scans_from_bundle(bundle)
+    if not scans:
+        return None
+    return reconstruct_surface(scans)
 
 
 def texture_from_bundle(bundle, mesh: MultiresMesh) -> MultiresMesh:

@@ -3,19 +3,25 @@
 The paper merges filtered range images volumetrically (VRIP, Curless & Levoy 1996) and
 closes the unseen underside by hand. Here:
 
+0. the support plane is measured from the scans (``support.estimate_support_plane``) and
+   the work done in the frame where it is z = 0; the mesh is mapped back at the end;
 1. each scan is filtered (``filter.filter_scan``: normals, fit quality, neighbours,
    grazing angle, support plane) and the scans are merged with stray points dropped;
 2. the unseen underside is closed by oriented floor samples (normal −z) at z = 0 over
    the object's footprint, the lowest band of wall samples projected down and filled;
 3. screened Poisson surface reconstruction (Kazhdan & Hoppe 2013, the official code
    through gpytoolbox, MIT) gives a closed surface;
-4. only the largest connected piece is kept (stray polygons), and the part below the
+4. the space the scanner's rays passed through is carved out of it (``carve``: Poisson
+   seals a cavity whose walls are partly unseen — the pot behind its neck — with a lid),
+   and the carved solid is re-closed by screened Poisson on samples of its surface;
+5. only the largest connected piece is kept (stray polygons), and the part below the
    support plane is cut away and capped (manifold3d ``trim_by_plane``), so the result is
    a watertight, oriented manifold resting on z = 0.
 """
 from __future__ import annotations
 
 import time
+from dataclasses import replace
 
 import gpytoolbox
 import manifold3d
@@ -23,7 +29,11 @@ import numpy as np
 import trimesh
 from scipy import ndimage
 
+from physcan.geometry.carve import carve_free_space, free_depth_image
 from physcan.geometry.filter import FilteredPoints, filter_scan, merge_filtered
+from physcan.geometry.filter import quality_mask
+from physcan.geometry.normals import estimate_normals
+from physcan.geometry.support import estimate_support_plane, leveling_transform
 
 
 def reconstruct_surface(
@@ -33,6 +43,8 @@ def reconstruct_surface(
     poisson_depth: int | None = None,
     poisson_cell_m: float = 0.001,
     screening: float = 8.0,
+    carve: bool = True,
+    carve_cell_m: float = 0.0015,
     progress=None,
     timings: dict | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
@@ -50,8 +62,12 @@ def reconstruct_surface(
     poisson_cell_m : float, m, the wanted octree cell size when ``poisson_depth`` is None
     screening : float, Poisson screening weight (higher follows the samples more closely,
         lower smooths the scanner noise more)
+    carve : bool, carve the space the rays saw through out of the Poisson solid
+    carve_cell_m : float, m, voxel size of the free-space grid
     progress : callable(fraction, message), optional
-    timings : dict, optional, filled with seconds per stage (``filter``, ``poisson``, ``clean``)
+    timings : dict, optional, filled with seconds per stage (``filter``, ``poisson``,
+        ``carve``, ``clean``), ``carved_m3`` (the volume carving removed) and
+        ``support_plane`` (the measured plane: normal, offset m, tilt °, inliers, RMS m)
 
     Returns
     -------
@@ -70,9 +86,16 @@ def reconstruct_surface(
     for i, s in enumerate(scans):
         s.validate(f"scans[{i}]")
     t0 = time.perf_counter()
-    parts = []
-    for i, s in enumerate(scans):
-        parts.append(filter_scan(s, view=i, support_tol_m=support_tol_m))
+    fits = [estimate_normals(s) for s in scans]
+    plane = estimate_support_plane(np.concatenate([
+        s.world_points()[quality_mask(fit, np.asarray(s.points, dtype=np.float64))] for s, fit in zip(scans, fits)]))
+    T = leveling_transform(plane)
+    scans = [replace(s, pose=T @ np.asarray(s.pose, dtype=np.float64)) for s in scans]
+    parts, free_depths = [], []
+    for i, (s, fit) in enumerate(zip(scans, fits)):
+        parts.append(filter_scan(s, view=i, support_tol_m=support_tol_m, fit=fit))
+        if carve:  # an outlier has no gated neighbours; a stray patch lies in front and carves less
+            free_depths.append(free_depth_image(s, fit.neighbors >= 5))
         report(0.5 * (i + 1) / len(scans), f"filtered scan {i + 1}/{len(scans)}")
     pts = merge_filtered(parts)
     floor = floor_samples(pts, support_tol_m)
@@ -83,31 +106,59 @@ def reconstruct_surface(
     if poisson_depth is None:
         extent = float(np.max(np.ptp(P, axis=0)))
         poisson_depth = int(np.clip(np.ceil(np.log2(extent / poisson_cell_m)), 5, 10))
-    # a handle (genus > 0) on a scanned object is almost always a noise artefact: one
-    # retry one level coarser, else the first result is returned for the caller to judge
-    t_poisson = t_clean = 0.0
+    # a handle (genus > 0) on a scanned object is almost always an artefact: of noise (one
+    # retry one octree level coarser) or of carving where only a few rays entered (a
+    # stronger opening, then no carving); else the first result is returned for the caller
+    # to judge. Carving is tried first at each depth: the coarser depth loses detail
+    # everywhere, carving less only where rays were few
+    t_poisson = t_carve = t_clean = 0.0
+    carve_stats, first = {}, None
     for depth in (int(poisson_depth), int(poisson_depth) - 1):
         ta = time.perf_counter()
         pv, pf = gpytoolbox.point_cloud_to_mesh(P, N, psr_depth=depth, psr_screening_weight=float(screening))
-        tb = time.perf_counter()
-        v, f = close_on_support(np.asarray(pv, dtype=np.float64), np.asarray(pf, dtype=np.int64))
-        t_poisson, t_clean = t_poisson + tb - ta, t_clean + time.perf_counter() - tb
-        genus = (2 - (len(v) - len(_edges(f)) + len(f))) // 2
-        if depth == int(poisson_depth):
-            first = (v, f)
-        if genus == 0:
+        pv, pf = np.asarray(pv, dtype=np.float64), np.asarray(pf, dtype=np.int64)
+        t_poisson += time.perf_counter() - ta
+        for opening in ((2, 3, 0) if carve else (0,)):
+            tb = time.perf_counter()
+            v, f = pv, pf
+            if opening:
+                report(0.8, "carving the space the rays saw through")
+                v, f = carve_free_space(pv, pf, scans, free_depths, cell_m=carve_cell_m, opening_cells=opening,
+                                        stats=carve_stats)
+                v, f = _reclose(v, f, depth, screening, n_samples=max(len(P), 200_000))
+            tc = time.perf_counter()
+            v, f = close_on_support(v, f)
+            t_carve, t_clean = t_carve + tc - tb, t_clean + time.perf_counter() - tc
+            genus = (2 - (len(v) - len(_edges(f)) + len(f))) // 2
+            first = first or (v, f, depth, opening)
+            # a Boolean can leave two vertices at one point (a pinch): merged by any
+            # later cleaning, they make the surface non-manifold, so such a result fails too
+            ok = genus == 0 and _survives_merging(v, f)
+            if ok:
+                break
+        if ok:
             break
     else:
-        v, f = first
+        v, f, depth, opening = first
+    if not opening:
+        carve_stats["carved_m3"] = 0.0
+    Ti = np.linalg.inv(T)
+    v = v @ Ti[:3, :3].T + Ti[:3, 3]
     if timings is not None:
-        timings.update(filter=t1 - t0, poisson=t_poisson, clean=t_clean, samples=len(P), poisson_depth=depth)
+        timings["support_plane"] = {"normal": list(plane.normal), "offset_m": plane.offset_m,
+                                    "tilt_deg": plane.tilt_deg(), "inliers": plane.inliers,
+                                    "rms_m": plane.rms_m, "measured": plane.measured}
+        timings.update(filter=t1 - t0, poisson=t_poisson, carve=t_carve, clean=t_clean, samples=len(P),
+                       poisson_depth=depth, carved_m3=carve_stats.get("carved_m3", 0.0), carve_opening=opening)
     report(1.0, f"raw mesh: {len(v)} vertices")
     return v, f
 
 
 def floor_samples(pts: FilteredPoints, support_tol_m: float, spacing_m: float = 0.002) -> np.ndarray:
     """Samples (K, 3) m at z = 0 filling the footprint of the lowest band of wall samples
-    (heights in [tol, 3 tol], normals off vertical), projected onto the support and hole-filled in a grid."""
+    (heights in [tol, 3 tol], normals off vertical), projected onto the support and hole-filled
+    in a grid: where the object stands on the support, its unseen underside is the support.
+    Between a tiger's legs the band has no samples, so nothing is claimed there."""
     z = pts.points[:, 2]
     wall = np.abs(pts.normals[:, 2]) < 0.8
     band = pts.points[(z >= support_tol_m) & (z <= 3.0 * support_tol_m) & wall]
@@ -121,8 +172,10 @@ def floor_samples(pts: FilteredPoints, support_tol_m: float, spacing_m: float = 
     occ = ndimage.binary_fill_holes(occ)
     occ = ndimage.binary_erosion(occ, iterations=1)
     lab, n = ndimage.label(occ)
-    if n > 1:  # a few support samples that slipped through must not grow the footprint
-        occ = lab == 1 + int(np.argmax(ndimage.sum(occ, lab, index=np.arange(1, n + 1))))
+    if n > 1:  # every foot (a tiger's four legs) is closed; a few support samples that
+        # slipped through make specks, which must not grow the footprint
+        size = ndimage.sum(occ, lab, index=np.arange(1, n + 1))
+        occ = np.isin(lab, 1 + np.nonzero(size >= max(0.1 * size.max(), 20))[0])
     ii, jj = np.nonzero(occ)
     xy = lo + (np.stack([ii, jj], 1) + 0.5) * spacing_m
     return np.column_stack([xy, np.zeros(len(xy))])
@@ -136,8 +189,14 @@ def close_on_support(v: np.ndarray, f: np.ndarray) -> tuple[np.ndarray, np.ndarr
         mesh = max(pieces, key=lambda m: len(m.faces))
     if mesh.volume < 0:
         mesh.invert()
+    # the floor samples put Poisson's bottom right at z = 0: a vertex on (or within a float32
+    # step of) the cutting plane makes cut vertices a few nm apart, which any later vertex
+    # merging pinches into a non-manifold point; so no vertex is left within 20 µm of it
+    vin = np.array(mesh.vertices, dtype=np.float64)
+    near = np.abs(vin[:, 2]) < 2e-5
+    vin[near, 2] = np.where(vin[near, 2] >= 0.0, 2e-5, -2e-5)
     man = manifold3d.Manifold(manifold3d.Mesh(
-        vert_properties=np.ascontiguousarray(mesh.vertices, dtype=np.float32),
+        vert_properties=np.ascontiguousarray(vin, dtype=np.float32),
         tri_verts=np.ascontiguousarray(mesh.faces, dtype=np.uint32)))
     if man.status() != manifold3d.Error.NoError:
         raise ValueError(f"the Poisson surface is not a manifold ({man.status()}); try another poisson_depth")
@@ -152,6 +211,24 @@ def close_on_support(v: np.ndarray, f: np.ndarray) -> tuple[np.ndarray, np.ndarr
     if len(pieces) > 1:
         m2 = max(pieces, key=lambda m: len(m.faces))
     return np.asarray(m2.vertices, dtype=np.float64), np.asarray(m2.faces, dtype=np.int64)
+
+
+def _reclose(v: np.ndarray, f: np.ndarray, depth: int, screening: float, n_samples: int):
+    """Screened Poisson again, on area-uniform samples (seeded) of a carved surface: the
+    Boolean leaves slivers and vertices a float32 step apart where the free-space surface
+    grazes Poisson's; re-closing smooths them away at the octree's cell size."""
+    mesh = trimesh.Trimesh(v, f, process=False)
+    q, fi = trimesh.sample.sample_surface(mesh, int(n_samples), seed=0)
+    rv, rf = gpytoolbox.point_cloud_to_mesh(np.asarray(q, dtype=np.float64), mesh.face_normals[fi],
+                                            psr_depth=int(depth), psr_screening_weight=float(screening))
+    return np.asarray(rv, dtype=np.float64), np.asarray(rf, dtype=np.int64)
+
+
+def _survives_merging(v: np.ndarray, f: np.ndarray) -> bool:
+    """Still a watertight surface with the same faces after merging coincident vertices
+    and dropping degenerate faces (what ``simplify.clean_surface`` does)."""
+    m = trimesh.Trimesh(v, f, process=True, validate=True)
+    return len(m.faces) == len(f) and bool(m.is_watertight) and bool(m.is_winding_consistent)
 
 
 def _edges(f: np.ndarray) -> np.ndarray:

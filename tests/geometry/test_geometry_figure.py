@@ -42,3 +42,12 @@ def test_textured_model_gets_a_fourth_panel(bumpy, tmp_path):
     w3 = Image.open(tmp_path / "three.png").size[0]
     w4 = Image.open(tmp_path / "four.png").size[0]
     assert w4 == round(w3 * 4 / 3)
+
+
+def test_raw_scan_mesh_panel_is_labelled_and_decimated(bumpy, tmp_path):
+    m = build_multires(*bumpy, levels=1)
+    t0 = time.perf_counter()
+    figure_geometry(m, tmp_path / "raw.png", reference=bumpy, reference_label="raw scan mesh",
+                    max_reference_faces=500)  # forces the decimation path
+    assert time.perf_counter() - t0 < FIGURE_S
+    assert (tmp_path / "raw.png").stat().st_size > 10_000

@@ -12,7 +12,7 @@ from physcan.errors import BundleError
 from physcan.facility.instruments.camera import cameras_from_plan, capture_images
 from physcan.facility.instruments.range_scanner import acquire_range_scans, plan_range_scans
 from physcan.facility.objects.user_mesh import load_user_object
-from physcan.geometry.from_bundle import reconstruct_from_bundle, scans_from_bundle
+from physcan.geometry.from_bundle import raw_mesh_from_bundle, reconstruct_from_bundle, scans_from_bundle
 from physcan.geometry.measure import surface_distance
 from physcan.geometry.multires import build_multires
 from physcan.geometry.reconstruct import reconstruct_surface
@@ -106,3 +106,15 @@ def test_bundle_without_range_scans_cannot_be_reconstructed(dome_bundle):
     m["geometry"].pop("range_scans")
     with pytest.raises(BundleError, match="at least one range scan"):
         reconstruct_from_bundle(replace(b, manifest=m))
+
+
+def test_raw_mesh_from_bundle_is_the_direct_raw_mesh(dome_bundle):
+    import copy
+    from dataclasses import replace
+    b, scans, _ = dome_bundle
+    rv, rf = raw_mesh_from_bundle(b)
+    dv, df = reconstruct_surface(scans)
+    assert np.array_equal(rv, dv) and np.array_equal(rf, df)
+    m = copy.deepcopy(b.manifest)
+    m["geometry"].pop("range_scans")
+    assert raw_mesh_from_bundle(replace(b, manifest=m)) is None

@@ -12,6 +12,7 @@ from physcan.geometry.simplify import is_closed_manifold
 NOISE = 0.0025
 RMS_TOL = 0.5 * NOISE       # many overlapping samples average the noise down
 HAUSDORFF_TOL = 4 * NOISE
+PROJECTION_GAIN = 1.7       # median distance to the box, raw / projected (measured 2.05)
 
 
 @pytest.fixture(scope="module")
@@ -34,6 +35,17 @@ def test_filter_removes_support_and_outliers(block_scans):
     q = np.abs(p - [0, 0, 0.025]) - [0.04, 0.03, 0.025]
     d = np.where(np.all(q < 0, axis=1), -q.max(axis=1), np.linalg.norm(np.maximum(q, 0), axis=1))
     assert np.percentile(np.abs(d), 99.9) < 5 * NOISE
+
+
+def test_projection_onto_the_fitted_plane_reduces_the_noise(block_scans):
+    obj, scans = block_scans
+
+    def median_to_box(project):
+        p = np.concatenate([filter_scan(s, view=i, project=project).points for i, s in enumerate(scans)])
+        q = np.abs(p - [0, 0, 0.025]) - [0.04, 0.03, 0.025]
+        d = np.where(np.all(q < 0, axis=1), -q.max(axis=1), np.linalg.norm(np.maximum(q, 0), axis=1))
+        return float(np.median(np.abs(d)))
+    assert median_to_box(True) < median_to_box(False) / PROJECTION_GAIN
 
 
 def test_reconstruction_is_watertight_and_close(block_scans):
