@@ -53,7 +53,7 @@ def scan(obj: str = typer.Argument(..., metavar="OBJECT", help="tiger, pot, or a
          levels: int = typer.Option(2, "--levels", min=1, max=4, help="subdivision levels above the base mesh"),
          base_vertices: int = typer.Option(150, "--base-vertices", min=20, help="vertices of the base (level-0) mesh"),
          geometry: Optional[str] = typer.Option(None, "--geometry",
-                                                help="simplified-truth or reconstructed (range scans + colour images → Poisson, paper §4); default: reconstructed for the tiger, simplified-truth otherwise"),
+                                                help="simplified-truth or reconstructed (range scans + colour images → Poisson, paper §4); default: reconstructed for the tiger and the pot, simplified-truth for a user mesh"),
          texture: bool = typer.Option(True, "--texture/--no-texture", help="pack the texture atlas from the colour images (reconstructed geometry)"),
          as_json: bool = typer.Option(False, "--json", help="print a JSON summary instead of progress bars")):
     """Plan, acquire on the virtual facility, estimate, and write OBJECT.glb plus its scan bundle."""

@@ -25,10 +25,11 @@ MODALITIES = ("deformation", "contact_texture", "sound")
 #: Where the geometric model comes from (see ``acquire_bundle``).
 GEOMETRY_SOURCES = ("simplified-truth", "reconstructed")
 
-#: The tiger's geometry is reconstructed from range scans (level-3 RMS 1.04 mm, benchmarks/
-#: geometry); the pot's is not yet, since its cavity is unseen and Poisson closes it (RMS
-#: 3.5 mm), so it and user meshes use a simplified copy of the true surface.
-OBJECT_GEOMETRY = {"tiger": "reconstructed"}
+#: The demo objects' geometry is reconstructed from range scans and colour images (paper §4;
+#: at 2.5 mm range noise level-3 RMS 0.55 mm on the tiger, 1.1 mm on the pot, whose cavity
+#: free-space carving opens: benchmarks/geometry). A user mesh is its own truth, so it gets a
+#: simplified copy of itself unless ``geometry="reconstructed"`` is asked for.
+OBJECT_GEOMETRY = {"tiger": "reconstructed", "pot": "reconstructed"}
 
 #: Default mesh settings (levels above the base mesh, base vertex count).
 DEFAULTS = {"levels": 2, "base_vertices": 150}
@@ -100,8 +101,8 @@ def build_geometric_model(obj, *, levels: int = DEFAULTS["levels"],
     """The multiresolution mesh every measurement is registered to, as a simplified copy of
     the true surface (the bundle says so: ``geometry.source = "simplified-truth"``).
 
-    The default while reconstruction from range scans (``geometry="reconstructed"``) misses
-    its accuracy goal on the pot (benchmarks/geometry: 3.5 mm RMS, its cavity is unseen).
+    The default for a user mesh, which is its own truth; the demo objects are reconstructed
+    from range scans (``OBJECT_GEOMETRY``).
     """
     from .geometry.multires import build_multires
     return build_multires(obj.surface_vertices, obj.surface_faces, base_vertices=base_vertices,

@@ -110,3 +110,11 @@ def test_a_virtual_scan_records_the_truth_it_was_made_of():
     bundle = acquire_bundle(obj, modalities=(), levels=1, base_vertices=40)
     assert bundle.manifest["object"]["truth_recipe"] == obj.recipe
     assert truth_from_manifest(bundle.manifest).tets.shape == obj.tets.shape
+
+
+def test_demo_objects_default_to_reconstructed_geometry_and_a_user_mesh_to_itself():
+    from physcan.facility.objects.registry import get_object
+    from physcan.scan import default_geometry
+    assert default_geometry(get_object("tiger")) == "reconstructed"
+    assert default_geometry(get_object("pot")) == "reconstructed"
+    assert default_geometry(make_block(material="rubber")) == "simplified-truth"
