@@ -10,6 +10,12 @@
  * force = sum_k lambda_k NAS_k; optionally u = Gu[:, :s] lambda. Ties break to the first index,
  * as numpy's argmin / argmax do. No allocation, no error paths.
  *
+ * Only the candidates (disc > 0: the normal line meets the sphere; listed in ascending order
+ * in cand) can penetrate: elsewhere sqrt(disc) is taken as 0, so tlo = thi and contact.py's
+ * pen = z - tlo is <= 0 (or 0), never above eps. So z = Gn lambda and pen are formed at the
+ * candidates only — O(|cand| |S|) instead of O(n |S|) per change, the same choice and the
+ * same arithmetic (pen and z hold stale values elsewhere; only disc, tlo, thi are complete).
+ *
  * Layouts (numpy): X0 (3); P5 (2n, 5) C-order; Cn, CnR (n, n) F-order; W (3n, n) F-order;
  * Gn, GnR (n, smax) F-order; Gu (3n, smax) F-order; Cinv (smax, smax) C-order; N (n, 3) and
  * NAS (smax, 3) C-order; S int64; in_S uint8 (numpy bool).
@@ -25,6 +31,7 @@ typedef struct {
     uint8_t *in_S;
     double *Cinv, *lam, *target, *force, *u, *Gn, *GnR, *Gu, *NAS;
     double *disc, *tlo, *thi, *z, *pen, *w, *y, *row;
+    int64_t *cand;
 } ctx_t;
 
 /* Bordered growth of C^-1 by vertex i; returns the new s (unchanged if skipped). */
@@ -114,6 +121,7 @@ int64_t contact_step(ctx_t *c, const double *q3, double radius, int64_t s, int s
     for (int d = 0; d < 3; d++) q[d] = q3[d] - c->X0[d];
     q[3] = 1.0;
     q[4] = radius * radius - (q[0] * q[0] + q[1] * q[1] + q[2] * q[2]);
+    int64_t *cand = c->cand, nc = 0;
     for (int64_t i = 0; i < n; i++) {
         const double *pe = c->P5 + 5 * i, *pb = c->P5 + 5 * (n + i);
         double e = pe[0] * q[0] + pe[1] * q[1] + pe[2] * q[2] + pe[3] * q[3] + pe[4] * q[4];
@@ -122,6 +130,7 @@ int64_t contact_step(ctx_t *c, const double *q3, double radius, int64_t s, int s
         c->disc[i] = di;
         c->tlo[i] = mb - sq;
         c->thi[i] = mb + sq;
+        if (di > 0.0) cand[nc++] = i;
     }
     const double eps = 1e-9 * radius;
     int fresh = 0;
@@ -142,18 +151,21 @@ int64_t contact_step(ctx_t *c, const double *q3, double radius, int64_t s, int s
             for (int64_t j = 1; j < s; j++) if (c->lam[j] > c->lam[k]) k = j;
             if (c->lam[k] > 0.0) { s = rem(c, s, k); fresh = 0; continue; }
             double *z = c->z;
-            for (int64_t r = 0; r < n; r++) z[r] = 0.0;
-            for (int64_t j = 0; j < s; j++) {
-                const double *col = c->Gn + j * n, lj = c->lam[j];
-                for (int64_t r = 0; r < n; r++) z[r] += col[r] * lj;
+            for (int64_t ci = 0; ci < nc; ci++) {
+                const int64_t r = cand[ci];
+                double acc = 0.0;
+                for (int64_t j = 0; j < s; j++) acc += c->Gn[r + j * n] * c->lam[j];
+                z[r] = acc;
             }
-            for (int64_t r = 0; r < n; r++) {
+            for (int64_t ci = 0; ci < nc; ci++) {
+                const int64_t r = cand[ci];
                 double p = (z[r] >= thi[r] || c->in_S[r]) ? 0.0 : z[r] - tlo[r];
                 c->pen[r] = p;
                 if (p > best) { best = p; bi = r; }
             }
         } else {
-            for (int64_t r = 0; r < n; r++) {
+            for (int64_t ci = 0; ci < nc; ci++) {
+                const int64_t r = cand[ci];
                 double p = (thi[r] <= 0.0) ? 0.0 : -tlo[r];
                 c->pen[r] = p;
                 if (p > best) { best = p; bi = r; }

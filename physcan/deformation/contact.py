@@ -81,6 +81,7 @@ class ContactState:
     g: np.ndarray
     X0: np.ndarray
     NAS: np.ndarray
+    cand: np.ndarray                # (n,) int64 scratch: the C step's candidate vertices
     saturated: bool = False
     backend: str = "numpy"          # "c": step_contact runs kernel.py's compiled step
     kern: object = None
@@ -146,7 +147,8 @@ def init_contact(gf: GreensFunction, mesh: MultiresMesh, *, radius: float | None
                       z=z(n), pen=z(n), w=z(smax), y=z(smax), outer=z(smax, smax),
                       in_S=np.zeros(n, dtype=bool), mask=np.zeros(n, dtype=bool),
                       col_n=z(n), col_3n=z(3 * n), row=z(smax),
-                      P5=_probe_test_matrix(X - X0, N), q5=z(5), g=z(2 * n), X0=X0, NAS=z(smax, 3))
+                      P5=_probe_test_matrix(X - X0, N), q5=z(5), g=z(2 * n), X0=X0, NAS=z(smax, 3),
+                      cand=np.zeros(n, dtype=np.int64))
     if kern is not None:
         st.ctx, st.probe = kernel_context(st)
         st.backend, st.kern = "c", kern

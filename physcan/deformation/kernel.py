@@ -19,9 +19,9 @@ from ..ckernel import load_compiled
 _SRC = Path(__file__).with_name("_contact_kernel.c")
 _cache: dict = {}
 _PTRS = ("X0", "P5", "A", "N", "Cn", "CnR", "W", "S", "in_S", "Cinv", "lam", "target", "force", "u",
-         "Gn", "GnR", "Gu", "NAS", "disc", "tlo", "thi", "z", "pen", "w", "y", "row")
+         "Gn", "GnR", "Gu", "NAS", "disc", "tlo", "thi", "z", "pen", "w", "y", "row", "cand")
 _FORTRAN = ("Cn", "CnR", "W", "Gn", "GnR", "Gu")
-_DTYPE = {"S": np.int64, "in_S": np.bool_}
+_DTYPE = {"S": np.int64, "in_S": np.bool_, "cand": np.int64}
 
 
 class _Ctx(ctypes.Structure):
