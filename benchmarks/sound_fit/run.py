@@ -9,7 +9,8 @@ only the pole estimator differs.
 
 Cases (targets from issue 3):
 1. clean Eq. 3, float64, 8 modes × 3 recordings, 0.25 s: relative error of f, d ≤ 1e-8,
-   gains ≤ 1e-5 (relative to the largest gain);
+   gains ≤ 1e-5 (relative to the largest gain); its wall time is the median of 3 fits, after
+   every method has been warmed up once (the first fit in a process pays one-time costs);
 2. 40 dB SNR, 3 modes, 0.1 s, white noise, ≥ 30 draws: RMS error / CRB ≤ 1.3 (worst mode);
 3. a close pair one linewidth apart (Δf = d/π) at 40 dB: resolved, within 2× the CRB;
 4. 50 modes over 50 Hz–18 kHz at 40 dB: ≥ 49 found, no spurious mode;
@@ -73,14 +74,27 @@ def timed(fn, *a, **k):
     return r, time.perf_counter() - t0
 
 
-def case_clean(method):
+def clean_job():
+    """The clean case's truth f (N,) Hz, d (N,) 1/s, G (N, K) and responses Y (K, T)."""
     rng = np.random.default_rng(3)
     N, K = 8, 3
     f = np.sort(rng.uniform(300, 15000, N))
     d = rng.uniform(5, 60, N)
     G = rng.normal(size=(N, K))
     Y, _ = eq3(f, d, G, int(0.25 * FS))
-    r, dt = timed(fit_recordings, Y, FS, method=method)
+    return f, d, G, Y
+
+
+def case_clean(method, repeats: int = 3):
+    """Errors of one fit; wall time the median of ``repeats`` fits (main() warms every
+    method up first, so no method pays the process's first-call costs here)."""
+    f, d, G, Y = clean_job()
+    N = len(f)
+    times = []
+    for _ in range(repeats):
+        r, dt = timed(fit_recordings, Y, FS, method=method)
+        times.append(dt)
+    dt = float(np.median(times))
     m = match(f, d, r["frequencies"], r["decay_rates"])
     ok = m >= 0
     j = m[ok]
@@ -154,6 +168,9 @@ def main(argv=None):
     backend = ensure_harminv()
     draws = 4 if args.quick else max(30, args.draws)
     res = {"harminv_backend": backend, "draws": draws, "methods": list(METHODS)}
+    Y = clean_job()[3]
+    for m in METHODS.values():   # warm-up: imports, filter design and library loading are not timed
+        fit_recordings(Y, FS, method=m)
     for name, m in METHODS.items():
         print(f"[sound_fit] {name} …", flush=True)
         res[name] = {"clean": case_clean(m), "snr40": case_crb(m, draws), "pair": case_pair(m, draws),
