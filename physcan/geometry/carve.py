@@ -9,11 +9,12 @@ Poisson solid every point that some ray has seen through:
 
 1. per scan, a free-depth image: the depth of each trusted sample (support samples
    included: they carve the space between a tiger's legs), less ``margin_sigmas`` · σ(Z)
-   (so noise never carves the seen surface);
+   (so noise never carves the seen surface); isolated dropouts among trusted samples
+   may take their neighbours' smallest depth (``fill_dropouts``);
 2. on a voxel grid over the solid, the free slack s(x) = the largest over views of (the
    smallest free depth of the 2×2 pixels around x's projection − x's depth), m (s > 0:
    seen through; the 2×2 minimum keeps rays from carving past a silhouette or past a lone
-   too-deep return). ``min_views=2`` takes the second largest instead (no single view
+   too-deep return; ``window=1``: the pixel x projects into, see ``free_slack``). ``min_views=2`` takes the second largest instead (no single view
    carves): more robust, but on the pot it carved too little (raw RMS 1.44 vs 1.09 mm);
 3. a morphological opening of {s > 0} (free space thinner than a few voxels is not trusted:
    it would drill handles), then the free region's surface by marching cubes (scikit-image,
@@ -31,7 +32,8 @@ from scipy import ndimage
 from skimage.measure import marching_cubes
 
 
-def free_depth_image(scan, trusted: np.ndarray, *, margin_sigmas: float = 1.5, min_support: int = 3) -> np.ndarray:
+def free_depth_image(scan, trusted: np.ndarray, *, margin_sigmas: float = 1.5, min_support: int = 3,
+                     fill_dropouts: int = 0) -> np.ndarray:
     """(H, W) float64 m: how deep along the optical axis each pixel's ray is known empty
     (NaN where the pixel has no trusted sample).
 
@@ -42,6 +44,8 @@ def free_depth_image(scan, trusted: np.ndarray, *, margin_sigmas: float = 1.5, m
         has no gated neighbours, a stray patch lies in front and carves less)
     margin_sigmas : float, the free depth stops this many σ(Z) short of the measured depth
     min_support : int, trusted samples needed in the pixel's 3×3 window (its own included)
+    fill_dropouts : int, a pixel with no trusted sample but at least this many of its 8
+        neighbours trusted takes their smallest depth (0: no filling)
     """
     h, w = (int(x) for x in scan.image_shape)
     depth = np.full((h + 2, w + 2), np.nan)
@@ -51,18 +55,39 @@ def free_depth_image(scan, trusted: np.ndarray, *, margin_sigmas: float = 1.5, m
     support = sum(valid[1 + dr:h + 1 + dr, 1 + dc:w + 1 + dc].astype(np.int64)
                   for dr in (-1, 0, 1) for dc in (-1, 0, 1))
     d = np.where(support >= min_support, depth[1:h + 1, 1:w + 1], np.nan)
+    if fill_dropouts > 0:
+        # a dropout among trusted samples (a grazing pixel with no stereo match) would veto
+        # every voxel projecting near it (``free_slack``'s 2×2 rule): a sheet of uncarved
+        # voxels in the free space that the opening then grows into a lump. The ray is
+        # given its nearest valid neighbours' smallest depth (conservative: it carves less)
+        nbr = np.stack([depth[1 + dr:h + 1 + dr, 1 + dc:w + 1 + dc]
+                        for dr in (-1, 0, 1) for dc in (-1, 0, 1) if dr or dc])
+        hole = ~valid[1:h + 1, 1:w + 1] & (support >= fill_dropouts)
+        d[hole] = np.nanmin(nbr[:, hole], axis=0)
     sigma = scan.noise_m * (d / scan.reference_distance_m) ** 2
     return d - margin_sigmas * sigma
 
 
-def free_slack(points: np.ndarray, scans: list, free_depths: list, min_views: int = 1) -> np.ndarray:
+def free_slack(points: np.ndarray, scans: list, free_depths: list, min_views: int = 1,
+               window: int = 2) -> np.ndarray:
     """(P,) float64 m: for points (P, 3) m in the world frame, the margin by which at least
     ``min_views`` views saw past them (the ``min_views``-th largest over views of free depth
     − the point's depth: no single view's error carves); −inf where fewer views did. A view's free depth at a point is the smallest over the 2×2 pixels around its
     projection (a voxel covers about a pixel), and counts only if all four are valid: no
-    ray is trusted past a silhouette, nor a lone too-deep return."""
+    ray is trusted past a silhouette, nor a lone too-deep return.
+
+    ``window=1`` takes the one pixel the point projects into instead (the ray through the
+    voxel, as VRIP's range surface does not join samples across a depth discontinuity):
+    the 2×2 minimum keeps a 1.5 mm voxel about two pixel footprints (at 0.8 m, 1.6 mm
+    each) away from every silhouette, so the space under a body seen edge-on, between a
+    tiger's legs, stayed uncarved 4–5 mm below its belly. Lone bad returns must then be
+    kept out by ``free_depth_image``'s ``trusted`` and support tests and the opening; a
+    cut up to half a pixel into a seen surface at a silhouette is undone by the samples
+    (``reconstruct._reclose`` snaps the carved surface to them)."""
     if min_views not in (1, 2):
         raise ValueError(f"min_views={min_views!r}; allowed: 1 or 2")
+    if window not in (1, 2):
+        raise ValueError(f"window={window!r}; allowed: 1 (the pixel) or 2 (the 2×2 minimum)")
     p = np.asarray(points, dtype=np.float64)
     out = np.full(len(p), -np.inf)
     second = np.full(len(p), -np.inf)
@@ -73,12 +98,19 @@ def free_slack(points: np.ndarray, scans: list, free_depths: list, min_views: in
         z = q[:, 2]
         ok = z > 1e-6
         zs = np.where(ok, z, 1.0)
-        col = np.floor(K[0, 0] * q[:, 0] / zs + K[0, 1] * q[:, 1] / zs + K[0, 2]).astype(np.int64)
-        row = np.floor(K[1, 1] * q[:, 1] / zs + K[1, 2]).astype(np.int64)
+        u = K[0, 0] * q[:, 0] / zs + K[0, 1] * q[:, 1] / zs + K[0, 2]
+        v = K[1, 1] * q[:, 1] / zs + K[1, 2]
         h, w = D.shape
-        ok &= (row >= 0) & (row < h - 1) & (col >= 0) & (col < w - 1)
-        r, c = row[ok], col[ok]
-        d4 = np.stack([D[r, c], D[r + 1, c], D[r, c + 1], D[r + 1, c + 1]])
+        if window == 1:
+            col, row = np.rint(u).astype(np.int64), np.rint(v).astype(np.int64)
+            ok &= (row >= 0) & (row < h) & (col >= 0) & (col < w)
+            r, c = row[ok], col[ok]
+            d4 = D[r, c][None]
+        else:
+            col, row = np.floor(u).astype(np.int64), np.floor(v).astype(np.int64)
+            ok &= (row >= 0) & (row < h - 1) & (col >= 0) & (col < w - 1)
+            r, c = row[ok], col[ok]
+            d4 = np.stack([D[r, c], D[r + 1, c], D[r, c + 1], D[r + 1, c + 1]])
         s = np.full(len(p), -np.inf)
         with np.errstate(invalid="ignore"):
             dmin = d4.min(axis=0)  # NaN if any of the four is invalid
@@ -90,6 +122,7 @@ def free_slack(points: np.ndarray, scans: list, free_depths: list, min_views: in
 
 def carve_free_space(v: np.ndarray, f: np.ndarray, scans: list, free_depths: list, *,
                      cell_m: float = 0.0015, closing_cells: int = 0, opening_cells: int = 2, min_views: int = 1,
+                     window: int = 2,
                      stats: dict | None = None):
     """The solid (v, f) less the space the scans saw through.
 
@@ -105,6 +138,7 @@ def carve_free_space(v: np.ndarray, f: np.ndarray, scans: list, free_depths: lis
         each hole a handle)
     opening_cells : int, free space thinner than about 2 · this many cells is not carved
     min_views : int, 1 or 2, views that must have seen through a point (see ``free_slack``)
+    window : int, 1 or 2, pixels a view's free depth is taken over (see ``free_slack``)
     stats : dict, optional, filled with ``carved_m3`` (the volume removed) and ``free_voxels``
 
     Returns
@@ -117,7 +151,7 @@ def carve_free_space(v: np.ndarray, f: np.ndarray, scans: list, free_depths: lis
     n = np.ceil((v.max(0) + 3 * h - lo) / h).astype(int) + 1
     axes = [lo[i] + h * np.arange(n[i]) for i in range(3)]
     X = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, 3)
-    s = free_slack(X, scans, free_depths, min_views).reshape(n)
+    s = free_slack(X, scans, free_depths, min_views, window).reshape(n)
     free = s > 0
     if closing_cells > 0:
         free = ndimage.binary_closing(free, iterations=int(closing_cells))

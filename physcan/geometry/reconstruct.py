@@ -13,7 +13,9 @@ closes the unseen underside by hand. Here:
    through gpytoolbox, MIT) gives a closed surface;
 4. the space the scanner's rays passed through is carved out of it (``carve``: Poisson
    seals a cavity whose walls are partly unseen — the pot behind its neck — with a lid),
-   and the carved solid is re-closed by screened Poisson on samples of its surface;
+   and the carved solid is re-closed by screened Poisson on samples of its surface,
+   moved onto the measured samples nearby (carving stops a safety margin short of a wall:
+   it decides the topology, the samples the position);
 5. only the largest connected piece is kept (stray polygons), and the part below the
    support plane is cut away and capped (manifold3d ``trim_by_plane``), so the result is
    a watertight, oriented manifold resting on z = 0.
@@ -28,6 +30,7 @@ import manifold3d
 import numpy as np
 import trimesh
 from scipy import ndimage
+from scipy.spatial import cKDTree
 
 from physcan.geometry.carve import carve_free_space, free_depth_image
 from physcan.geometry.filter import FilteredPoints, filter_scan, merge_filtered
@@ -45,6 +48,8 @@ def reconstruct_surface(
     screening: float = 8.0,
     carve: bool = True,
     carve_cell_m: float = 0.0015,
+    snap_m: float = 0.006,
+    snap_rounds: int = 2,
     progress=None,
     timings: dict | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
@@ -64,6 +69,9 @@ def reconstruct_surface(
         lower smooths the scanner noise more)
     carve : bool, carve the space the rays saw through out of the Poisson solid
     carve_cell_m : float, m, voxel size of the free-space grid
+    snap_m : float, m, re-closing a carved solid, its surface is moved onto the measured
+        samples within this distance (``_reclose``); 0 re-closes the carved surface as it is
+    snap_rounds : int, rounds of snapping and re-closing
     progress : callable(fraction, message), optional
     timings : dict, optional, filled with seconds per stage (``filter``, ``poisson``,
         ``carve``, ``clean``), ``carved_m3`` (the volume carving removed) and
@@ -95,7 +103,7 @@ def reconstruct_surface(
     for i, (s, fit) in enumerate(zip(scans, fits)):
         parts.append(filter_scan(s, view=i, support_tol_m=support_tol_m, fit=fit))
         if carve:  # an outlier has no gated neighbours; a stray patch lies in front and carves less
-            free_depths.append(free_depth_image(s, fit.neighbors >= 5))
+            free_depths.append(free_depth_image(s, fit.neighbors >= 5, fill_dropouts=5))
         report(0.5 * (i + 1) / len(scans), f"filtered scan {i + 1}/{len(scans)}")
     pts = merge_filtered(parts)
     floor = floor_samples(pts, support_tol_m)
@@ -123,9 +131,11 @@ def reconstruct_surface(
             v, f = pv, pf
             if opening:
                 report(0.8, "carving the space the rays saw through")
-                v, f = carve_free_space(pv, pf, scans, free_depths, cell_m=carve_cell_m, opening_cells=opening,
+                v, f = carve_free_space(pv, pf, scans, free_depths, cell_m=carve_cell_m, opening_cells=opening, window=1,
                                         stats=carve_stats)
-                v, f = _reclose(v, f, depth, screening, n_samples=max(len(P), 200_000))
+                v, f = _reclose(v, f, depth, screening, n_samples=max(len(P), 200_000),
+                                points=P if snap_m > 0 else None, normals=N,
+                                near_m=snap_m, rounds=snap_rounds)
             tc = time.perf_counter()
             v, f = close_on_support(v, f)
             t_carve, t_clean = t_carve + tc - tb, t_clean + time.perf_counter() - tc
@@ -213,14 +223,37 @@ def close_on_support(v: np.ndarray, f: np.ndarray) -> tuple[np.ndarray, np.ndarr
     return np.asarray(m2.vertices, dtype=np.float64), np.asarray(m2.faces, dtype=np.int64)
 
 
-def _reclose(v: np.ndarray, f: np.ndarray, depth: int, screening: float, n_samples: int):
+def _reclose(v: np.ndarray, f: np.ndarray, depth: int, screening: float, n_samples: int,
+             points: np.ndarray | None = None, normals: np.ndarray | None = None, near_m: float = 0.006,
+             rounds: int = 2, k: int = 16):
     """Screened Poisson again, on area-uniform samples (seeded) of a carved surface: the
     Boolean leaves slivers and vertices a float32 step apart where the free-space surface
-    grazes Poisson's; re-closing smooths them away at the octree's cell size."""
+    grazes Poisson's; re-closing smooths them away at the octree's cell size.
+
+    With the measured oriented samples ``points`` / ``normals`` (M, 3) given, each sample of
+    the carved surface is moved along its normal onto the measured surface nearby
+    (``snap_offsets``: the median offset of up to ``k`` measured samples within ``near_m``
+    m whose normals agree), then re-closed; ``rounds`` times, each on the previous result.
+    The carved surface stands a safety margin (``free_depth_image``'s 1.5 σ(Z) along the
+    ray, the opening) short of the wall a ray stopped at — on the pot's inner wall, seen
+    at grazing angles, 2.2 mm into the cavity (raw RMS 1.08 mm; snapped once 0.46, twice
+    0.31) — so carving decides the topology (the cavity is open: its samples stay
+    everywhere at uniform density; re-closing the measured samples alone sealed it
+    again, the cavity full) while the measurements place the surface. Where nothing was
+    measured within ``near_m`` the carved (or first-Poisson) surface stays.
+    """
     mesh = trimesh.Trimesh(v, f, process=False)
     q, fi = trimesh.sample.sample_surface(mesh, int(n_samples), seed=0)
-    rv, rf = gpytoolbox.point_cloud_to_mesh(np.asarray(q, dtype=np.float64), mesh.face_normals[fi],
-                                            psr_depth=int(depth), psr_screening_weight=float(screening))
+    q, qn = np.asarray(q, dtype=np.float64), mesh.face_normals[fi]
+    rv, rf = v, f
+    for it in range(int(rounds) if points is not None and len(points) else 1):
+        if it:
+            mesh = trimesh.Trimesh(rv, rf, process=False)
+            q, fi = trimesh.sample.sample_surface(mesh, int(n_samples), seed=0)
+            q, qn = np.asarray(q, dtype=np.float64), mesh.face_normals[fi]
+        if points is not None and len(points):
+            q = q + snap_offsets(q, qn, points, normals, near_m=near_m, k=k)[:, None] * qn
+        rv, rf = gpytoolbox.point_cloud_to_mesh(q, qn, psr_depth=int(depth), psr_screening_weight=float(screening))
     return np.asarray(rv, dtype=np.float64), np.asarray(rf, dtype=np.int64)
 
 
@@ -234,3 +267,21 @@ def _survives_merging(v: np.ndarray, f: np.ndarray) -> bool:
 def _edges(f: np.ndarray) -> np.ndarray:
     e = np.sort(np.concatenate([f[:, [0, 1]], f[:, [1, 2]], f[:, [2, 0]]]), axis=1)
     return np.unique(e, axis=0)
+
+
+def snap_offsets(q: np.ndarray, qn: np.ndarray, points: np.ndarray, normals: np.ndarray, *,
+                 near_m: float = 0.004, k: int = 16, min_cos: float = 0.7) -> np.ndarray:
+    """(Q,) m: for surface samples q (Q, 3) m with unit normals qn (Q, 3), the median signed
+    distance along qn of the measured samples ``points`` (M, 3) m within ``near_m`` (the
+    ``k`` nearest) whose unit ``normals`` (M, 3) agree with qn (cos > ``min_cos``); 0 where
+    there are none (a wall's far side, facing the other way, never counts)."""
+    dist, idx = cKDTree(points).query(q, k=int(k), distance_upper_bound=near_m)
+    ok = np.isfinite(dist)
+    j = np.where(ok, idx, 0)
+    ok &= np.einsum("qkj,qj->qk", normals[j], qn) > min_cos
+    t = np.einsum("qkj,qj->qk", points[j] - q[:, None, :], qn)
+    t = np.where(ok, t, np.nan)
+    out = np.zeros(len(q))
+    has = ok.any(axis=1)
+    out[has] = np.nanmedian(t[has], axis=1)
+    return out

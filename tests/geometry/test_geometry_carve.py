@@ -80,3 +80,54 @@ def test_two_views_must_agree_when_asked():
     assert free_slack(top, [scan, scan], fd * 2, min_views=2)[0] > 0
     with pytest.raises(ValueError, match="min_views"):
         free_slack(top, [scan], fd, min_views=3)
+
+
+def test_an_isolated_dropout_takes_its_neighbours_smallest_depth():
+    scan = _scan_down(SIDE)
+    keep = np.ones(len(scan.points), bool)
+    k = len(scan.points) // 2 + 60
+    keep[k] = False  # one pixel with no stereo match among trusted ones
+    r, c = scan.pixels[k]
+    assert np.isnan(free_depth_image(scan, keep)[r, c])
+    D = free_depth_image(scan, keep, fill_dropouts=5)
+    nbr = [free_depth_image(scan, keep)[r + dr, c + dc] for dr in (-1, 0, 1) for dc in (-1, 0, 1) if dr or dc]
+    assert D[r, c] == pytest.approx(min(nbr))
+    r0, c0 = scan.pixels[0]  # the image corner: a ray with no sample keeps no free depth
+    keep[0] = False
+    assert np.isnan(free_depth_image(scan, keep, fill_dropouts=5)[r0, c0])
+
+
+def test_one_pixel_window_carves_next_to_a_depth_edge():
+    # left half of the image ends on the cube's top, right half 2 cm deeper: points on the
+    # rays of the deep pixels along the edge are free for their own pixel, not for the 2×2
+    scan = _scan_down(SIDE / 2)
+    deep = scan.pixels[:, 1] >= 60
+    pts = scan.points.copy()
+    pts[~deep] *= ((0.8 - SIDE) / (0.8 - SIDE / 2))
+    edge = RangeScan(points=pts, confidence=scan.confidence, pose=scan.pose, intrinsics=scan.intrinsics,
+                     image_shape=scan.image_shape, pixels=scan.pixels, noise_m=NOISE, reference_distance_m=0.8)
+    fd = [free_depth_image(edge, np.ones(len(pts), bool))]
+    rows = np.arange(40, 80)
+    uv1 = np.column_stack([np.full(len(rows), 59.7), rows, np.ones(len(rows))])  # inside deep col 60's pixel
+    ray = uv1 @ np.linalg.inv(scan.intrinsics).T
+    p_sensor = ray * (0.8 - 0.75 * SIDE) / ray[:, 2:3]  # 3 cm up: below the top, above the deep end
+    p = p_sensor @ scan.pose[:3, :3].T + scan.pose[:3, 3]
+    assert np.all(free_slack(p, [edge], fd, window=1) > 0)
+    assert np.all(free_slack(p, [edge], fd, window=2) < 0)
+    with pytest.raises(ValueError, match="window"):
+        free_slack(p, [edge], fd, window=3)
+
+
+def test_a_lone_too_deep_return_carves_nothing_with_the_one_pixel_window_either():
+    # the pixel's own ray sees 3 cm too deep, but the free column is thinner than the
+    # opening: no volume is removed
+    v, f = _cube()
+    scan = _scan_down(SIDE)
+    pts = scan.points.copy()
+    k = len(pts) // 2 + 60
+    pts[k] *= (0.8 - SIDE + 0.03) / (0.8 - SIDE)
+    bad = RangeScan(points=pts, confidence=scan.confidence, pose=scan.pose, intrinsics=scan.intrinsics,
+                    image_shape=scan.image_shape, pixels=scan.pixels, noise_m=NOISE, reference_distance_m=0.8)
+    fd = [free_depth_image(bad, np.ones(len(pts), bool))]
+    cv, cf = carve_free_space(v, f, [bad], fd, window=1)
+    assert trimesh.Trimesh(cv, cf, process=False).volume == pytest.approx(SIDE ** 3, rel=1e-6)

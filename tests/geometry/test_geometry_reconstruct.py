@@ -61,3 +61,36 @@ def test_reconstruction_is_watertight_and_close(block_scans):
 def test_no_scans_is_rejected():
     with pytest.raises(ValueError, match="empty"):
         reconstruct_surface([])
+
+
+def test_snap_offsets_follow_agreeing_samples_only():
+    from physcan.geometry.reconstruct import snap_offsets
+    g = np.stack(np.meshgrid(np.linspace(-0.01, 0.01, 21), np.linspace(-0.01, 0.01, 21)), -1).reshape(-1, 2)
+    pts = np.column_stack([g, np.full(len(g), 0.002)])
+    up = np.tile([0.0, 0.0, 1.0], (len(g), 1))
+    q = np.array([[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, -0.01]])
+    qn = np.array([[0.0, 0.0, 1.0], [0.0, 0.0, -1.0], [0.0, 0.0, 1.0]])
+    t = snap_offsets(q, qn, pts, up, near_m=0.004)
+    # 2 mm up; a wall's far side (opposite normals) is ignored; nothing within reach: 0
+    assert t == pytest.approx([0.002, 0.0, 0.0], abs=1e-9)
+
+
+def test_reclosing_moves_a_carved_surface_onto_the_samples():
+    # a cube carved 2 mm short of its measured top: re-closed with the samples, the top
+    # goes back to them; without, it stays where carving left it
+    import trimesh
+
+    from physcan.geometry.reconstruct import _reclose
+    side, short = 0.04, 0.002
+    box = trimesh.creation.box(extents=(side, side, side - short))
+    box.apply_translation((0, 0, (side - short) / 2))
+    g = np.stack(np.meshgrid(np.linspace(-0.015, 0.015, 61), np.linspace(-0.015, 0.015, 61)), -1).reshape(-1, 2)
+    top = np.column_stack([g, np.full(len(g), side)])
+    up = np.tile([0.0, 0.0, 1.0], (len(g), 1))
+
+    def top_height(**kw):
+        v, f = _reclose(np.asarray(box.vertices), np.asarray(box.faces), 7, 8.0, 40_000, **kw)
+        c = (np.abs(v[:, 0]) < 0.008) & (np.abs(v[:, 1]) < 0.008) & (v[:, 2] > side / 2)
+        return float(np.median(v[c, 2]))
+    assert top_height() == pytest.approx(side - short, abs=3e-4)
+    assert top_height(points=top, normals=up, near_m=0.004) == pytest.approx(side, abs=3e-4)
