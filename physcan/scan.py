@@ -26,9 +26,10 @@ MODALITIES = ("deformation", "contact_texture", "sound")
 GEOMETRY_SOURCES = ("simplified-truth", "reconstructed")
 
 #: The demo objects' geometry is reconstructed from range scans and colour images (paper §4;
-#: at 2.5 mm range noise level-3 RMS 0.55 mm on the tiger, 1.1 mm on the pot, whose cavity
-#: free-space carving opens: benchmarks/geometry). A user mesh is its own truth, so it gets a
-#: simplified copy of itself unless ``geometry="reconstructed"`` is asked for.
+#: at 2.5 mm range noise, level 3: RMS 0.56 mm and Hausdorff 4.5 mm on the tiger, 0.36 and
+#: 3.6 mm on the pot, whose cavity free-space carving opens: benchmarks/geometry). A user
+#: mesh is its own truth, so it gets a simplified copy of itself unless
+#: ``geometry="reconstructed"`` is asked for.
 OBJECT_GEOMETRY = {"tiger": "reconstructed", "pot": "reconstructed"}
 
 #: Default mesh settings (levels above the base mesh, base vertex count).
