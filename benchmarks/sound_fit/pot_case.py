@@ -14,7 +14,8 @@ the summed response. The benchmark therefore reports both: the strict per-mode g
 and a "clustered" grading in which truth modes closer than ``DEGENERATE_LW`` linewidths
 (Δf < DEGENERATE_LW·d/π; the issue's resolution test is at one linewidth, 4× wider) are
 graded as one summed impulse response per vertex (energy ratio in dB, plus its waveform
-error), singletons as before.
+error), singletons as before; and the singletons alone (the modes outside every such
+cluster), where the per-mode gain is identifiable.
 """
 from __future__ import annotations
 
@@ -113,7 +114,7 @@ def _clusters(f, d):
 def _clustered_errors(f, d, G, snr, audible, m, ff, fd, Gf, fs, n_samples) -> dict:
     """Per-vertex gain errors (dB) with near-degenerate truth clusters graded as summed responses."""
     t = np.arange(n_samples) / fs
-    errs, wave, multi = [], [], []
+    errs, wave, multi, single = [], [], [], []
     matched = set(int(j) for j in m[m >= 0])
     for c in _clusters(f, d):
         c = [i for i in c if audible[i]]
@@ -124,6 +125,7 @@ def _clustered_errors(f, d, G, snr, audible, m, ff, fd, Gf, fs, n_samples) -> di
             if m[i] >= 0:
                 ok = snr[:, i] >= AUDIBLE_DB
                 errs.append(np.abs(20 * np.log10(np.abs(Gf[m[i], ok]) / np.abs(G[i, ok]))))
+                single.append(errs[-1])
             continue
         lw = np.mean(d[c]) / np.pi
         fit = sorted({int(m[i]) for i in c if m[i] >= 0}
@@ -141,7 +143,11 @@ def _clustered_errors(f, d, G, snr, audible, m, ff, fd, Gf, fs, n_samples) -> di
         wave.append(np.linalg.norm(yf - yt, axis=1) / nt)
     e = np.concatenate(errs) if errs else np.zeros(0)
     w = np.concatenate(wave) if wave else np.zeros(0)
+    es = np.concatenate(single) if single else np.zeros(0)
     return {"degenerate_lw": DEGENERATE_LW, "degenerate_clusters": multi,
+            "singleton_gain_within_1db": float(np.mean(es <= 1.0)) if es.size else 0.0,
+            "singleton_gain_db_p95": float(np.percentile(es, 95)) if es.size else float("nan"),
+            "singleton_gain_db_max": float(es.max()) if es.size else float("nan"),
             "clustered_gain_within_1db": float(np.mean(e <= 1.0)) if e.size else 0.0,
             "clustered_gain_db_p95": float(np.percentile(e, 95)) if e.size else float("nan"),
             "clustered_gain_db_max": float(e.max()) if e.size else float("nan"),

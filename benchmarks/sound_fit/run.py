@@ -224,6 +224,10 @@ def render_table(res) -> str:
              lambda r: f"{100 * r['pot'].get('clustered_gain_within_1db', float('nan')):.1f} %"),
             ("pot, clustered: gain error p95 / worst, dB", "≤ 1", lambda r: "{:.2f} / {:.1f}".format(
                 r["pot"].get("clustered_gain_db_p95", float("nan")), r["pot"].get("clustered_gain_db_max", float("nan")))),
+            ("pot, modes outside every such cluster: gains within 1 dB; p95 / worst, dB", "all; ≤ 1",
+             lambda r: "{:.1f} %; {:.2f} / {:.1f}".format(100 * r["pot"].get("singleton_gain_within_1db", float("nan")),
+                                                          r["pot"].get("singleton_gain_db_p95", float("nan")),
+                                                          r["pot"].get("singleton_gain_db_max", float("nan")))),
         ]
     rows += [("wall time: clean / 40 dB (all draws) / pair / 50 modes, s", "≤ harminv", lambda r: " / ".join(
         f"{r[c]['time_s']:.2f}" for c in ("clean", "snr40", "pair", "fifty")))]

@@ -7,14 +7,18 @@
  * single-vertex changes of the active set S (release the first vertex whose line misses the
  * sphere, else the arg-max of lambda if it is tensile, else add the most penetrating
  * unconstrained vertex), each a bordered update / downdate of C^-1 (O(|S|^2)); lambda = C^-1 t;
- * force = sum_k lambda_k NAS_k; optionally u = Gu[:, :s] lambda. Ties break to the first index,
+ * force = sum_k lambda_k NAS_k; optionally u = W[:, S] lambda. Ties break to the first index,
  * as numpy's argmin / argmax do. No allocation, no error paths.
  *
  * Only the candidates (disc > 0: the normal line meets the sphere; listed in ascending order
  * in cand) can penetrate: elsewhere sqrt(disc) is taken as 0, so tlo = thi and contact.py's
- * pen = z - tlo is <= 0 (or 0), never above eps. So z = Gn lambda and pen are formed at the
+ * pen = z - tlo is <= 0 (or 0), never above eps. So z = Cn[:, S] lambda and pen are formed at the
  * candidates only — O(|cand| |S|) instead of O(n |S|) per change, the same choice and the
  * same arithmetic (pen and z hold stale values elsewhere; only disc, tlo, thi are complete).
+ *
+ * The active columns are read in place (Cn[:, S_k], CnR[:, S_k], W[:, S_k]) — the numpy
+ * path's contiguous copies Gn, GnR, Gu (O(n) per change, the cost of a change at 5,000
+ * vertices) are neither read nor kept up to date here.
  *
  * Layouts (numpy): X0 (3); P5 (2n, 5) C-order; Cn, CnR (n, n) F-order; W (3n, n) F-order;
  * Gn, GnR (n, smax) F-order; Gu (3n, smax) F-order; Cinv (smax, smax) C-order; N (n, 3) and
@@ -45,15 +49,15 @@ static int64_t add(ctx_t *c, int64_t s, int64_t i, int *sat)
         double d = 0.0;
         for (int64_t a = 0; a < s; a++) {           /* w = C^-1 b, b_k = C[S_k, i] */
             double acc = 0.0;
-            for (int64_t b = 0; b < s; b++) acc += Ci[a * m + b] * c->GnR[i + b * n];
+            for (int64_t b = 0; b < s; b++) acc += Ci[a * m + b] * c->CnR[i + c->S[b] * n];
             w[a] = acc;
         }
         for (int64_t b = 0; b < s; b++) y[b] = 0.0;  /* y = c^T C^-1, c_k = C[i, S_k] */
         for (int64_t a = 0; a < s; a++) {
-            double ca = c->Gn[i + a * n];
+            double ca = c->Cn[i + c->S[a] * n];
             for (int64_t b = 0; b < s; b++) y[b] += ca * Ci[a * m + b];
         }
-        for (int64_t a = 0; a < s; a++) d += c->Gn[i + a * n] * w[a];
+        for (int64_t a = 0; a < s; a++) d += c->Cn[i + c->S[a] * n] * w[a];
         sch = c->Cn[i + i * n] - d;
     } else {
         sch = c->Cn[i + i * n];
@@ -68,9 +72,6 @@ static int64_t add(ctx_t *c, int64_t s, int64_t i, int *sat)
     }
     Ci[s * m + s] = 1.0 / sch;
     c->S[s] = i;
-    memcpy(c->Gn + s * n, c->Cn + i * n, (size_t)n * sizeof(double));
-    memcpy(c->GnR + s * n, c->CnR + i * n, (size_t)n * sizeof(double));
-    memcpy(c->Gu + s * 3 * n, c->W + i * 3 * n, (size_t)(3 * n) * sizeof(double));
     for (int d = 0; d < 3; d++) c->NAS[3 * s + d] = c->N[3 * i + d] * -c->A[i];
     c->in_S[i] = 1;
     return s + 1;
@@ -92,9 +93,6 @@ static int64_t rem(ctx_t *c, int64_t s, int64_t k)
         c->S[k] = c->S[last];
         for (int64_t b = 0; b < s; b++) Ci[k * m + b] = Ci[last * m + b];
         for (int64_t a = 0; a < s; a++) Ci[a * m + k] = Ci[a * m + last];
-        memcpy(c->Gn + k * n, c->Gn + last * n, (size_t)n * sizeof(double));
-        memcpy(c->GnR + k * n, c->GnR + last * n, (size_t)n * sizeof(double));
-        memcpy(c->Gu + k * 3 * n, c->Gu + last * 3 * n, (size_t)(3 * n) * sizeof(double));
         for (int d = 0; d < 3; d++) c->NAS[3 * k + d] = c->NAS[3 * last + d];
     }
     return last;
@@ -154,7 +152,7 @@ int64_t contact_step(ctx_t *c, const double *q3, double radius, int64_t s, int s
             for (int64_t ci = 0; ci < nc; ci++) {
                 const int64_t r = cand[ci];
                 double acc = 0.0;
-                for (int64_t j = 0; j < s; j++) acc += c->Gn[r + j * n] * c->lam[j];
+                for (int64_t j = 0; j < s; j++) acc += c->Cn[r + c->S[j] * n] * c->lam[j];
                 z[r] = acc;
             }
             for (int64_t ci = 0; ci < nc; ci++) {
@@ -189,7 +187,7 @@ int64_t contact_step(ctx_t *c, const double *q3, double radius, int64_t s, int s
         double *u = c->u;
         for (int64_t r = 0; r < 3 * n; r++) u[r] = 0.0;
         for (int64_t k = 0; k < s; k++) {
-            const double *col = c->Gu + k * 3 * n, lk = c->lam[k];
+            const double *col = c->W + c->S[k] * 3 * n, lk = c->lam[k];
             for (int64_t r = 0; r < 3 * n; r++) u[r] += col[r] * lk;
         }
     }

@@ -54,9 +54,9 @@ class ContactState:
     target: np.ndarray
     force: np.ndarray
     u: np.ndarray
-    Gn: np.ndarray
-    GnR: np.ndarray
-    Gu: np.ndarray
+    Gn: np.ndarray                  # Gn, GnR, Gu: contiguous copies of the active columns of
+    GnR: np.ndarray                 # Cn, CnR, W for the numpy path; the C step reads those
+    Gu: np.ndarray                  # columns in place and leaves these untouched
     Xc: np.ndarray
     Nc: np.ndarray
     D: np.ndarray
