@@ -31,6 +31,8 @@ import numpy as np
 from scipy import ndimage
 from skimage.measure import marching_cubes
 
+from physcan.geometry.simplify import as_manifold
+
 
 def free_depth_image(scan, trusted: np.ndarray, *, margin_sigmas: float = 1.5, min_support: int = 3,
                      fill_dropouts: int = 0) -> np.ndarray:
@@ -184,9 +186,7 @@ def _signed_volume(v, f) -> float:
 
 
 def _manifold(v, f) -> manifold3d.Manifold:
-    man = manifold3d.Manifold(manifold3d.Mesh(
-        vert_properties=np.ascontiguousarray(v, dtype=np.float32),
-        tri_verts=np.ascontiguousarray(f, dtype=np.uint32)))
+    man = as_manifold(v, f)
     if man.status() != manifold3d.Error.NoError:
         raise ValueError(f"carving needs a closed manifold surface; got {man.status()}")
     return man

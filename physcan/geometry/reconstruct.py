@@ -36,6 +36,8 @@ from physcan.geometry.carve import carve_free_space, free_depth_image
 from physcan.geometry.filter import FilteredPoints, filter_scan, merge_filtered
 from physcan.geometry.filter import quality_mask
 from physcan.geometry.normals import estimate_normals
+from physcan.geometry.simplify import as_manifold
+from physcan.geometry.subdivide import unique_edges
 from physcan.geometry.support import estimate_support_plane, leveling_transform
 
 
@@ -139,7 +141,7 @@ def reconstruct_surface(
             tc = time.perf_counter()
             v, f = close_on_support(v, f)
             t_carve, t_clean = t_carve + tc - tb, t_clean + time.perf_counter() - tc
-            genus = (2 - (len(v) - len(_edges(f)) + len(f))) // 2
+            genus = (2 - (len(v) - len(unique_edges(f)[0]) + len(f))) // 2
             first = first or (v, f, depth, opening)
             # a Boolean can leave two vertices at one point (a pinch): merged by any
             # later cleaning, they make the surface non-manifold, so such a result fails too
@@ -205,9 +207,7 @@ def close_on_support(v: np.ndarray, f: np.ndarray) -> tuple[np.ndarray, np.ndarr
     vin = np.array(mesh.vertices, dtype=np.float64)
     near = np.abs(vin[:, 2]) < 2e-5
     vin[near, 2] = np.where(vin[near, 2] >= 0.0, 2e-5, -2e-5)
-    man = manifold3d.Manifold(manifold3d.Mesh(
-        vert_properties=np.ascontiguousarray(vin, dtype=np.float32),
-        tri_verts=np.ascontiguousarray(mesh.faces, dtype=np.uint32)))
+    man = as_manifold(vin, mesh.faces)
     if man.status() != manifold3d.Error.NoError:
         raise ValueError(f"the Poisson surface is not a manifold ({man.status()}); try another poisson_depth")
     cut = man.trim_by_plane((0.0, 0.0, 1.0), 0.0)
@@ -262,11 +262,6 @@ def _survives_merging(v: np.ndarray, f: np.ndarray) -> bool:
     and dropping degenerate faces (what ``simplify.clean_surface`` does)."""
     m = trimesh.Trimesh(v, f, process=True, validate=True)
     return len(m.faces) == len(f) and bool(m.is_watertight) and bool(m.is_winding_consistent)
-
-
-def _edges(f: np.ndarray) -> np.ndarray:
-    e = np.sort(np.concatenate([f[:, [0, 1]], f[:, [1, 2]], f[:, [2, 0]]]), axis=1)
-    return np.unique(e, axis=0)
 
 
 def snap_offsets(q: np.ndarray, qn: np.ndarray, points: np.ndarray, normals: np.ndarray, *,

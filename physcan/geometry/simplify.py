@@ -16,6 +16,8 @@ import manifold3d
 import numpy as np
 import trimesh
 
+from physcan.geometry.subdivide import unique_edges
+
 # Tried in order until one result is a valid closed manifold: (agg, target scale).
 _ATTEMPTS = tuple((agg, s) for s in (1.0, 1.15, 0.87, 1.33, 0.75, 1.6) for agg in (7.0, 5.0, 9.0, 3.0))
 
@@ -119,16 +121,19 @@ def is_closed_manifold(vertices: np.ndarray, faces: np.ndarray) -> bool:
     tm = trimesh.Trimesh(vertices, faces, process=False, validate=False)
     if not (tm.is_watertight and tm.is_winding_consistent):
         return False
-    mesh = manifold3d.Mesh(
+    return as_manifold(vertices, faces).status() == manifold3d.Error.NoError
+
+
+def as_manifold(vertices: np.ndarray, faces: np.ndarray) -> manifold3d.Manifold:
+    """manifold3d's solid of (V, 3) m vertices (as float32, its precision) and (F, 3) faces;
+    check ``.status()`` (``manifold3d.Error.NoError`` for a closed oriented manifold)."""
+    return manifold3d.Manifold(manifold3d.Mesh(
         vert_properties=np.ascontiguousarray(vertices, dtype=np.float32),
-        tri_verts=np.ascontiguousarray(faces, dtype=np.uint32),
-    )
-    return manifold3d.Manifold(mesh).status() == manifold3d.Error.NoError
+        tri_verts=np.ascontiguousarray(faces, dtype=np.uint32)))
 
 
 def _edge_count(faces: np.ndarray) -> int:
-    e = np.sort(np.asarray(faces)[:, [0, 1, 1, 2, 2, 0]].reshape(-1, 2), axis=1)
-    return len(np.unique(e, axis=0))
+    return len(unique_edges(faces)[0])
 
 
 def _drop_unused(v: np.ndarray, f: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
