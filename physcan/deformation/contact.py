@@ -183,7 +183,8 @@ def step_contact(st: ContactState, probe_position, *, displacement: bool = True,
     displacement z_i = (C λ)_i passes tlo (and not thi). The Python call count per step is
     what costs at small |S|, so the geometry is one product with ``st.P5`` and the tests
     are a handful of whole-array operations. With ``st.backend == "c"`` the whole step runs
-    in ``_contact_kernel.c`` (scratch ``st.mask``, ``st.g``, ``st.q5`` then stay unused).
+    in ``_contact_kernel.c`` (scratch ``st.mask``, ``st.g``, ``st.q5`` and the column copies
+    ``st.Gn``, ``st.GnR``, ``st.Gu`` then stay unused).
     """
     if st.backend == "c":
         return kernel_step(st, probe_position, displacement, max_changes)
