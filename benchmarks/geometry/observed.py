@@ -12,6 +12,8 @@ import numpy as np
 import trimesh
 from scipy.spatial import cKDTree
 
+from physcan.geometry.measure import surface_distance
+
 
 def observed_mask(points: np.ndarray, normals: np.ndarray, true_v: np.ndarray, true_f: np.ndarray,
                   scans: list, *, min_cos: float = 0.1, tol_m: float = 5e-4) -> np.ndarray:
@@ -43,8 +45,8 @@ def observed_mask(points: np.ndarray, normals: np.ndarray, true_v: np.ndarray, t
 
 
 def split_distance(v, f, true_v, true_f, scans, samples: int = 20000, seed: int = 0) -> dict:
-    """Symmetric sampled distance (as ``physcan.geometry.measure.surface_distance``, same
-    samples) over the whole surface and over its observed part, with where the maximum is.
+    """Symmetric sampled distance (``physcan.geometry.measure.surface_distance``) over the
+    whole surface and over its observed part, with where the maximum is.
 
     The observed part: the true-surface samples seen by a scan, and the reconstruction's
     samples whose nearest true-surface sample was seen.
@@ -54,13 +56,9 @@ def split_distance(v, f, true_v, true_f, scans, samples: int = 20000, seed: int 
     dict: ``rms_m``, ``hausdorff_m`` (whole), ``observed_rms_m``, ``observed_hausdorff_m``,
     ``observed_fraction`` (of the true area), ``max_at`` (3,) m and ``max_observed`` bool.
     """
-    a = trimesh.Trimesh(np.asarray(v, dtype=np.float64), np.asarray(f, dtype=np.int64), process=False)
+    r = surface_distance(v, f, true_v, true_f, samples=samples, seed=seed, per_point=True)
+    (pa, pb), fb, (da, db) = r["points"], r["reference_faces"], r["distances"]
     b = trimesh.Trimesh(np.asarray(true_v, dtype=np.float64), np.asarray(true_f, dtype=np.int64), process=False)
-    seeds = np.random.default_rng(seed).integers(0, 2**31 - 1, size=2)
-    pa, _ = trimesh.sample.sample_surface(a, int(samples), seed=int(seeds[0]))
-    pb, fb = trimesh.sample.sample_surface(b, int(samples), seed=int(seeds[1]))
-    _, da, _ = trimesh.proximity.closest_point(b, pa)
-    _, db, _ = trimesh.proximity.closest_point(a, pb)
     seen_b = observed_mask(pb, b.face_normals[fb], true_v, true_f, scans)
     seen_a = seen_b[cKDTree(pb).query(pa)[1]]
     d = np.concatenate([da, db])
@@ -68,7 +66,7 @@ def split_distance(v, f, true_v, true_f, scans, samples: int = 20000, seed: int 
     where = np.concatenate([pa, pb])
     k = int(np.argmax(d))
     return {
-        "rms_m": float(np.sqrt(np.mean(d ** 2))), "hausdorff_m": float(d.max()),
+        "rms_m": r["rms_m"], "hausdorff_m": r["hausdorff_m"],
         "observed_rms_m": float(np.sqrt(np.mean(d[seen] ** 2))), "observed_hausdorff_m": float(d[seen].max()),
         "observed_fraction": float(seen_b.mean()), "max_at": where[k].tolist(), "max_observed": bool(seen[k]),
         "_truth_samples": pb, "_truth_normals": b.face_normals[fb], "_truth_error": db, "_truth_seen": seen_b,

@@ -31,6 +31,7 @@ import numpy as np
 from scipy import ndimage
 from skimage.measure import marching_cubes
 
+from physcan.geometry.measure import enclosed_volume
 from physcan.geometry.simplify import as_manifold
 
 
@@ -92,7 +93,7 @@ def free_slack(points: np.ndarray, scans: list, free_depths: list, min_views: in
         raise ValueError(f"window={window!r}; allowed: 1 (the pixel) or 2 (the 2×2 minimum)")
     p = np.asarray(points, dtype=np.float64)
     out = np.full(len(p), -np.inf)
-    second = np.full(len(p), -np.inf)
+    second = np.full(len(p), -np.inf) if min_views == 2 else None
     for scan, D in zip(scans, free_depths):
         pose = np.asarray(scan.pose, dtype=np.float64)
         K = np.asarray(scan.intrinsics, dtype=np.float64)
@@ -117,13 +118,14 @@ def free_slack(points: np.ndarray, scans: list, free_depths: list, min_views: in
         with np.errstate(invalid="ignore"):
             dmin = d4.min(axis=0)  # NaN if any of the four is invalid
         s[ok] = np.where(np.isnan(dmin), -np.inf, dmin - z[ok])
-        np.maximum(second, np.minimum(out, s), out=second)
+        if min_views == 2:
+            np.maximum(second, np.minimum(out, s), out=second)
         np.maximum(out, s, out=out)
     return out if min_views == 1 else second
 
 
 def carve_free_space(v: np.ndarray, f: np.ndarray, scans: list, free_depths: list, *,
-                     cell_m: float = 0.0015, closing_cells: int = 0, opening_cells: int = 2, min_views: int = 1,
+                     cell_m: float = 0.0015, opening_cells: int = 2, min_views: int = 1,
                      window: int = 2,
                      stats: dict | None = None):
     """The solid (v, f) less the space the scans saw through.
@@ -135,9 +137,6 @@ def carve_free_space(v: np.ndarray, f: np.ndarray, scans: list, free_depths: lis
         cavity as an inward-facing shell).
     scans : list of RangeScan; free_depths : their ``free_depth_image`` s
     cell_m : float, m, voxel size of the free-space grid
-    closing_cells : int, gaps in the free space narrower than about 2 · this many cells are
-        carved too (a partly carved Poisson lid would otherwise stay as a perforated sheet,
-        each hole a handle)
     opening_cells : int, free space thinner than about 2 · this many cells is not carved
     min_views : int, 1 or 2, views that must have seen through a point (see ``free_slack``)
     window : int, 1 or 2, pixels a view's free depth is taken over (see ``free_slack``)
@@ -155,9 +154,6 @@ def carve_free_space(v: np.ndarray, f: np.ndarray, scans: list, free_depths: lis
     X = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, 3)
     s = free_slack(X, scans, free_depths, min_views, window).reshape(n)
     free = s > 0
-    if closing_cells > 0:
-        free = ndimage.binary_closing(free, iterations=int(closing_cells))
-        s = np.where(free & (s <= 0), h * 1e-3, s)
     if opening_cells > 0:
         free = ndimage.binary_opening(free, iterations=int(opening_cells))
     free[[0, -1]] = free[:, [0, -1]] = free[:, :, [0, -1]] = False
@@ -170,7 +166,7 @@ def carve_free_space(v: np.ndarray, f: np.ndarray, scans: list, free_depths: lis
     field[~free & (s > 0)] = -h  # opened away
     mv, mf, _, _ = marching_cubes(field, level=0.0, spacing=(h, h, h))
     mv = mv + lo
-    region = _manifold(mv, mf[:, ::-1] if _signed_volume(mv, mf) < 0 else mf)
+    region = _manifold(mv, mf[:, ::-1] if enclosed_volume(mv, mf) < 0 else mf)
     carved = solid - region
     out = carved.to_mesh()
     vv = np.asarray(out.vert_properties, dtype=np.float64)[:, :3]
@@ -178,11 +174,6 @@ def carve_free_space(v: np.ndarray, f: np.ndarray, scans: list, free_depths: lis
     if stats is not None:
         stats["carved_m3"] = float(solid.volume() - carved.volume())
     return vv, ff
-
-
-def _signed_volume(v, f) -> float:
-    a, b, c = v[f[:, 0]], v[f[:, 1]], v[f[:, 2]]
-    return float(np.einsum("ij,ij->i", a, np.cross(b, c)).sum() / 6.0)
 
 
 def _manifold(v, f) -> manifold3d.Manifold:

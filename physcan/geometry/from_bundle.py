@@ -82,8 +82,8 @@ def reconstruct_from_bundle(bundle, *, levels: int | None = None, base_vertices:
     """
     from physcan.errors import BundleError
     report = progress or (lambda f, msg="": None)
-    scans = scans_from_bundle(bundle)
-    if not scans:
+    raw = raw_mesh_from_bundle(bundle)
+    if raw is None:
         raise BundleError("bundle.json", "$.geometry.range_scans", [],
                           "at least one range scan (point-cloud PLY with its pose)",
                           "this bundle carries only its mesh levels: use fit_geometry")
@@ -92,10 +92,8 @@ def reconstruct_from_bundle(bundle, *, levels: int | None = None, base_vertices:
     levels = int(plan.get("levels", len(stored) - 1)) if levels is None else int(levels)
     if base_vertices is None:
         base_vertices = int(plan.get("base_vertices", int(np.max(stored[0])) + 1))
-    report(0.05, f"{len(scans)} range scans read")
-    raw_v, raw_f = reconstruct_surface(scans)
     report(0.6, "raw mesh reconstructed")
-    mesh = build_multires(raw_v, raw_f, base_vertices=base_vertices, levels=levels, source="reconstructed")
+    mesh = build_multires(*raw, base_vertices=base_vertices, levels=levels, source="reconstructed")
     report(0.8, "multiresolution levels built")
     if texture:
         mesh = texture_from_bundle(bundle, mesh)
@@ -108,7 +106,8 @@ def raw_mesh_from_bundle(bundle) -> tuple[np.ndarray, np.ndarray] | None:
     simplification) rebuilt from the bundle's range scans, or None if it has none.
 
     The raw mesh is not stored in a bundle or model; reconstruction is deterministic, so
-    this gives the mesh the stored levels were built from (for the report's Fig. 3).
+    this gives the mesh the stored levels were built from (``reconstruct_from_bundle``
+    builds them on it; the report's Fig. 3 shows it).
     """
     scans = scans_from_bundle(bundle)
     if not scans:

@@ -17,6 +17,7 @@ def surface_distance(
     ref_f: np.ndarray,
     samples: int = 20000,
     seed: int = 0,
+    per_point: bool = False,
 ) -> dict:
     """Symmetric sampled distance between surface (v, f) and a reference (ref_v, ref_f).
 
@@ -30,13 +31,18 @@ def surface_distance(
         Points sampled on each surface (≥ 1).
     seed : int
         Seed of the sampling; the same seed gives the same numbers.
+    per_point : bool
+        Also return the samples and their distances (for grading parts of the surface).
 
     Returns
     -------
     dict
         ``rms_m``, ``mean_m``: root-mean-square and mean of the 2 × ``samples`` point
         distances, m; ``hausdorff_m``: their maximum (a sampled, one-sided-per-point
-        estimate of the Hausdorff distance, a lower bound of the true one), m.
+        estimate of the Hausdorff distance, a lower bound of the true one), m. With
+        ``per_point``: ``points`` ((S, 3) samples on (v, f), (S, 3) on the reference),
+        ``reference_faces`` (S,) the reference triangle of each of its samples and
+        ``distances`` ((S,), (S,)) m to the other surface.
 
     Raises
     ------
@@ -50,15 +56,18 @@ def surface_distance(
     rng = np.random.default_rng(seed)
     seeds = rng.integers(0, 2**31 - 1, size=2)
     pa, _ = trimesh.sample.sample_surface(a, int(samples), seed=int(seeds[0]))
-    pb, _ = trimesh.sample.sample_surface(b, int(samples), seed=int(seeds[1]))
+    pb, fb = trimesh.sample.sample_surface(b, int(samples), seed=int(seeds[1]))
     _, da, _ = trimesh.proximity.closest_point(b, pa)
     _, db, _ = trimesh.proximity.closest_point(a, pb)
     d = np.concatenate([da, db])
-    return {
+    out = {
         "rms_m": float(np.sqrt(np.mean(d**2))),
         "hausdorff_m": float(d.max()),
         "mean_m": float(d.mean()),
     }
+    if per_point:
+        out.update(points=(pa, pb), reference_faces=fb, distances=(da, db))
+    return out
 
 
 def _mesh(v, f, name) -> trimesh.Trimesh:
@@ -67,3 +76,11 @@ def _mesh(v, f, name) -> trimesh.Trimesh:
     if v.ndim != 2 or v.shape[1] != 3 or f.ndim != 2 or f.shape[1] != 3 or len(f) == 0:
         raise ValueError(f"{name} must be (V, 3) vertices and non-empty (F, 3) faces; got {v.shape}, {f.shape}")
     return trimesh.Trimesh(v, f, process=False, validate=False)
+
+
+def enclosed_volume(vertices: np.ndarray, faces: np.ndarray) -> float:
+    """Signed volume (m³) enclosed by a closed triangle mesh: vertices (V, 3) m, faces (F, 3);
+    positive for outward-facing triangles (divergence theorem, a sum of signed tetrahedra
+    from the origin)."""
+    a, b, c = vertices[faces[:, 0]], vertices[faces[:, 1]], vertices[faces[:, 2]]
+    return float(np.einsum("ij,ij->i", a, np.cross(b, c)).sum() / 6.0)

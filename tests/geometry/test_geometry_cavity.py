@@ -46,7 +46,6 @@ def test_a_barely_seen_cavity_still_gives_a_genus_zero_manifold(bottle_scans):
     v, f = reconstruct_surface(scans, timings=tm)
     m = trimesh.Trimesh(v, f, process=False)
     assert is_closed_manifold(v, f) and m.euler_number == 2
-    assert tm["carve_opening"] in (0, 2, 3)
     assert v[:, 2].min() > -PLANE_OFFSET_TOL_M
     assert m.volume > 0.9 * trimesh.Trimesh(tv, tf, process=False).volume  # nothing of the walls lost
 

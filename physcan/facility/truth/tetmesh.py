@@ -31,6 +31,8 @@ from typing import NamedTuple
 import numpy as np
 from scipy.spatial import Delaunay, cKDTree
 
+from ...geometry.measure import enclosed_volume
+
 _OUT_FACES = np.array([[1, 2, 3], [0, 3, 2], [0, 1, 3], [0, 2, 1]])
 
 
@@ -174,7 +176,7 @@ def tetrahedralize_with_quality(vertices, faces, max_edge=None):
         raise ValueError(f"vertices {v.shape} / faces {f.shape}: need (V, 3) floats and (F ≥ 4, 3) ints")
     if f.min() < 0 or f.max() >= len(v):
         raise ValueError(f"faces index vertices 0..{len(v) - 1}; got {f.min()}..{f.max()}")
-    enclosed = _enclosed_volume(v, f)
+    enclosed = enclosed_volume(v, f)
     if not enclosed > 0:
         raise ValueError(f"surface encloses volume {enclosed:.3g} m³; need a closed surface with "
                          "outward faces (flip the faces if it is negative)")
@@ -209,11 +211,6 @@ def tet_quality(nodes, tets, faces, enclosed_volume) -> TetQuality:
     return TetQuality(len(kb & ki) / len(ki), len(kb - ki) / max(len(kb), 1),
                       float(vol.sum() / enclosed_volume), float(min_dihedral_deg(nodes, tets).min()),
                       float(vol.min()))
-
-
-def _enclosed_volume(v, f) -> float:
-    a, b, c = v[f[:, 0]], v[f[:, 1]], v[f[:, 2]]
-    return float(np.einsum("ij,ij->i", a, np.cross(b, c)).sum() / 6.0)
 
 
 def _interior_lattice(v, f, h) -> np.ndarray:
