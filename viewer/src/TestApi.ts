@@ -213,9 +213,4 @@ export class TestApi {
       v.invalidate();
     });
   }
-
-  /** The poke case of {@link benchmark} (kept for callers of the earlier API; `deform` false: orbit). */
-  benchmarkPoke(j: number, amplitude: number, seconds: number, deform = true): Promise<{ fps: number; frames: number; workMeanMs: number; workP95Ms: number }> {
-    return this.benchmark(deform ? 'poke' : 'orbit', j, amplitude, seconds);
-  }
 }
