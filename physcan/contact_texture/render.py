@@ -21,6 +21,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from physcan.meshops import nearest_source
 from physcan.portable_rng import PortableRng
 
 MAX_VALUES_PER_STEP = 4096   # a jump longer than this many Δ restarts the sequence from there
@@ -48,6 +49,16 @@ class TextureState:
     a: np.ndarray = field(default=None)
     tmp: np.ndarray = field(default=None)
     warned: set = field(default_factory=set)
+
+
+def texture_rows(texture, mesh) -> np.ndarray:
+    """(V,) int64: the row of ``texture`` (a ContactTextureModel) each finest-level vertex of
+    ``mesh`` uses — its own when it has a model, else the nearest vertex that has one along
+    the mesh's edges (``meshops.nearest_source``), row 0 where none is reachable. The rule of
+    every renderer that looks texture up per mesh vertex (sound scrapes, the viewer)."""
+    v, f = mesh.level(-1)
+    near = nearest_source(np.asarray(f), len(v), np.asarray(texture.vertex_ids, np.int64))
+    return np.maximum(near, 0)
 
 
 def init_texture(model, seed: int) -> TextureState:

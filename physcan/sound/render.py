@@ -29,7 +29,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..meshops import nearest_source
+from ..contact_texture.render import texture_rows
 from .synth import clear_synth, contact_gains, gain_columns, init_synth, render_impact, synth_block
 from .wav import write_rendered_wav
 
@@ -217,11 +217,8 @@ def render_scrape_wav(model, path_csv_or_array, path, *, normal_force: float = 1
     if not (np.isfinite(normal_force) and normal_force > 0):
         raise ValueError(f"normal_force={normal_force!r} N; must be > 0")
     n_contact, T, speed, starts, fv, bary = _contact_track(model, path_csv_or_array, fs, tail_s)
-    v, f = model.mesh.level(-1)
     tex = model.contact_texture
-    tex_ids = np.asarray(tex.vertex_ids, np.int64)
-    near = nearest_source(np.asarray(f), len(v), tex_ids)       # finest vertex → texture row
-    tex_vid = np.where(near >= 0, tex_ids[np.maximum(near, 0)], tex_ids[0])
+    tex_vid = np.asarray(tex.vertex_ids, np.int64)[texture_rows(tex, model.mesh)]   # finest vertex → its model's id
     cols = gain_columns(snd, model.mesh)
     state = init_synth(snd, fs, max_block=BLOCK)
     clear_synth(state)
@@ -279,10 +276,7 @@ def render_wavetable_scrape(model, path_csv_or_array, path, table, *, normal_for
     tex = getattr(model, "contact_texture", None)
     mu_at = None
     if tex is not None:
-        v, f = model.mesh.level(-1)
-        tex_ids = np.asarray(tex.vertex_ids, np.int64)
-        near = nearest_source(np.asarray(f), len(v), tex_ids)
-        mu_v = np.asarray(tex.mu, np.float64)[np.where(near >= 0, near, 0)]   # finest vertex → μ
+        mu_v = np.asarray(tex.mu, np.float64)[texture_rows(tex, model.mesh)]   # finest vertex → μ
         mu_at = np.sum(mu_v[fv] * bary, axis=1)
     cols = gain_columns(snd, model.mesh)
     state = init_synth(snd, fs, max_block=BLOCK)

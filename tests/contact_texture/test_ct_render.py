@@ -5,7 +5,7 @@ import pytest
 from physcan.contact_texture.ar import ar_to_reflection, is_stable, reflection_to_ar
 from physcan.contact_texture.model import ContactTexture
 from physcan.contact_texture.render import (friction_force, init_texture, render_texture_path,
-                                            scrape_excitation, step_texture)
+                                            scrape_excitation, step_texture, texture_rows)
 
 
 def model(a_rows, mu=(0.142, 0.3, 0.09), sigma=(0.0148, 0.01, 0.002), step=1e-4):
@@ -125,3 +125,12 @@ def test_bad_model_rejected_at_init(field, value, match):
     import dataclasses
     with pytest.raises(ValueError, match=match):
         init_texture(dataclasses.replace(M, **{field: value}), 0)
+
+
+def test_texture_rows_use_the_nearest_textured_vertex_along_edges():
+    from types import SimpleNamespace
+    # a strip 0-1-2-3-4-5 of triangles and a vertex 6 on no triangle; models at 5 (row 0) and 0 (row 1)
+    faces = np.array([[0, 1, 2], [1, 2, 3], [2, 3, 4], [3, 4, 5]])
+    mesh = SimpleNamespace(level=lambda level: (np.zeros((7, 3)), faces))
+    tex = SimpleNamespace(vertex_ids=np.array([5, 0], np.uint32))
+    np.testing.assert_array_equal(texture_rows(tex, mesh), [1, 1, 1, 0, 0, 0, 0])

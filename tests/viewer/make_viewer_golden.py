@@ -15,9 +15,8 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).parent))
 import viewer_models  # noqa: E402
 
-from physcan.contact_texture.render import init_texture, render_texture_path
+from physcan.contact_texture.render import init_texture, render_texture_path, texture_rows
 from physcan.deformation.contact import init_contact, step_contact
-from physcan.meshops import nearest_source
 from physcan.sound.render import BLOCK as SCRAPE_BLOCK
 from physcan.sound.render import locate_contacts, read_contact_path, render_scrape_wav
 from physcan.sound.synth import render_impact
@@ -134,10 +133,8 @@ def rub_golden(model) -> dict:
 def texture_vertex(model) -> np.ndarray:
     """(V_L,) texture vertex id each finest-level vertex uses: itself when textured, else the
     nearest textured vertex along mesh edges (physcan.sound.render.render_scrape_wav's rule)."""
-    v, f = model.mesh.level(-1)
-    tex_ids = np.asarray(model.contact_texture.vertex_ids, np.int64)
-    near = nearest_source(np.asarray(f), len(v), tex_ids)
-    return np.where(near >= 0, tex_ids[np.maximum(near, 0)], tex_ids[0])
+    tex = model.contact_texture
+    return np.asarray(tex.vertex_ids, np.int64)[texture_rows(tex, model.mesh)]
 
 
 def sparse_rub_golden(model) -> dict:
