@@ -122,18 +122,17 @@ def info(model: Path = typer.Argument(..., help="behavior model (.glb)"),
 @bundle_app.command("validate")
 def bundle_validate(bundle: Path = typer.Argument(..., help="scan bundle directory or .zip"),
                     as_json: bool = typer.Option(False, "--json", help="print the summary as JSON")):
-    """Check a scan bundle against its schema and every file it names; exit 2 with a clear error if bad."""
-    from .bundle import validate_bundle
+    """Check a scan bundle: its schema, every file it names, and every fit's preconditions (the
+    same checks fit runs). Prints each finding (error: fit would fail or mis-fit; warning:
+    lower quality); exit 2 on an unreadable bundle or any error finding, else 0."""
+    from .bundle.validate import format_validation, validate_bundle
     try:
         summary = validate_bundle(bundle)
     except (PhyscanError, ValueError, FileNotFoundError) as err:
         _fail(err)
-    if as_json:
-        _print_json(summary)
-    else:
-        typer.echo(f"{bundle}: valid")
-        for key, value in summary.items():
-            typer.echo(f"  {key}: {value}")
+    _print_json(summary) if as_json else typer.echo(format_validation(summary))
+    if summary["errors"]:
+        raise typer.Exit(code=2)
 
 
 @app.command()

@@ -15,15 +15,9 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass
 from typing import Iterable, Literal
 
-from physcan.errors import BundleError
+from physcan.errors import BundleError, field_message, plain_value
 
 Level = Literal["error", "warning"]
-
-
-def _plain(value: object) -> object:
-    """A value as a user wrote it: numpy scalars and arrays become Python numbers and lists."""
-    tolist = getattr(value, "tolist", None)
-    return tolist() if callable(tolist) else value
 
 
 @dataclass(frozen=True)
@@ -58,10 +52,10 @@ class Finding:
     def __post_init__(self):
         if self.level not in ("error", "warning"):
             raise ValueError(f"Finding.level must be 'error' or 'warning', not {self.level!r}")
-        object.__setattr__(self, "value", _plain(self.value))
+        object.__setattr__(self, "value", plain_value(self.value))
 
     def message(self) -> str:
-        msg = f"{self.file}: field {self.field!r} has value {self.value!r}; allowed: {self.allowed}"
+        msg = field_message(self.file, self.field, self.value, self.allowed)
         return msg + (f" (hint: {self.hint})" if self.hint else "")
 
     def to_json(self) -> dict:

@@ -85,9 +85,11 @@ def check_manifest(manifest: dict, name: str = layout.MANIFEST) -> None:
         raise BundleError(name, "$.schema", manifest.get("schema"), repr(layout.SCHEMA_NAME))
     version = manifest.get("schema_version")
     if version not in layout.SCHEMA_VERSIONS:
-        raise BundleError(name, "$.schema_version", version, ", ".join(layout.SCHEMA_VERSIONS),
-                          "this physcan reads only the versions listed; upgrade physcan or "
-                          "write the bundle with a listed version")
+        hint = ("the version is a JSON string: write it in quotes" if not isinstance(version, str)
+                else "this physcan reads only the versions listed; upgrade physcan or "
+                     "write the bundle with a listed version")
+        raise BundleError(name, "$.schema_version", version,
+                          ", ".join(f'"{v}" (a string)' for v in layout.SCHEMA_VERSIONS), hint)
     units = manifest.get("units")
     if isinstance(units, dict):
         for key, unit in units.items():

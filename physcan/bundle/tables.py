@@ -93,6 +93,6 @@ def decode_npy(data: bytes, name: str, columns: tuple, time_column: bool = True)
         if len(back):
             r = int(back[0]) + 1
             raise BundleError(name, f"row {r}, column 0 (t)", float(a[r, 0]),
-                              f"a time greater than the previous row's {a[r - 1, 0]!r} s",
+                              f"a time greater than the previous row's {float(a[r - 1, 0])!r} s",
                               "sample times must strictly increase")
     return a

@@ -2,10 +2,15 @@
 from __future__ import annotations
 
 import hashlib
+import importlib
 from pathlib import Path
 
+from physcan.bundle.findings import Finding
 from physcan.bundle.read import decode_bundle
 from physcan.bundle.source import BundleSource
+
+#: Every part whose fit states its preconditions as ``physcan.<part>.preconditions.check_<part>``.
+PARTS = ("geometry", "deformation", "contact_texture", "sound")
 
 
 def bundle_hash(path: str | Path) -> str:
@@ -24,8 +29,35 @@ def bundle_hash(path: str | Path) -> str:
     return h.hexdigest()
 
 
+def check_preconditions(bundle) -> tuple[list[Finding], dict]:
+    """Every fit precondition of ``bundle``: the very functions the fits call.
+
+    Returns
+    -------
+    (findings, checked) : the findings of ``check_<part>`` of every part present (geometry
+        always), and ``checked`` {part: "checked" | "absent" (not in the bundle) |
+        "no checks" (this physcan has no ``physcan.<part>.preconditions``)}.
+    """
+    findings, checked = [], {}
+    for part in PARTS:
+        if part != "geometry" and getattr(bundle, part, None) is None:
+            checked[part] = "absent"
+            continue
+        try:
+            module = importlib.import_module(f"physcan.{part}.preconditions")
+        except ModuleNotFoundError as err:
+            if err.name != f"physcan.{part}.preconditions":
+                raise
+            checked[part] = "no checks"
+            continue
+        findings.extend(getattr(module, f"check_{part}")(bundle))
+        checked[part] = "checked"
+    return findings, checked
+
+
 def validate_bundle(path: str | Path) -> dict:
-    """Read and fully validate the bundle at ``path``; return a JSON-ready summary.
+    """Read and fully validate the bundle at ``path``, run every fit's preconditions
+    (``check_preconditions``); return a JSON-ready summary.
 
     Returns
     -------
@@ -36,12 +68,15 @@ def validate_bundle(path: str | Path) -> dict:
         level, range_scans, images), and per modality either None (not measured) or counts:
         ``deformation`` (probes, probed_vertices, flow_views, fixed_vertices, level,
         probe_level), ``contact_texture`` (rubs, rubbed_vertices, samples), ``sound``
-        (pings, pinged_vertices, sample_rate_hz, background_s), ``extra_files``.
+        (pings, pinged_vertices, sample_rate_hz, background_s), ``extra_files``;
+        ``findings`` (list of ``Finding.to_json()``: level, file, field, value, allowed, hint,
+        code, message), ``errors`` and ``warnings`` (counts; an error means the fit would fail
+        or mis-fit), ``checked`` (per part, see ``check_preconditions``).
 
     Raises
     ------
     BundleError
-        As :func:`physcan.bundle.read_bundle`.
+        As :func:`physcan.bundle.read_bundle` (a bundle that cannot be read at all).
     """
     with BundleSource(path) as src:
         b = decode_bundle(src)
@@ -62,6 +97,10 @@ def validate_bundle(path: str | Path) -> dict:
         "deformation": None, "contact_texture": None, "sound": None,
         "extra_files": sorted(b.extra),
     }
+    findings, checked = check_preconditions(b)
+    summary.update(findings=[f.to_json() for f in findings], checked=checked,
+                   errors=sum(f.level == "error" for f in findings),
+                   warnings=sum(f.level == "warning" for f in findings))
     if b.deformation is not None:
         d = b.deformation
         summary["deformation"] = {
@@ -79,3 +118,16 @@ def validate_bundle(path: str | Path) -> dict:
                             "sample_rate_hz": s.sample_rate,
                             "background_s": len(s.background) / s.sample_rate}
     return summary
+
+
+def format_validation(summary: dict) -> str:
+    """``validate_bundle``'s summary as the text ``physcan bundle validate`` prints: a verdict,
+    each finding (errors first), then the counts."""
+    n_err, n_warn = summary["errors"], summary["warnings"]
+    verdict = ("valid" if not n_err else "NOT fit-ready") + f": {n_err} error(s), {n_warn} warning(s)"
+    lines = [f"{summary['path']}: {verdict}"]
+    for level in ("error", "warning"):
+        lines += [f"  {level}: {f['message']} [{f['code']}]" for f in summary["findings"] if f["level"] == level]
+    skip = {"findings", "errors", "warnings", "path"}
+    lines += [f"  {key}: {value}" for key, value in summary.items() if key not in skip]
+    return "\n".join(lines)

@@ -19,12 +19,15 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from physcan.bundle.findings import raise_first_error
+from physcan.bundle.keys import manifest_key
 from physcan.contact_texture.ar import select_order, stable_reflection
 from physcan.contact_texture.ar_noise import fit_ar_noisy
 from physcan.contact_texture.friction import estimate_mu, estimate_mu_naive, mu_from_angle
 from physcan.contact_texture.interpolate import profile_fill, region_aware_fill
 from physcan.contact_texture.model import ContactTexture
 from physcan.contact_texture.normal import eval_normal_model, fit_normal_model
+from physcan.contact_texture.preconditions import check_contact_texture
 from physcan.contact_texture.profile import stretch_profile
 from physcan.contact_texture.roughness import effective_friction_with_noise
 from physcan.contact_texture.segment import SPIKE_K, bisectors, find_changes, spike_mask, stretches
@@ -126,7 +129,7 @@ def analyze_rub(rub, manifest: dict, step: float = DEFAULT_STEP_M, mesh_normal=N
     b = bisectors(sig.f_plus, sig.f_minus)
     changes = find_changes(sig.s_bin, mu_k, b) if K >= 2 * MIN_STRETCH_BINS else []
     path = np.asarray(rub.path, dtype=np.float64)
-    s_center = 0.5 * float((path[-1] - path[0]) @ sig.direction)
+    s_center = 0.5 * float(np.sum(np.linalg.norm(np.diff(path, axis=0), axis=1)))
     span = _choose_stretch(stretches(K, changes), sig.s_bin, s_center)
     if span is None:
         where = ", ".join(f"{c.kind} at {1e3 * c.s:.2g} mm" for c in changes)
@@ -144,7 +147,7 @@ def analyze_rub(rub, manifest: dict, step: float = DEFAULT_STEP_M, mesh_normal=N
     mu = estimate_mu(fp[keep], fm[keep])
     naive = (estimate_mu_naive(fp[keep], fm[keep], mesh_normal, sig.direction)
              if mesh_normal is not None else float("nan"))
-    noise_std = manifest.get("instruments", {}).get("force_sensor", {}).get("noise_std")
+    noise_std = manifest_key(manifest, "instruments.force_sensor.noise_std")
     s, mu_e, nvar = effective_friction_with_noise(sig, coef, step, (sb[0] - step / 4, sb[-1] + step / 4),
                                                   noise_std)
     bad_bins = sb[~keep]
@@ -194,7 +197,7 @@ def fit_vertex(estimates, *, max_order: int = DEFAULT_MAX_ORDER, criterion: str 
 
 def holdout_ids(manifest: dict) -> set:
     """Rub ids the plan holds out for validation."""
-    return set(int(h) for h in manifest.get("plan", {}).get("contact_texture", {}).get("holdout", []))
+    return set(int(h) for h in manifest_key(manifest, "plan.contact_texture.holdout"))
 
 
 def _profile_interpolation(mesh, lengths, ids, vals, estimates):
@@ -230,6 +233,10 @@ def fit_contact_texture(bundle, mesh, *, progress=None, step: float = DEFAULT_ST
 
     Raises
     ------
+    BundleError
+        The first error of ``preconditions.check_contact_texture`` (wrong force sign, forces
+        or positions in the wrong unit, too few samples per Δ bin, every rub held out …);
+        its warnings are kept in ``diagnostics["warnings"]``.
     ValueError
         No contact-texture records or no usable rub. A rub that cannot be analysed (strokes
         that do not overlap, too few matched points) is skipped and its reason recorded in
@@ -244,10 +251,10 @@ def fit_contact_texture(bundle, mesh, *, progress=None, step: float = DEFAULT_ST
         raise ValueError(f"interpolation={interpolation!r}; allowed: 'profile', 'geodesic'")
     if not (np.isfinite(step) and step > 0):
         raise ValueError(f"step={step!r} m; must be > 0")
+    findings = check_contact_texture(bundle, mesh)
+    raise_first_error(findings)
     hold = holdout_ids(bundle.manifest)
     rubs = [r for r in bundle.contact_texture.rubs if int(r.rub_id) not in hold]
-    if not rubs:
-        raise ValueError("every rub is held out; nothing to fit")
     normals = mesh.vertex_normals(-1)
     by_vertex: dict[int, list] = {}
     rejected = {}
@@ -284,7 +291,7 @@ def fit_contact_texture(bundle, mesh, *, progress=None, step: float = DEFAULT_ST
     refl = np.clip(full[:, 2:], -0.999, 0.999)
     if progress is not None:
         progress(1.0, f"contact texture: {len(ids)} vertices rubbed, {V - len(ids)} interpolated")
-    diag = {"n_rubs": len(rubs), "n_holdout": len(hold), "rejected_rubs": rejected, "n_measured": int(len(ids)),
+    diag = {"warnings": [f.to_json() for f in findings], "n_rubs": len(rubs), "n_holdout": len(hold), "rejected_rubs": rejected, "n_measured": int(len(ids)),
             "n_interpolated": int(V - len(ids)), "criterion": criterion,
             "measured_vertex": ids.tolist(),
             "mu_naive": [float(np.mean([e.mu_naive for e in by_vertex[v]])) for v in ids],

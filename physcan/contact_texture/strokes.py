@@ -1,7 +1,8 @@
 """Split one rub record into its forward and reverse strokes and match them point by point.
 
 A rub's samples are calibrated (``calibrate_force``), checked, and given an arc coordinate
-s (m) along the planned path's axis. Matched points are the bins [kΔ, (k+1)Δ) of s (Δ the
+s (m) along the planned path polyline (``polyline_project``; a curved plan is followed, not
+reduced to its chord). Matched points are the bins [kΔ, (k+1)Δ) of s (Δ the
 spatial step, k integer, s = 0 at the planned start) over the stretch both strokes covered; each bin holds the mean forward force f⁺, the
 mean reverse force f⁻ and the mean position (paper §6: "at any point along the path, we then
 have a force value f⁺ … and another value f⁻").
@@ -14,6 +15,7 @@ import numpy as np
 from scipy.signal import savgol_coeffs, savgol_filter
 
 from physcan.bundle.calibration import calibrate_force
+from physcan.bundle.keys import probe_position_noise_m
 
 MIN_OVERLAP_FRACTION = 0.5     # of the planned path length
 MIN_SAMPLES_PER_BIN = 1
@@ -22,7 +24,7 @@ SMOOTH_WINDOW = 21             # samples (21 µm at 10 mm/s and 1 kHz)
 
 @dataclass(frozen=True, eq=False)
 class RubSignals:
-    """rub_id, vertex; direction (3,) unit planned path axis; origin (3,) m path start;
+    """rub_id, vertex; direction (3,) unit chord of the planned path; origin (3,) m path start;
     per sample: s (T,) m, position (T, 3) m, force (T, 3) N, stroke (T,) ±1;
     matched bins: s_bin (K,) m bin centres, x_bin (K, 3) m, f_plus (K, 3) N, f_minus (K, 3) N;
     s_std: m, the standard deviation the encoder noise leaves in the smoothed s."""
@@ -48,6 +50,39 @@ def _bin_mean(values, idx, n):
     for j in range(values.shape[1]):
         out[:, j] = np.bincount(idx, weights=values[:, j], minlength=n)
     return out / np.maximum(cnt, 1)[:, None], cnt
+
+
+def polyline_project(path, points, extend: bool = True) -> tuple[np.ndarray, np.ndarray]:
+    """Arc coordinate s (T,) m and distance (T,) m of each of ``points`` (T, 3) m from its
+    nearest point on the polyline ``path`` (P, 3) m.
+
+    s is the arc length from ``path[0]`` to that nearest point; the first and last segments
+    are extended past the ends when ``extend`` (s < 0 before the start, s > the length after
+    the end). On a straight path s = (x − path[0])·d, d the unit chord.
+
+    Raises
+    ------
+    ValueError
+        If the path has zero length.
+    """
+    path = np.asarray(path, dtype=np.float64)
+    seg = np.diff(path, axis=0)
+    length = np.linalg.norm(seg, axis=1)
+    keep = length > 1e-12
+    start, seg, length = path[:-1][keep], seg[keep], length[keep]
+    if len(seg) == 0:
+        raise ValueError("the planned path has zero length")
+    rel = np.asarray(points, dtype=np.float64)[:, None, :] - start[None]
+    u = np.einsum("tjk,jk->tj", rel, seg) / length ** 2
+    lo, hi = np.zeros(len(seg)), np.ones(len(seg))
+    if extend:
+        lo[0], hi[-1] = -np.inf, np.inf
+    u = np.clip(u, lo, hi)
+    d2 = np.sum((rel - u[..., None] * seg[None]) ** 2, axis=2)
+    j = np.argmin(d2, axis=1)
+    rows = np.arange(len(j))
+    cum = np.concatenate([[0.0], np.cumsum(length)])
+    return cum[j] + u[rows, j] * length[j], np.sqrt(d2[rows, j])
 
 
 def smooth_arc(s) -> np.ndarray:
@@ -93,11 +128,11 @@ def split_rub(rub, manifest: dict, step: float) -> RubSignals:
                          f"{int(fwd.sum())} forward and {int(rev.sum())} reverse samples")
     path = np.asarray(rub.path, dtype=np.float64)
     d = path[-1] - path[0]
-    length = float(np.linalg.norm(d))
-    if not length > 0:
-        raise ValueError(f"{rid}: planned path has zero length")
-    d /= length
-    s = (pos - path[0]) @ d
+    length = float(np.sum(np.linalg.norm(np.diff(path, axis=0), axis=1)))
+    if not length > 0 or not np.linalg.norm(d) > 0:
+        raise ValueError(f"{rid}: planned path has zero length (or ends where it starts)")
+    d /= np.linalg.norm(d)
+    s = polyline_project(path, pos)[0]
     for m in (fwd, rev):
         s[m] = smooth_arc(s[m])
     if np.median(np.abs(np.linalg.norm(f, axis=1))) < 1e-3 * rub.normal_force:
@@ -123,5 +158,4 @@ def split_rub(rub, manifest: dict, step: float) -> RubSignals:
     return RubSignals(rub_id=int(rub.rub_id), vertex=int(rub.vertex), direction=d,
                       origin=path[0], s=s, position=pos, force=f, stroke=stroke,
                       s_bin=sb[ok], x_bin=xb[ok], f_plus=fp[ok], f_minus=fm[ok],
-                      s_std=float(manifest.get("instruments", {}).get("rubber", {}).get("position_noise_m", 0.0))
-                      * float(np.sqrt(np.sum(savgol_coeffs(SMOOTH_WINDOW, 2) ** 2))))
+                      s_std=probe_position_noise_m(manifest) * float(np.sqrt(np.sum(savgol_coeffs(SMOOTH_WINDOW, 2) ** 2))))

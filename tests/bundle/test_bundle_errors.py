@@ -133,9 +133,9 @@ def test_schema_violation_names_the_json_path(bundle_dir):
 
 
 def test_schema_violation_in_an_enum(bundle_dir):
-    edit_manifest(bundle_dir, lambda m: m["created_by"].__setitem__("facility", "simulated"))
+    edit_manifest(bundle_dir, lambda m: m["created_by"].__setitem__("facility", "lab"))
     err = reject(bundle_dir)
-    assert (err.file, err.field, err.value) == ("bundle.json", "$.created_by.facility", "simulated")
+    assert (err.file, err.field, err.value) == ("bundle.json", "$.created_by.facility", "lab")
 
 
 def test_invalid_stroke_value(bundle_dir):
@@ -181,3 +181,21 @@ def test_microphone_rate_must_match_the_sound_rate(bundle_dir):
     edit_manifest(bundle_dir, lambda m: m["instruments"]["microphone"].__setitem__("sample_rate_hz", 44100))
     err = reject(bundle_dir)
     assert (err.file, err.field, err.value) == ("bundle.json", "$.instruments.microphone.sample_rate_hz", 44100)
+
+
+def test_schema_version_as_a_number_says_a_string_is_wanted(bundle_dir):
+    edit_manifest(bundle_dir, lambda m: m.__setitem__("schema_version", 1.0))
+    err = reject(bundle_dir)
+    assert (err.field, err.value) == ("$.schema_version", 1.0)
+    assert "has value 1.0; allowed: \"1.0\" (a string)" in str(err) and "quotes" in str(err)
+
+
+def test_messages_show_plain_numbers_not_numpy_reprs(bundle_dir):
+    name = "deformation/probe_0001_position.npy"
+    a = np.load(bundle_dir / name)
+    a[2, 0] = a[1, 0]
+    np.save(bundle_dir / name, a)
+    err = reject(bundle_dir)
+    assert "np." not in str(err) and f"previous row's {float(a[1, 0])!r} s" in str(err)
+    assert "np." not in str(BundleError("f", "x", np.float64(0.99), "≤ 1")) and type(
+        BundleError("f", "x", np.float64(0.99), "≤ 1").value) is float

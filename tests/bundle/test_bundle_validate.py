@@ -47,3 +47,44 @@ def test_extra_must_be_bytes_at_a_safe_path(bundle, tmp_path):
         with pytest.raises(BundleError):
             write_bundle(replace(bundle, extra=extra), tmp_path / "b")
     assert list(tmp_path.iterdir()) == []
+
+
+def test_validate_runs_the_fits_own_preconditions(bundle_dir):
+    """The octa's rubs are random numbers: validate reports exactly what the fit's
+    ``check_contact_texture`` finds (the same function), errors first in the text."""
+    from physcan.bundle import read_bundle
+    from physcan.bundle.validate import format_validation
+    from physcan.contact_texture.preconditions import check_contact_texture
+    s = validate_bundle(bundle_dir)
+    ct = [f.to_json() for f in check_contact_texture(read_bundle(bundle_dir))]
+    assert [f for f in s["findings"] if f["code"].startswith("contact_texture.")] == ct
+    assert s["errors"] == sum(f["level"] == "error" for f in s["findings"]) > 0
+    assert s["checked"]["contact_texture"] == "checked"
+    text = format_validation(s)
+    assert "NOT fit-ready" in text and "[contact_texture.off_path]" in text and "np." not in text
+
+
+def test_validate_tolerates_a_part_without_preconditions(bundle_dir, monkeypatch):
+    import importlib
+    real = importlib.import_module
+
+    def fake(name, *args):
+        if name == "physcan.sound.preconditions":
+            raise ModuleNotFoundError(name=name)
+        return real(name, *args)
+    monkeypatch.setattr(importlib, "import_module", fake)
+    assert validate_bundle(bundle_dir)["checked"]["sound"] == "no checks"
+
+
+def test_cli_validate_exits_2_on_an_error_finding_and_0_without(bundle, tmp_path):
+    from dataclasses import replace
+    from typer.testing import CliRunner
+    from physcan.cli import app
+    bad = write_bundle(bundle, tmp_path / "bad")
+    res = CliRunner().invoke(app, ["bundle", "validate", str(bad), "--json"])
+    assert res.exit_code == 2 and json.loads(res.stdout)["errors"] > 0
+    clean = write_bundle(replace(bundle, contact_texture=None, deformation=None, sound=None),
+                         tmp_path / "clean")
+    res = CliRunner().invoke(app, ["bundle", "validate", str(clean)])
+    assert res.exit_code == 0 and ": valid: 0 error(s)" in res.stdout, res.stdout
+    assert validate_bundle(clean)["checked"]["contact_texture"] == "absent"
