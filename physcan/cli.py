@@ -241,8 +241,9 @@ def render(model: Path = typer.Argument(..., help="behavior model (.glb) with so
 
 @bundle_app.command("import-sound")
 def bundle_import_sound(mesh: Path = typer.Argument(..., help="the object's mesh (PLY/OBJ/STL/glTF, metres)"),
-                        tap: list[str] = typer.Option(..., "--tap", help="WAV=VERTEX or WAV=x,y,z (m); repeat the option per tap"),
-                        background: Path = typer.Option(..., "--background", help="WAV of the room with no tap"),
+                        tap: list[str] = typer.Option(..., "--tap", help="AUDIO=VERTEX or AUDIO=x,y,z (m), AUDIO a WAV/FLAC/OGG file; repeat the option per tap"),
+                        background: Optional[Path] = typer.Option(None, "--background", help="audio of the room with no tap (default: noise from the taps)"),
+                        t0: str = typer.Option("onset", "--t0", help="model t = 0: 'onset' (taps) or 'start' (impulse responses from the first sample)"),
                         out: Path = typer.Option(..., "--out", help="bundle directory (or .zip) to write"),
                         impulse: Optional[float] = typer.Option(None, "--impulse", help="tap impulse in N·s if known (else gains are relative)"),
                         mic_gain: float = typer.Option(1.0, "--mic-gain", help="microphone calibration: Pa at digital full scale")):
@@ -255,7 +256,7 @@ def bundle_import_sound(mesh: Path = typer.Argument(..., help="the object's mesh
             if not sep or not wav:
                 raise PhyscanError(f"--tap {t!r}: expected WAV=VERTEX or WAV=x,y,z")
             taps.append((Path(wav), _parse_where(where)))
-        path = import_sound(mesh, taps, background, out, impulse_n_s=impulse, gain_pa_per_full_scale=mic_gain)
+        path = import_sound(mesh, taps, background, out, impulse_n_s=impulse, gain_pa_per_full_scale=mic_gain, t0=t0)
     except (PhyscanError, ValueError, FileNotFoundError) as err:
         _fail(err)
     typer.echo(f"wrote {path}; next: physcan fit {path} --out MODEL.glb")

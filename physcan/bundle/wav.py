@@ -1,20 +1,54 @@
-"""Audio as 16-bit PCM mono WAV (stdlib ``wave``).
+"""Audio files for bundles: read any common format (libsndfile), write WAV losslessly.
 
-Samples are int16; records hold float64 ``int16 / 32768`` in [−1, 1). A recording is
-*clipped* where at least ``layout.CLIP_RUN`` (3) consecutive samples sit at full scale
-(int16 value +32767 or −32768): the converter saturated, so the waveform there is lost.
+Reading goes through ``soundfile`` (libsndfile): WAV PCM 16/24/32-bit, IEEE float 32/64,
+WAVE_FORMAT_EXTENSIBLE, FLAC, OGG/Vorbis and the other containers libsndfile knows.
+Samples come back as float64 in full-scale units: integer PCM is ``int / 2^(bits−1)``
+(so −1 is the negative rail), float files are kept as they are. libsndfile quietly reads
+a truncated WAV up to where it ends, so RIFF files are first checked chunk by chunk
+(``check_riff``): a data chunk that runs past the end of the file is refused even when the
+file was cut at a whole sample.
+
+Writing (``encode_wav``) picks the narrowest lossless WAV for the samples it is given:
+16-bit PCM if every sample is a multiple of 2^−15 (what the facility's 16-bit microphone
+writes: byte-identical to the stdlib ``wave`` module), 24-bit PCM for multiples of 2^−23,
+else 32-bit float if float32 holds them exactly, else 64-bit float. A 24-bit or float
+recording therefore keeps its precision through a bundle. The bytes carry no timestamps.
+
+Clipping is not judged here: ``physcan.sound.preconditions.clip_extent`` is the one rule
+(import, ``bundle validate`` and ``fit`` all use it); a read refuses only a recording that
+rule leaves too little of.
 """
 from __future__ import annotations
 
 import io
+import struct
 import wave
+from dataclasses import dataclass
 
 import numpy as np
 
 from physcan.errors import BundleError
-from physcan.bundle import layout
 
 FULL_SCALE = 32768.0
+#: libsndfile subtypes read, with the precision each keeps (bits; "f" for floating point)
+PRECISION = {"PCM_16": "16", "PCM_24": "24", "PCM_32": "32", "FLOAT": "32f", "DOUBLE": "64f",
+             "VORBIS": "32f", "OPUS": "32f"}
+_ALLOWED = "mono or multichannel WAV (PCM 16/24/32-bit, float 32/64, extensible), FLAC or OGG"
+
+
+@dataclass(frozen=True)
+class Audio:
+    """samples (T, C) float64 in full-scale units; sample_rate Hz; subtype (libsndfile name,
+    e.g. "PCM_24"); format ("WAV", "FLAC", "OGG", ...)."""
+
+    samples: np.ndarray
+    sample_rate: int
+    subtype: str
+    format: str
+
+    @property
+    def precision(self) -> str:
+        return PRECISION.get(self.subtype, self.subtype)
 
 
 def quantize(samples: np.ndarray) -> np.ndarray:
@@ -23,57 +57,134 @@ def quantize(samples: np.ndarray) -> np.ndarray:
     return np.clip(x, -32768, 32767).astype("<i2")
 
 
-def clipped_at(pcm: np.ndarray) -> int | None:
-    """Index of the first sample of the first run of ≥ CLIP_RUN full-scale samples, or None."""
-    at_rail = (pcm >= 32767) | (pcm <= -32768)
-    if layout.CLIP_RUN <= 1:
-        hits = np.flatnonzero(at_rail)
-        return int(hits[0]) if len(hits) else None
-    # a run of length n starts at i where n consecutive flags are set
-    run = np.convolve(at_rail.astype(np.int32), np.ones(layout.CLIP_RUN, np.int32), "valid")
-    hits = np.flatnonzero(run == layout.CLIP_RUN)
-    return int(hits[0]) if len(hits) else None
+def to_precision(samples: np.ndarray, precision: str) -> np.ndarray:
+    """Samples rounded onto the grid of ``precision`` ("16", "24", "32", "32f", "64f")."""
+    x = np.asarray(samples, dtype=np.float64)
+    if precision.endswith("f"):
+        return x.astype(np.float32).astype(np.float64) if precision == "32f" else x
+    q = float(1 << (int(precision) - 1))
+    return np.clip(np.round(x * q), -q, q - 1) / q
 
 
-def encode_wav(samples: np.ndarray, sample_rate: float) -> bytes:
-    """float samples (T,) in [−1, 1] → WAV bytes at integer ``sample_rate`` Hz."""
-    buf = io.BytesIO()
-    with wave.open(buf, "wb") as w:
-        w.setnchannels(1)
-        w.setsampwidth(2)
-        w.setframerate(int(sample_rate))
-        w.writeframes(quantize(samples).tobytes())
-    return buf.getvalue()
-
-
-def decode_wav(data: bytes, name: str, sample_rate: float) -> np.ndarray:
-    """WAV bytes → float64 samples (T,) = int16 / 32768.
+def check_riff(data: bytes, name: str) -> None:
+    """Refuse a RIFF/WAVE file whose chunks do not fit in it (a truncated download or copy).
 
     Raises
     ------
     BundleError
-        Not a PCM WAV, not 16-bit, not mono, a sample rate other than ``sample_rate`` Hz,
-        or clipped (see module docstring).
+        The RIFF size or a chunk's size runs past the end of the file, or no data chunk.
     """
+    if len(data) < 12 or data[:4] not in (b"RIFF", b"RIFX") or data[8:12] != b"WAVE":
+        return                                   # not RIFF/WAVE: libsndfile judges it
+    riff = struct.unpack("<I", data[4:8])[0]
+    streaming = riff in (0, 0xFFFFFFFF)          # a recorder that never closed the file
+    if not streaming and riff + 8 > len(data):
+        raise BundleError(name, "RIFF size", riff + 8, f"≤ the file's {len(data)} bytes",
+                          "the file is truncated (an interrupted copy or download): export it again")
+    pos, found = 12, False
+    while pos + 8 <= len(data):
+        tag, size = data[pos:pos + 4], struct.unpack("<I", data[pos + 4:pos + 8])[0]
+        if tag == b"data":
+            found = True
+            if not streaming and size != 0xFFFFFFFF and pos + 8 + size > len(data):
+                raise BundleError(name, "data chunk size", size,
+                                  f"≤ the {len(data) - pos - 8} bytes left in the file",
+                                  "the file is truncated (an interrupted copy or download): export it again")
+        pos += 8 + size + (size % 2)
+    if not found:
+        raise BundleError(name, "(format)", "no data chunk", _ALLOWED)
+
+
+def read_audio(source, name: str | None = None) -> Audio:
+    """A file path or the file's bytes → :class:`Audio` (every channel, full-scale float64).
+
+    Raises
+    ------
+    BundleError
+        Missing, truncated (``check_riff``) or unreadable file, an unsupported encoding
+        (e.g. 8-bit PCM, µ-law), or no samples.
+    """
+    import soundfile as sf
+    if isinstance(source, (bytes, bytearray)):
+        data, name = bytes(source), name or "(audio bytes)"
+    else:
+        name = name or str(source)
+        try:
+            with open(source, "rb") as fh:
+                data = fh.read()
+        except OSError as exc:
+            raise BundleError(name, "(file)", type(exc).__name__, "an existing, readable audio file",
+                              "check the path") from None
+    check_riff(data, name)
     try:
-        with wave.open(io.BytesIO(data), "rb") as w:
-            channels, width, rate = w.getnchannels(), w.getsampwidth(), w.getframerate()
-            frames = w.readframes(w.getnframes())
-    except (wave.Error, EOFError) as exc:
-        raise BundleError(name, "(format)", str(exc), "16-bit PCM mono WAV",
-                          "write plain PCM (WAVE_FORMAT_PCM), not float or extensible") from None
-    if width != 2:
-        raise BundleError(name, "bits_per_sample", 8 * width, "16",
-                          "convert to 16-bit PCM; record the scale in microphone.gain_pa_per_full_scale")
-    if channels != 1:
-        raise BundleError(name, "channels", channels, "1 (mono)", "write one WAV per microphone")
-    if float(rate) != float(sample_rate):
-        raise BundleError(name, "sample_rate", rate, f"{sample_rate:g} Hz (sound.sample_rate_hz)",
+        with sf.SoundFile(io.BytesIO(data)) as f:
+            subtype, fmt, fs = f.subtype, f.format, f.samplerate
+            x = f.read(dtype="float64", always_2d=True)
+    except (sf.LibsndfileError, RuntimeError, TypeError) as exc:
+        raise BundleError(name, "(format)", str(exc), _ALLOWED,
+                          "export as WAV (PCM or float) or FLAC; MP3/AAC/M4A are not read") from None
+    if subtype not in PRECISION:
+        bits = {"PCM_S8": 8, "PCM_U8": 8}.get(subtype, subtype)
+        raise BundleError(name, "bits_per_sample", bits, "PCM 16/24/32-bit, float 32/64 or Vorbis/Opus",
+                          "export as 16- or 24-bit PCM or 32-bit float")
+    if len(x) == 0:
+        raise BundleError(name, "frames", 0, "a non-empty recording")
+    return Audio(samples=x, sample_rate=int(fs), subtype=subtype, format=fmt)
+
+
+def _lossless_kind(x: np.ndarray) -> str:
+    for bits in (16, 24):
+        q = x * float(1 << (bits - 1))
+        if np.all(q == np.round(q)) and np.all(np.abs(q) <= 1 << (bits - 1)):
+            return str(bits)
+    return "32f" if np.all(x.astype(np.float32) == x) else "64f"
+
+
+def encode_wav(samples: np.ndarray, sample_rate: float) -> bytes:
+    """float samples (T,) in [−1, 1] → mono WAV bytes at integer ``sample_rate`` Hz, in the
+    narrowest lossless encoding (module docstring)."""
+    x = np.asarray(samples, dtype=np.float64)
+    kind = _lossless_kind(x)
+    if kind in ("16", "24"):
+        buf = io.BytesIO()
+        with wave.open(buf, "wb") as w:
+            w.setnchannels(1)
+            w.setsampwidth(int(kind) // 8)
+            w.setframerate(int(sample_rate))
+            if kind == "16":
+                w.writeframes(quantize(x).tobytes())
+            else:
+                v = np.clip(np.round(x * (1 << 23)), -(1 << 23), (1 << 23) - 1).astype("<i4")
+                w.writeframes(v.view(np.uint8).reshape(-1, 4)[:, :3].tobytes())
+        return buf.getvalue()
+    dt, width = ("<f4", 4) if kind == "32f" else ("<f8", 8)
+    pcm = x.astype(dt).tobytes()
+    fs = int(sample_rate)
+    fmt = struct.pack("<4sIHHIIHHH", b"fmt ", 18, 3, 1, fs, fs * width, width, 8 * width, 0)
+    fact = struct.pack("<4sII", b"fact", 4, len(x))
+    body = b"WAVE" + fmt + fact + struct.pack("<4sI", b"data", len(pcm)) + pcm + b"\0" * (len(pcm) % 2)
+    return b"RIFF" + struct.pack("<I", len(body)) + body
+
+
+def decode_wav(data: bytes, name: str, sample_rate: float) -> np.ndarray:
+    """A bundle's WAV bytes → float64 samples (T,) in full-scale units.
+
+    Raises
+    ------
+    BundleError
+        Unreadable or truncated, not mono, a sample rate other than ``sample_rate`` Hz, or
+        clipped so badly that too little is left to fit
+        (``physcan.sound.preconditions.clip_extent``).
+    """
+    from physcan.sound.preconditions import clip_finding
+    a = read_audio(data, name)
+    if a.samples.shape[1] != 1:
+        raise BundleError(name, "channels", a.samples.shape[1], "1 (mono)", "write one WAV per microphone")
+    if float(a.sample_rate) != float(sample_rate):
+        raise BundleError(name, "sample_rate", a.sample_rate, f"{sample_rate:g} Hz (sound.sample_rate_hz)",
                           "resample, or record every WAV at the rate declared in bundle.json")
-    pcm = np.frombuffer(frames, dtype="<i2")
-    at = clipped_at(pcm)
-    if at is not None:
-        raise BundleError(name, f"sample {at}", int(pcm[at]),
-                          f"fewer than {layout.CLIP_RUN} consecutive samples at full scale",
-                          "the recording clipped: lower the microphone gain and re-record")
-    return pcm.astype(np.float64) / FULL_SCALE
+    x = a.samples[:, 0]
+    clip = clip_finding(x, name)
+    if clip is not None and clip.level == "error":
+        raise clip.to_error()
+    return x

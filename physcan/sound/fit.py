@@ -20,11 +20,13 @@ import numpy as np
 from scipy.signal import welch
 
 from ..bundle.calibration import calibrate_audio
+from ..bundle.findings import raise_first_error, warnings_of
 from ..errors import BundleError
 from .gains import amplitudes_to_gains, fit_amplitudes, modal_snr
 from .model import ModalModel
 from .paper import paper_poles
 from .peaks import noise_lines
+from .preconditions import check_sound, clip_end
 from .pencil import pencil_poles
 from .refine import refine_poles, split_poles
 from .strikes import estimate_pulse_widths, strike_gains, strike_locking
@@ -51,7 +53,7 @@ def fit_recordings(Y: np.ndarray, fs: float, *, trigger_index: int = 0, backgrou
                    repeats: int = 1, pulse_width_s: float | None = None, impulse_n_s: float = 1.0,
                    width_jitter: float = 0.0, method: str = "pencil", f_range=(20.0, 20000.0),
                    snr_min_db: float = 15.0, strikes=None, strike_groups=None, refine: bool | None = None,
-                   progress=None) -> dict:
+                   first_sample: int = 0, progress=None) -> dict:
     """Fit Eq. 3 to recordings Y (K, T) in Pa (row k: the mean of ``repeats`` pings at vertex k).
 
     Parameters
@@ -66,6 +68,8 @@ def fit_recordings(Y: np.ndarray, fs: float, *, trigger_index: int = 0, backgrou
         ``pencil.pencil_poles`` (used by benchmarks/sound_fit for harminv); f_range : (lo, hi) Hz; snr_min_db : mode acceptance
     refine : refine the accepted poles on the full-band signal by variable projection and
         split near-degenerate pairs (``refine.py``); None (default): only for "pencil"
+    first_sample : samples before it are left out of the fit (the clipped head of a
+        recording, ``preconditions.clip_end``); the model's t = 0 stays at ``trigger_index``
 
     Returns
     -------
@@ -86,7 +90,7 @@ def fit_recordings(Y: np.ndarray, fs: float, *, trigger_index: int = 0, backgrou
         raise ValueError(f"f_range={f_range!r} Hz; need 0 < lo < hi < fs/2 = {fs / 2}")
     Y = np.atleast_2d(np.asarray(Y, dtype=np.float64))
     skip = 0 if not pulse_width_s else int(np.ceil(pulse_width_s * (1 + width_jitter) * fs)) + 1
-    start = int(trigger_index) + skip
+    start = max(int(trigger_index) + skip, int(first_sample))
     if Y.shape[1] - start < 256:
         raise ValueError(f"recordings have {Y.shape[1]} samples; need ≥ 256 after the pulse "
                          f"(trigger at sample {trigger_index})")
@@ -161,9 +165,6 @@ def ping_matrix(bundle, *, skip_holdout: bool = True, with_strikes: bool = False
         a = np.asarray(p.audio, dtype=np.float64)
         if a.ndim != 1 or a.size == 0:
             raise BundleError(f"ping {p.ping_id}", "audio", f"shape {a.shape}", "a non-empty mono recording")
-        if np.mean(np.abs(a) >= 0.999) > 1e-4:
-            raise BundleError(f"ping {p.ping_id}", "audio", "clipped samples at full scale",
-                              "an unclipped recording", hint="lower the microphone gain")
         if p.vertex in hold:
             continue
         groups.setdefault(int(p.vertex), []).append(calibrate_audio(a, man))
@@ -187,14 +188,17 @@ def fit_sound(bundle, mesh, *, method: str = "pencil", progress=None, snr_min_db
     Raises
     ------
     BundleError
-        If the bundle has no sound, no microphone calibration, a mismatched sample rate,
-        or empty / clipped recordings.
+        The first error of ``preconditions.check_sound`` (no sound, no microphone
+        calibration, a mismatched sample rate, empty recordings, a recording clipped beyond
+        use); its warnings (e.g. a clipped head, masked out) go to ``diagnostics["warnings"]``.
     ValueError
         On an unknown method, a ping at a vertex outside ``mesh``, or when no mode stands
         above the noise floor (e.g. the heavily damped tiger, Q ≈ 2 at 20–100 Hz under 1/f
         room noise): the message names the strongest candidate's SNR and the noise floor.
         A zero-mode model would be silent, so none is returned.
     """
+    findings = check_sound(bundle)
+    raise_first_error(findings)
     ids, Y, reps, strikes, rows = ping_matrix(bundle, with_strikes=True)
     if mesh is not None and ids.max() >= len(mesh.vertices):
         raise ValueError(f"ping at vertex {ids.max()} but the mesh has {len(mesh.vertices)} vertices")
@@ -208,7 +212,8 @@ def fit_sound(bundle, mesh, *, method: str = "pencil", progress=None, snr_min_db
                          pulse_width_s=pinger.get("pulse_width_s"), impulse_n_s=J,
                          width_jitter=float(pinger.get("width_jitter", 0.1)), method=method,
                          f_range=f_range, snr_min_db=snr_min_db, strikes=strikes, strike_groups=rows,
-                         progress=progress)
+                         first_sample=clip_end(p.audio for p in bundle.sound.pings), progress=progress)
+    res["diagnostics"]["warnings"] = [f.message() for f in warnings_of(findings)]
     if len(res["frequencies"]) == 0:
         dg = res["diagnostics"]
         raise ValueError(

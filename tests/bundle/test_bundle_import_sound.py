@@ -19,6 +19,7 @@ TAP_VERTICES = (3, 17)
 F_REL_TOL = 1e-5                # imported taps: relative frequency error
 D_REL_TOL = 1e-3                # relative decay error (16-bit noise; measured ≤ 2e-5)
 GAIN_RATIO_DB = 0.05            # vertex-to-vertex gain ratio per mode (unaligned repeats: 0.12 dB)
+GAIN_REL_TOL = 1e-3             # t0 = start: gains of impulse responses, relative (16-bit noise)
 
 
 def _write_wav(path, x, fs=FS, channels=1):
@@ -32,11 +33,11 @@ def _write_wav(path, x, fs=FS, channels=1):
         w.writeframes(pcm.tobytes())
 
 
-def _tap(col, delay_s, rng, T=0.3, fs=FS):
+def _tap(col, delay_s, rng, T=0.3, fs=FS, scale=1.0):
     t = np.arange(int(T * fs)) / fs - delay_s
     y = np.where(t >= 0, np.sum(GAINS[:, col, None] * np.exp(-D[:, None] * np.clip(t, 0, None))
                                 * np.sin(2 * np.pi * F[:, None] * t), axis=0), 0.0)
-    return 0.4 * y / 1.7 + 1e-4 * rng.normal(size=len(t))
+    return 0.4 * scale * y / 1.7 + 1e-4 * rng.normal(size=len(t))
 
 
 @pytest.fixture()
@@ -95,10 +96,24 @@ def test_mismatched_sample_rate_raises(session):
         import_sound(tmp / "obj.ply", taps + [(tmp / "odd.wav", 0)], tmp / "bg.wav", tmp / "x.bundle")
 
 
-def test_clipped_tap_raises(session):
+def test_clipped_head_is_masked_out_of_the_fit_with_a_warning(session):
     tmp, taps, _ = session
-    x = _tap(0, 0.05, np.random.default_rng(0)) * 10
+    x = _tap(0, 0.05, np.random.default_rng(0), scale=3.0)    # the first ~16 ms clip
     _write_wav(tmp / "loud.wav", x)
+    with pytest.warns(UserWarning, match="clipped"):
+        out = import_sound(tmp / "obj.ply", [(tmp / "loud.wav", 3)] + taps[2:], tmp / "bg.wav", tmp / "x.bundle")
+    b = read_bundle(out)
+    assert b.manifest["plan"]["sound"]["clipped"][0]["wav"] == "loud.wav"
+    m = fit_sound(b, None)
+    assert any("clipped" in w for w in m.diagnostics["warnings"])
+    f = np.sort(m.frequencies.astype(float))
+    assert len(f) == len(F) and np.all(np.abs(f / F - 1) < F_REL_TOL)
+
+
+def test_tap_clipped_to_the_end_raises(session):
+    tmp, taps, _ = session
+    x = _tap(0, 0.05, np.random.default_rng(0)) * 300
+    _write_wav(tmp / "loud.wav", x[:6000])
     with pytest.raises(BundleError, match="clipped"):
         import_sound(tmp / "obj.ply", [(tmp / "loud.wav", 0)], tmp / "bg.wav", tmp / "x.bundle")
 
@@ -118,10 +133,91 @@ def test_point_far_from_mesh_raises(session):
 def test_non_pcm_and_empty_inputs_raise(session):
     tmp, taps, _ = session
     (tmp / "junk.wav").write_bytes(b"not a wav")
-    with pytest.raises(BundleError, match="PCM"):
+    with pytest.raises(BundleError, match="junk.wav.*FLAC"):
         import_sound(tmp / "obj.ply", [(tmp / "junk.wav", 0)], tmp / "bg.wav", tmp / "x.bundle")
     _write_wav(tmp / "empty.wav", np.zeros(0))
     with pytest.raises(BundleError, match="non-empty"):
         import_sound(tmp / "obj.ply", [(tmp / "empty.wav", 0)], tmp / "bg.wav", tmp / "x.bundle")
     with pytest.raises(BundleError, match="at least one"):
         import_sound(tmp / "obj.ply", [], tmp / "bg.wav", tmp / "x.bundle")
+
+
+# --- every common format, written by a second library (soundfile / scipy), precision kept ---
+FORMATS = [  # (extension, soundfile format, subtype, bits in the manifest)
+    ("wav", "WAV", "PCM_16", 16), ("wav", "WAV", "PCM_24", 24), ("wav", "WAV", "PCM_32", 32),
+    ("wav", "WAV", "FLOAT", 32), ("wav", "WAV", "DOUBLE", 64), ("wav", "WAVEX", "PCM_24", 24),
+    ("flac", "FLAC", "PCM_24", 24), ("ogg", "OGG", "VORBIS", 32)]
+
+
+@pytest.mark.parametrize("ext,fmt,subtype,bits", FORMATS, ids=[f"{f[1]}-{f[2]}" for f in FORMATS])
+def test_every_format_imports_with_its_precision(session, ext, fmt, subtype, bits):
+    import soundfile as sf
+    tmp, _, _ = session
+    x = _tap(0, 0.01, np.random.default_rng(1), T=0.1)
+    sf.write(tmp / f"tap.{ext}", x, FS, format=fmt, subtype=subtype)
+    src, _ = sf.read(tmp / f"tap.{ext}", dtype="float64")
+    b = read_bundle(import_sound(tmp / "obj.ply", [(tmp / f"tap.{ext}", 0)], None, tmp / "x.bundle", t0="start"))
+    assert b.manifest["instruments"]["microphone"]["bits"] == bits
+    assert np.array_equal(b.sound.pings[0].audio, src)           # bit for bit, through the bundle
+
+
+@pytest.mark.parametrize("dtype", ["int32", "float32"])
+def test_scipy_written_wav_imports_bit_for_bit(session, dtype):
+    from scipy.io import wavfile
+    tmp, _, _ = session
+    x = _tap(0, 0.01, np.random.default_rng(2), T=0.1)
+    data = (x * 2 ** 31).astype(np.int32) if dtype == "int32" else x.astype(np.float32)
+    wavfile.write(tmp / "tap.wav", FS, data)
+    b = read_bundle(import_sound(tmp / "obj.ply", [(tmp / "tap.wav", 0)], None, tmp / "x.bundle", t0="start"))
+    want = data / 2.0 ** 31 if dtype == "int32" else data.astype(np.float64)
+    assert np.array_equal(b.sound.pings[0].audio, want)
+
+
+def test_wav_truncated_to_an_even_byte_count_is_refused(session):
+    tmp, taps, _ = session
+    raw = taps[0][0].read_bytes()
+    (tmp / "cut.wav").write_bytes(raw[:len(raw) // 2 * 2 - 1000])
+    with pytest.raises(BundleError, match="cut.wav.*truncated"):
+        import_sound(tmp / "obj.ply", [(tmp / "cut.wav", 0)], tmp / "bg.wav", tmp / "x.bundle")
+
+
+def test_float_beyond_full_scale_is_refused_with_a_hint(session):
+    import soundfile as sf
+    tmp, _, _ = session
+    sf.write(tmp / "hot.wav", 4.0 * _tap(0, 0.01, np.random.default_rng(1), T=0.1), FS, subtype="FLOAT")
+    with pytest.raises(BundleError, match="hot.wav.*normalise"):
+        import_sound(tmp / "obj.ply", [(tmp / "hot.wav", 0)], None, tmp / "x.bundle")
+
+
+def test_unknown_t0_raises(session):
+    tmp, taps, _ = session
+    with pytest.raises(BundleError, match="onset or start"):
+        import_sound(tmp / "obj.ply", taps, None, tmp / "x.bundle", t0="trigger")
+
+
+def test_without_background_taps_keep_their_lengths_and_fit(session):
+    tmp, taps, _ = session
+    b = read_bundle(import_sound(tmp / "obj.ply", taps, None, tmp / "x.bundle"))
+    lengths = [len(p.audio) for p in b.sound.pings]
+    assert len(set(lengths)) == len(lengths)                    # each tap at its own length
+    assert b.manifest["plan"]["sound"]["background"] == "from the taps' pre-onset samples"
+    m = fit_sound(b, None)
+    f = np.sort(m.frequencies.astype(float))
+    assert len(f) == len(F) and np.all(np.abs(f / F - 1) < F_REL_TOL)
+
+
+def test_impulse_responses_from_t0_start_keep_gains_and_signs(session):
+    tmp, _, _ = session
+    rng = np.random.default_rng(3)
+    taps = []
+    for col in (0, 1):
+        ir = _tap(col, 0.0, rng) / 0.4 * 1.7 * 0.4               # 0.4 full scale, starts at t = 0
+        _write_wav(tmp / f"ir{col}.wav", ir)
+        taps.append((tmp / f"ir{col}.wav", TAP_VERTICES[col]))
+    b = read_bundle(import_sound(tmp / "obj.ply", taps, None, tmp / "x.bundle", t0="start"))
+    assert b.manifest["instruments"]["pinger"]["trigger_sample"] == 0
+    m = fit_sound(b, None)
+    order = np.argsort(m.frequencies)
+    assert len(order) == len(F)
+    A = m.gains[order].astype(float) / 0.4                      # Eq. 3 gains in the file's units
+    assert np.allclose(A, GAINS, rtol=GAIN_REL_TOL)             # signs included

@@ -1,0 +1,116 @@
+"""What ``fit_sound`` needs from a bundle, stated once (``check_sound``), and the one
+clipping rule that import, ``physcan bundle validate`` and ``fit`` share.
+
+Clipping. A converter that saturates holds the waveform at its rail, so a sample is
+*clipped* when it has a run of at least ``layout.CLIP_RUN`` (3) consecutive samples with
+|x| ≥ ``CLIP_LEVEL`` (the 16-bit positive rail 1 − 2⁻¹⁵; every finer format's rails lie
+above it, and two lone full-scale samples are a legal waveform); its clipped extent then
+runs from that run to its last sample at the rail (later crests clip in shorter runs). A
+struck object is
+loudest at the onset, so clipping sits at the head of a ring-out: the fit starts after the
+last clipped sample of any recording (the samples before it are masked out, the model's
+t = 0 stays where it was) and warns; it refuses only when fewer than
+``MIN_FIT_SAMPLES`` samples would be left.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from physcan.bundle import layout
+from physcan.bundle.findings import Finding
+
+#: |x| at or above this (full-scale units) counts as "at the rail"
+CLIP_LEVEL = 1.0 - 2.0 ** -15
+#: Fewest samples the fit needs after the trigger (and after the last clipped sample)
+MIN_FIT_SAMPLES = 256
+
+
+def clip_extent(x: np.ndarray) -> tuple[int | None, int]:
+    """(first clipped sample or None, one past the last clipped sample (0 if none)) of
+    samples ``x`` (T,) in full-scale units (module docstring)."""
+    rail = np.abs(np.asarray(x, dtype=np.float64)) >= CLIP_LEVEL
+    n = max(layout.CLIP_RUN, 1)
+    run = np.convolve(rail.astype(np.int32), np.ones(n, np.int32), "valid")
+    hits = np.flatnonzero(run == n)
+    if not hits.size:
+        return None, 0
+    # once a recording is known to clip, every later sample at the rail is clipped too: a
+    # decaying waveform's last crests above full scale clip in runs of one or two samples
+    return int(hits[0]), int(np.flatnonzero(rail)[-1]) + 1
+
+
+def clip_finding(x: np.ndarray, file: str, start: int = 0) -> Finding | None:
+    """None if ``x`` is not clipped; else a warning (the clipped head will be masked out of
+    the fit) or, when fewer than ``MIN_FIT_SAMPLES`` samples follow both ``start`` (the
+    trigger sample) and the last clipped sample, an error."""
+    first, end = clip_extent(x)
+    if first is None:
+        return None
+    left = len(x) - max(end, start)
+    if left < MIN_FIT_SAMPLES:
+        return Finding("error", file, f"sample {first}", "full scale",
+                       f"fewer than {layout.CLIP_RUN} consecutive samples at full scale, or at least "
+                       f"{MIN_FIT_SAMPLES} unclipped samples after the last clipped one (there are {left})",
+                       "the recording clipped: tap softer or lower the input gain, and re-record",
+                       "sound.clipped_too_much")
+    return Finding("warning", file, f"sample {first}", f"clipped through sample {end - 1}",
+                   "no clipping; the clipped samples are left out of the fit",
+                   "tap softer or lower the input gain for a better fit", "sound.clipped")
+
+
+def check_sound(bundle) -> list[Finding]:
+    """Every finding about a bundle's sound records that ``fit_sound`` acts on.
+
+    Errors: no microphone calibration, a microphone rate that disagrees with the
+    recordings', an empty or multichannel ping, every ping in the holdout, a recording
+    clipped so badly that too little is left. Warnings: clipping that the fit masks out,
+    no background recording (the noise floor then comes from the signal's own floor).
+    A bundle without sound has no findings.
+    """
+    snd = bundle.sound
+    if snd is None:
+        return []
+    out: list[Finding] = []
+    man = bundle.manifest
+    mic = man.get("instruments", {}).get("microphone")
+    if mic is None:
+        out.append(Finding("error", layout.MANIFEST, "instruments.microphone", None,
+                           "microphone calibration (gain_pa_per_full_scale)", code="sound.no_microphone"))
+    elif abs(float(mic.get("sample_rate_hz", snd.sample_rate)) - float(snd.sample_rate)) > 1e-6:
+        out.append(Finding("error", layout.MANIFEST, "instruments.microphone.sample_rate_hz",
+                           mic.get("sample_rate_hz"), f"the recordings' rate {snd.sample_rate} Hz",
+                           code="sound.rate_mismatch"))
+    pinger = man.get("instruments", {}).get("pinger", {})
+    fs = float(snd.sample_rate)
+    trig = int(pinger.get("trigger_sample", round(float(pinger.get("trigger_s", 0.0)) * fs)))
+    hold = set(man.get("plan", {}).get("sound", {}).get("holdout", []))
+    fitted = 0
+    for p in snd.pings:
+        a = np.asarray(p.audio)
+        file = layout.ping_file(p.ping_id)
+        if a.ndim != 1 or a.size == 0:
+            out.append(Finding("error", file, "audio", f"shape {a.shape}", "a non-empty mono recording",
+                               code="sound.empty_ping"))
+            continue
+        fitted += p.vertex not in hold
+        clip = clip_finding(a, file, trig)
+        if clip is not None:
+            out.append(clip)
+    if snd.pings and not fitted:
+        out.append(Finding("error", layout.MANIFEST, "plan.sound.holdout", sorted(hold),
+                           "at least one pinged vertex outside the holdout", code="sound.all_held_out"))
+    if not snd.pings:
+        out.append(Finding("error", layout.MANIFEST, "sound.pings", 0, "at least one ping",
+                           code="sound.no_pings"))
+    if snd.background is None or len(snd.background) == 0 or not np.any(snd.background):
+        out.append(Finding("warning", layout.BACKGROUND, "background", "missing or silent",
+                           "a recording of the room without taps",
+                           "the noise floor falls back to 1e-10 of the signal's: more weak modes are kept",
+                           "sound.no_background"))
+    return out
+
+
+def clip_end(recordings) -> int:
+    """One past the last clipped sample of any of ``recordings`` (each (T,) full-scale
+    units); 0 if none clipped. The fit masks out every sample before it."""
+    return max((clip_extent(x)[1] for x in recordings), default=0)
