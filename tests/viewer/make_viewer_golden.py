@@ -116,7 +116,9 @@ def rub_path(model) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     f = model.mesh.level_faces[-1]
     v = model.mesh.vertices
     c = v[f].mean(axis=1)
-    order = np.argsort(-c[:, 2])[:: max(len(f) // 40, 1)][:40]
+    # many faces of the icosphere share a height: only a stable sort orders the ties the same on
+    # every CPU (numpy's default quicksort picks SIMD kernels per machine and orders ties differently)
+    order = np.argsort(-c[:, 2], kind="stable")[:: max(len(f) // 40, 1)][:40]
     rng = np.random.default_rng(11)
     bary = rng.dirichlet([2.0, 2.0, 2.0], size=len(order))
     dist = rng.uniform(0.0, 0.004, size=len(order))
