@@ -28,11 +28,12 @@ Run: ``.venv/bin/python benchmarks/contact_texture_fit/run.py [--quick]`` (~8 mi
 from __future__ import annotations
 
 import argparse
-import json
 import os
 import sys
 import time
 from pathlib import Path
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+from record import write_result  # noqa: E402
 
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
@@ -284,10 +285,7 @@ def main(argv=None):
         hit2 = [a for a in res["active"] if a["map_err"] <= d2["map_err"]]
         res["active_reaches_dense_level2_with"] = min(a["budget"] for a in hit2) if hit2 else None
     res["seconds"] = round(time.perf_counter() - t0, 1)
-    OUT.parent.mkdir(parents=True, exist_ok=True)
-    tmp = OUT.with_suffix(".tmp")
-    tmp.write_text(json.dumps(res, indent=1))
-    os.replace(tmp, OUT)
+    write_result("contact_texture_fit", res, out=OUT)
     print_tables(res)
 
 

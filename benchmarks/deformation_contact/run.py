@@ -16,11 +16,11 @@ from __future__ import annotations
 
 import argparse
 import gc
-import json
-import platform
 import sys
 import time
 from pathlib import Path
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+from record import write_result  # noqa: E402
 
 import numpy as np
 from threadpoolctl import threadpool_limits
@@ -225,8 +225,8 @@ def main():
     h1 = mean_edge(mesh, 1)
     path = surface_path(mesh, 2, args.steps, 0.04)
     mid = path[0][len(path[0]) // 2]
-    results = {"contact_file": args.contact_file or "physcan/deformation/contact.py", "host": platform.node(),
-               "python": platform.python_version(), "steps_per_radius": args.steps, "blas_threads": 1,
+    results = {"contact_file": args.contact_file or "physcan/deformation/contact.py",
+               "steps_per_radius": args.steps, "blas_threads": 1,
                "depth_over_radius": DEPTH, "models": {}}
     with threadpool_limits(limits=1, user_api="blas"):
         for name in args.models:
@@ -257,11 +257,7 @@ def main():
                                        "mean_edge_m": h, "bins": binned(rows), "radii": rows}
     results["wall_s"] = time.time() - t0
     print_table(results)
-    out = Path(args.out)
-    out.parent.mkdir(exist_ok=True)
-    tmp = out.with_suffix(".tmp")
-    tmp.write_text(json.dumps(results, indent=1))
-    tmp.replace(out)
+    out = write_result("deformation_contact", results, out=Path(args.out))
     print(f"\nwrote {out} ({results['wall_s']:.0f} s)")
 
 

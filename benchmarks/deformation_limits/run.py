@@ -22,11 +22,11 @@ JSON to benchmarks/results/deformation_limits.json.
 from __future__ import annotations
 
 import argparse
-import json
-import platform
 import sys
 import time
 from pathlib import Path
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+from record import write_result  # noqa: E402
 
 from threadpoolctl import threadpool_limits
 
@@ -148,11 +148,8 @@ def main(argv=None):
     print(f"\ntotal {total:.0f} s")
     result = dict(benchmark="deformation_limits", model="compressible neo-Hookean, dead loads, P1 tets",
                   tiger_resolution=args.tiger_resolution, stop_fraction=STOP_FRACTION, cases=cases,
-                  seconds=total, machine=platform.platform(), python=platform.python_version())
-    out = ROOT / "benchmarks" / "results" / "deformation_limits.json"
-    tmp = out.with_suffix(".json.tmp")
-    tmp.write_text(json.dumps(result, indent=1))
-    tmp.replace(out)
+                  seconds=total)
+    write_result("deformation_limits", result)
 
 
 if __name__ == "__main__":

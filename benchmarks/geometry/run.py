@@ -10,7 +10,6 @@ Goal at 2.5 mm: level-3 RMS ≤ 1 mm, Hausdorff ≤ 5 mm, the whole stage < 120 
 """
 from __future__ import annotations
 
-import json
 import pathlib
 import sys
 import time
@@ -21,6 +20,8 @@ import numpy as np
 import trimesh
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1]))
+from record import write_result  # noqa: E402
 from error_figure import figure_error  # noqa: E402
 from observed import split_distance  # noqa: E402
 
@@ -102,12 +103,9 @@ if __name__ == "__main__":
     RESULTS.mkdir(parents=True, exist_ok=True)
     with threadpool_limits(1):
         rows = run(objects=tuple(sys.argv[1:]) or OBJECTS)
-    out = RESULTS / "geometry.json"
-    tmp = out.with_suffix(".json.tmp")
-    tmp.write_text(json.dumps({
+    write_result("geometry", {
         "goal": "2.5 mm: level-3 RMS <= 1 mm, Hausdorff <= 5 mm, < 120 s per object",
         "observed": "observed_* columns: only the part of the true surface some scan saw (cos >= 0.1, "
                     "unoccluded), and the reconstruction nearest to it; max_at_m / max_observed: where "
                     "the whole-surface maximum lies",
-        "rows": rows}, indent=1))
-    tmp.replace(out)
+        "rows": rows})

@@ -30,7 +30,6 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 import argparse  # noqa: E402
-import json  # noqa: E402
 import subprocess  # noqa: E402
 import sys  # noqa: E402
 import tempfile  # noqa: E402
@@ -41,6 +40,8 @@ import numpy as np  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "benchmarks"))
+from record import write_result  # noqa: E402
 
 from physcan.sound.model import ModalModel  # noqa: E402
 from physcan.sound.synth import init_synth, set_gains, synth_block  # noqa: E402
@@ -198,7 +199,7 @@ def main(argv=None) -> dict:
         os.sched_setaffinity(0, {sorted(os.sched_getaffinity(0))[0]})
     except (AttributeError, OSError):
         pass
-    res = {"fs_hz": FS, "cpu": os.uname().machine, "quick": args.quick, "renderers": {}}
+    res = {"fs_hz": FS, "quick": args.quick, "renderers": {}}
     with tempfile.TemporaryDirectory() as tmp:
         exes = build_peers(Path(tmp))
         big = [1024, 4096] if args.quick else [1024, 4096, 16384]
@@ -221,8 +222,7 @@ def main(argv=None) -> dict:
     print("|---|---|---|")
     for name, r in sorted(res["renderers"].items(), key=lambda kv: -kv[1]["realtime_modes"]):
         print(f"| {name} | {r['realtime_modes']:,.0f} | {r['at_modes']} |")
-    out = ROOT / "benchmarks" / "results" / ("sound_synth_quick.json" if args.quick else "sound_synth.json")
-    out.write_text(json.dumps(res, indent=1, sort_keys=True) + "\n")
+    write_result("sound_synth_quick" if args.quick else "sound_synth", res)
     return res
 
 

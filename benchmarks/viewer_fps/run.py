@@ -20,9 +20,7 @@ Run: .venv/bin/python benchmarks/viewer_fps/run.py [--quick]
 """
 from __future__ import annotations
 
-import json
 import os
-import platform
 import statistics
 import sys
 import tempfile
@@ -31,6 +29,8 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "tests" / "viewer"))
+sys.path.insert(0, str(ROOT / "benchmarks"))
+from record import write_result  # noqa: E402
 import viewer_models  # noqa: E402  (the browser tests' synthetic models)
 
 from physcan.modelfile import write_model  # noqa: E402
@@ -159,8 +159,7 @@ def main(quick: bool = False) -> dict:
     info = out_rows[0]["info"]
     out = {"benchmark": "viewer_fps", "canvas": f"{CANVAS[0]}x{CANVAS[1]}", "seconds": seconds, "repeats": repeats,
            "browser": f"Debian chromium, headless, frames unpaced; GL: {info['gl']}; pixel ratio {info['pixelRatio']}",
-           "machine": f"{platform.processor() or platform.machine()}, {os.cpu_count()} cores",
-           "load_average_1min": loads, "time": time.strftime("%Y-%m-%dT%H:%M:%S"), "rows": out_rows}
+           "load_average_1min": loads, "rows": out_rows}
     print(f"viewer benchmark: canvas {out['canvas']} CSS px at pixel ratio {info['pixelRatio']}, "
           f"{info['gl']}; median of {repeats} × {seconds:g} s; 1-min load average {min(loads):.1f}–{max(loads):.1f}")
     print("fps: frames drawn per second (median; each run's in 'runs'); CPU ms/frame: Chromium's CPU time per "
@@ -174,9 +173,7 @@ def main(quick: bool = False) -> dict:
         print(f"{r['browser']:<38} {r['mesh']:>4} {r['config']:<38} {r['case']:<5} {fps:>6}  "
               f"{' '.join(f'{x:.0f}' for x in r['fps_all']):<14} {cpf:>8} {r['cpu_ms_per_s']:8.0f} "
               f"{r['work_mean_ms']:6.2f} {r['info']['calls']:5d} {r['info']['triangles']:6d}")
-    res = ROOT / "benchmarks" / "results"
-    res.mkdir(parents=True, exist_ok=True)
-    (res / "viewer_fps.json").write_text(json.dumps(out, indent=2))
+    write_result("viewer_fps", out, indent=2)
     return out
 
 
