@@ -85,8 +85,13 @@ def scan(obj: str = typer.Argument(..., metavar="OBJECT", help="tiger, pot, or a
 def fit(bundle: Path = typer.Argument(..., help="scan bundle directory or .zip"),
         out: Path = typer.Option(..., "--out", help="the behavior model to write (.glb)"),
         texture: bool = typer.Option(True, "--texture/--no-texture", help="pack the texture atlas when the bundle has colour images"),
-        as_json: bool = typer.Option(False, "--json", help="print the model summary as JSON")):
-    """Estimate a behavior model from any scan bundle (virtual or a real rig's)."""
+        as_json: bool = typer.Option(False, "--json", help="print the model summary as JSON"),
+        allow_partial: bool = typer.Option(False, "--allow-partial", help="exit 0 even when a modality came out partial or unusable")):
+    """Estimate a behavior model from any scan bundle (virtual or a real rig's).
+
+    Exit status: 0 a whole model; 2 bad input (nothing written); 3 the model was written but
+    a modality came out partial or unusable (rubs rejected, columns rank-deficient, pings
+    refused; each named with its reason), unless --allow-partial."""
     from .bundle import bundle_hash, read_bundle
     from .modelfile import write_model
     from .modelfile.summary import format_summary, summarize_model
@@ -102,8 +107,12 @@ def fit(bundle: Path = typer.Argument(..., help="scan bundle directory or .zip")
         write_model(model, out)
     except (PhyscanError, ValueError, FileNotFoundError) as err:
         _fail(err)
-    summary = summarize_model(model)
-    _print_json(summary) if as_json else typer.echo(format_summary(summary) + f"\nwrote {out}")
+    from .fit_status import fit_status, format_status
+    summary, status = summarize_model(model), fit_status(model, records)
+    _print_json({**summary, "fit_status": status}) if as_json else typer.echo(
+        format_summary(summary) + f"\n{format_status(status)}\nwrote {out}")
+    if status["degraded"] and not allow_partial:
+        raise typer.Exit(code=status["exit_code"])
 
 
 @app.command()
