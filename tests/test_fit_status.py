@@ -20,7 +20,11 @@ from physcan.fit_status import EXIT_DEGRADED, fit_status, format_status  # noqa:
 
 def block_bundle(one_way_rub: bool) -> ScanBundle:
     import dataclasses
-    from physcan.facility.instruments.rubber import acquire_rubs, plan_rubs_at
+    from physcan.facility.instruments.rubber import acquire_rubs
+    try:                           # the planner is moving out of the facility
+        from physcan.plan.rubs import plan_rubs_at
+    except ImportError:
+        from physcan.facility.instruments.rubber import plan_rubs_at
     from physcan.facility.objects.block import make_block
     block = dataclasses.replace(make_block(divisions=(16, 10, 4)), maps=two_region_maps())
     mesh = surface_mesh(block)

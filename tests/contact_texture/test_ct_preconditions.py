@@ -12,7 +12,12 @@ from physcan.contact_texture.fit import fit_contact_texture
 from physcan.contact_texture.preconditions import check_contact_texture
 from physcan.contact_texture.strokes import polyline_project, split_rub
 from physcan.errors import BundleError
-from physcan.facility.instruments.rubber import acquire_rubs, plan_rubs_at
+from physcan.facility.instruments.rubber import acquire_rubs
+
+try:                               # the planner is moving out of the facility
+    from physcan.plan.rubs import plan_rubs_at
+except ImportError:
+    from physcan.facility.instruments.rubber import plan_rubs_at
 
 
 @pytest.fixture(scope="module")
