@@ -22,6 +22,8 @@ app.add_typer(bundle_app, name="bundle")
 
 
 def _fail(err: Exception) -> None:
+    if isinstance(err, OSError) and err.filename and err.strerror:   # FileExistsError, EACCES, ...
+        err = f"{err.filename}: {err.strerror}"
     typer.secho(f"error: {err}", fg=typer.colors.RED, err=True)
     raise typer.Exit(code=2)
 
@@ -42,7 +44,7 @@ def _modalities(only: Optional[str]):
 
 
 @app.command()
-def scan(obj: str = typer.Argument(..., metavar="OBJECT", help="tiger, pot, or a watertight mesh file (PLY/OBJ/STL/glTF)"),
+def scan(obj: str = typer.Argument(..., metavar="OBJECT", help="tiger, pot, block, or a mesh file (PLY/OBJ/STL/OFF/glTF; repaired and decimated as needed)"),
          out: Path = typer.Option(..., "--out", help="output directory for OBJECT.glb and OBJECT.bundle/"),
          seed: int = typer.Option(0, "--seed", help="seed of every random process (same seed, same bytes)"),
          material: Optional[str] = typer.Option(None, "--material", help="material name for a user mesh (e.g. plastic, wood, steel)"),
@@ -55,21 +57,32 @@ def scan(obj: str = typer.Argument(..., metavar="OBJECT", help="tiger, pot, or a
          geometry: Optional[str] = typer.Option(None, "--geometry",
                                                 help="simplified-truth or reconstructed (range scans + colour images → Poisson, paper §4); default: reconstructed for the tiger and the pot, simplified-truth for a user mesh"),
          texture: bool = typer.Option(True, "--texture/--no-texture", help="pack the texture atlas from the colour images (reconstructed geometry)"),
+         units: Optional[str] = typer.Option(None, "--units", help="length unit of a mesh file: mm, cm, m or in (files carry none)"),
+         size: Optional[str] = typer.Option(None, "--size", help="scale a mesh file to this longest side, e.g. 15cm, 0.2m, 6in"),
          as_json: bool = typer.Option(False, "--json", help="print a JSON summary instead of progress bars")):
-    """Plan, acquire on the virtual facility, estimate, and write OBJECT.glb plus its scan bundle."""
+    """Plan, acquire on the virtual facility, estimate, and write OBJECT.glb plus its scan bundle.
+
+    A mesh file is repaired (holes, stray sheets, duplicates, orientation; the changes and
+    the Hausdorff distance are printed and kept in the model's provenance), checked for a
+    plausible size (give --units or --size), and decimated to the facility's resolution
+    (≤ 3,000 surface vertices, ~9,000 FEM nodes) whatever its triangle count. Budget: up to
+    1 M triangles in ≤ 5 min and ≤ 4 GB on 2 cores (benchmarks/user_meshes). Without a
+    terminal, progress is one line per stage.
+    """
     from .facility.objects.registry import get_object
     from .modelfile.summary import format_summary, summarize_model
-    from .progress import rich_progress
+    from .facility.objects.user_mesh import mesh_options
+    from .progress import stage_progress
     from .scan import scan_object
     try:
         params = {k: v for k, v in (("young", young), ("poisson", poisson), ("density", density)) if v is not None}
         modalities = _modalities(only)
-        target = get_object(obj, material=material, **params)
-        with rich_progress(enabled=not as_json) as stage:
+        with stage_progress(enabled=not as_json) as stage:
+            target = get_object(obj, material=material, **params, **mesh_options(obj, units, size, stage))
             result = scan_object(target, out, seed=seed, modalities=modalities, levels=levels,
                                  base_vertices=base_vertices, geometry=geometry, texture=texture,
                                  stage=stage)
-    except (PhyscanError, ValueError, FileNotFoundError) as err:
+    except (PhyscanError, ValueError, OSError) as err:
         _fail(err)
     summary = summarize_model(result.model)
     if as_json:
@@ -77,6 +90,8 @@ def scan(obj: str = typer.Argument(..., metavar="OBJECT", help="tiger, pot, or a
                      "seconds": result.seconds, "summary": summary})
     else:
         typer.echo(format_summary(summary))
+        if target.preparation:
+            typer.echo(target.preparation["repair_summary"])
         typer.echo(f"\nwrote {result.model_path} and {Path(out) / result.bundle_path.name}/ "
                    f"(acquire {result.seconds['acquire']} s, fit {result.seconds['fit']} s)")
 
@@ -86,7 +101,8 @@ def fit(bundle: Path = typer.Argument(..., help="scan bundle directory or .zip")
         out: Path = typer.Option(..., "--out", help="the behavior model to write (.glb)"),
         texture: bool = typer.Option(True, "--texture/--no-texture", help="pack the texture atlas when the bundle has colour images"),
         as_json: bool = typer.Option(False, "--json", help="print the model summary as JSON"),
-        allow_partial: bool = typer.Option(False, "--allow-partial", help="exit 0 even when a modality came out partial or unusable")):
+        allow_partial: bool = typer.Option(False, "--allow-partial", help="exit 0 even when a modality came out partial or unusable"),
+        max_modes: int = typer.Option(100, "--max-modes", min=0, help="sound: keep at most N modes, those that matter most for resynthesis (0: every mode above the noise)")):
     """Estimate a behavior model from any scan bundle (virtual or a real rig's).
 
     Exit status: 0 a whole model; 2 bad input (nothing written); 3 the model was written but
@@ -99,13 +115,16 @@ def fit(bundle: Path = typer.Argument(..., help="scan bundle directory or .zip")
     from .scan import fit_bundle
     if out.suffix.lower() != ".glb":
         _fail(PhyscanError(f"--out {out}: the model file must end in .glb"))
+    from .outdir import claim_output
     try:
-        records = read_bundle(bundle)
-        with rich_progress(enabled=not as_json) as stage:
-            model = fit_bundle(records, stage=stage, texture=texture,
-                               bundle_id={"name": Path(bundle).name, "sha256": bundle_hash(bundle)})
-        write_model(model, out)
-    except (PhyscanError, ValueError, FileNotFoundError) as err:
+        with claim_output(out):    # writable and ours before the fit (physcan.outdir)
+            records = read_bundle(bundle)
+            with rich_progress(enabled=not as_json) as stage:
+                model = fit_bundle(records, stage=stage, texture=texture,
+                                   bundle_id={"name": Path(bundle).name, "sha256": bundle_hash(bundle)},
+                                   fit_options={"sound": {"max_modes": max_modes or None}})
+            write_model(model, out)
+    except (PhyscanError, ValueError, OSError) as err:
         _fail(err)
     from .fit_status import fit_status, format_status
     summary, status = summarize_model(model), fit_status(model, records)
@@ -123,7 +142,7 @@ def info(model: Path = typer.Argument(..., help="behavior model (.glb)"),
     from .modelfile.summary import format_summary, summarize_model
     try:
         summary = summarize_model(read_model(model))
-    except (PhyscanError, ValueError, FileNotFoundError) as err:
+    except (PhyscanError, ValueError, OSError) as err:
         _fail(err)
     _print_json(summary) if as_json else typer.echo(format_summary(summary))
 
@@ -137,7 +156,7 @@ def bundle_validate(bundle: Path = typer.Argument(..., help="scan bundle directo
     from .bundle.validate import format_validation, validate_bundle
     try:
         summary = validate_bundle(bundle)
-    except (PhyscanError, ValueError, FileNotFoundError) as err:
+    except (PhyscanError, ValueError, OSError) as err:
         _fail(err)
     _print_json(summary) if as_json else typer.echo(format_validation(summary))
     if summary["errors"]:
@@ -156,7 +175,7 @@ def validate(model: Path = typer.Argument(..., help="behavior model (.glb)"),
     try:
         with rich_progress(enabled=not as_json) as stage:
             result = validate_model(read_model(model), read_bundle(bundle), progress=stage("validate"))
-    except (PhyscanError, ValueError, FileNotFoundError) as err:
+    except (PhyscanError, ValueError, OSError) as err:
         _fail(err)
     if as_json:
         _print_json(result)
@@ -178,11 +197,13 @@ def report(model: Path = typer.Argument(..., help="behavior model (.glb)"),
     from .modelfile import read_model
     from .progress import rich_progress
     from .report import write_report
+    from .outdir import claim_output
     try:
-        with rich_progress() as stage:
+        pages = ("index.html", "geometry.png", "deformation.png", "contact_texture.png", "sound.png")
+        with claim_output(out, is_dir=True, names=pages), rich_progress() as stage:
             page = write_report(read_model(model), read_bundle(bundle) if bundle else None, out,
                                 progress=stage("report"))
-    except (PhyscanError, ValueError, FileNotFoundError) as err:
+    except (PhyscanError, ValueError, OSError) as err:
         _fail(err)
     typer.echo(f"wrote {page}")
 
@@ -222,22 +243,24 @@ def render(model: Path = typer.Argument(..., help="behavior model (.glb) with so
         _fail(PhyscanError("give exactly one of --impact VERTEX|x,y,z and --scrape PATH.csv"))
     if wavetable is not None and scrape is None:
         _fail(PhyscanError("--wavetable drives a scrape: give --scrape PATH.csv with it"))
+    from .outdir import claim_output
     try:
-        m = read_model(model)
-        if impact is not None:
-            try:
-                hard = float(hardness)
-            except ValueError:
-                hard = hardness
-            y = render_impact_wav(m, _parse_where(impact), out, speed_m_s=speed, hardness=hard, fs=fs,
-                                  duration_s=duration)
-        elif wavetable is not None:
-            from .sound.wavetable import read_wavetable
-            table = read_wavetable(wavetable, reference_speed_m_s=table_speed)
-            y = render_wavetable_scrape(m, scrape, out, table, normal_force=normal_force, fs=fs)
-        else:
-            y = render_scrape_wav(m, scrape, out, normal_force=normal_force, fs=fs)
-    except (PhyscanError, ValueError, FileNotFoundError) as err:
+        with claim_output(out):    # writable and ours before rendering (physcan.outdir)
+            m = read_model(model)
+            if impact is not None:
+                try:
+                    hard = float(hardness)
+                except ValueError:
+                    hard = hardness
+                y = render_impact_wav(m, _parse_where(impact), out, speed_m_s=speed, hardness=hard, fs=fs,
+                                      duration_s=duration)
+            elif wavetable is not None:
+                from .sound.wavetable import read_wavetable
+                table = read_wavetable(wavetable, reference_speed_m_s=table_speed)
+                y = render_wavetable_scrape(m, scrape, out, table, normal_force=normal_force, fs=fs)
+            else:
+                y = render_scrape_wav(m, scrape, out, normal_force=normal_force, fs=fs)
+    except (PhyscanError, ValueError, OSError) as err:
         _fail(err)
     typer.echo(f"wrote {out}: {len(y) / fs:.2f} s, peak {float(abs(y).max()):.3g} Pa")
     if play:
@@ -266,7 +289,7 @@ def bundle_import_sound(mesh: Path = typer.Argument(..., help="the object's mesh
                 raise PhyscanError(f"--tap {t!r}: expected WAV=VERTEX or WAV=x,y,z")
             taps.append((Path(wav), _parse_where(where)))
         path = import_sound(mesh, taps, background, out, impulse_n_s=impulse, gain_pa_per_full_scale=mic_gain, t0=t0)
-    except (PhyscanError, ValueError, FileNotFoundError) as err:
+    except (PhyscanError, ValueError, OSError) as err:
         _fail(err)
     typer.echo(f"wrote {path}; next: physcan fit {path} --out MODEL.glb")
 

@@ -73,12 +73,12 @@ def _acquire_contact_texture(obj, mesh, seed, options, progress):
     """Active exploration (paper §6) by default; ``{"mode": "uniform"}`` rubs every vertex of
     one level instead. At the same number of rubs exploration measured a lower friction-map
     error on the pot (benchmarks/contact_texture_fit)."""
-    from .contact_texture.explore import plan_and_acquire_explored
     from .facility.instruments import rubber
+    from .plan.rubs import plan_rubs
     options = dict(options)
     if options.pop("mode", "active") == "uniform":
-        return _plan_and_acquire(rubber.plan_rubs, rubber.acquire_rubs)(obj, mesh, seed, options, progress)
-    return plan_and_acquire_explored(obj, mesh, seed=seed, progress=progress, **options)
+        return _plan_and_acquire(plan_rubs, rubber.acquire_rubs)(obj, mesh, seed, options, progress)
+    return rubber.plan_and_acquire_explored(obj, mesh, seed=seed, progress=progress, **options)
 
 
 def _acquirers():
@@ -139,7 +139,7 @@ def acquire_bundle(obj, *, seed: int = 0, modalities=None, levels: int = DEFAULT
         raise ValueError(f"modalities {unknown} unknown; allowed: {list(MODALITIES)}")
     plans, records, instruments, extra, geometry_fields = {}, {}, {}, {}, {}
     if geometry == "reconstructed":
-        from .geometry.acquire import acquire_geometry_records
+        from .facility.acquire_geometry import acquire_geometry_records
         from .geometry.fit import fit_geometry
         records_g, extra, geometry_fields, used, plans["geometry"] = acquire_geometry_records(
             obj, seed=stage_seed(seed, "acquire:geometry"), levels=levels, base_vertices=base_vertices,
@@ -169,7 +169,8 @@ def acquire_bundle(obj, *, seed: int = 0, modalities=None, levels: int = DEFAULT
         "schema": "physcan-bundle",
         "schema_version": "1.0",
         "object": {"name": obj.name, "description": f"virtual {obj.name} ({obj.material})",
-                   **({"truth_recipe": obj.recipe} if obj.recipe else {})},
+                   **({"truth_recipe": obj.recipe} if obj.recipe else {}),
+                   **({"preparation": obj.preparation} if getattr(obj, "preparation", None) else {})},
         "units": {"length": "m", "force": "N", "torque": "N*m", "time": "s", "frequency": "Hz",
                   "pressure": "Pa", "mass": "kg", "angle": "rad"},
         "frame": {"handedness": "right", "up": "+z", "support_plane_z": 0.0},
@@ -185,13 +186,14 @@ def acquire_bundle(obj, *, seed: int = 0, modalities=None, levels: int = DEFAULT
 
 
 def fit_bundle(bundle: ScanBundle, *, stage=None, bundle_id: dict | None = None,
-               texture: bool = True) -> BehaviorModel:
+               texture: bool = True, fit_options: dict | None = None) -> BehaviorModel:
     """Estimate a BehaviorModel from a scan bundle (any rig's); reads no truth.
 
     ``bundle_id`` (e.g. ``{"name": ..., "sha256": ...}``) is recorded in the provenance.
     With colour images in the bundle, vertex colours are projected from them (paper §4,
     texture mapping) and, with ``texture`` (the default), the per-corner texture atlas is
-    packed into the model too.
+    packed into the model too. ``fit_options`` maps a modality to keyword arguments of its
+    fit (e.g. ``{"sound": {"max_modes": 50}}``).
     """
     import dataclasses
 
@@ -211,13 +213,15 @@ def fit_bundle(bundle: ScanBundle, *, stage=None, bundle_id: dict | None = None,
     for name in MODALITIES:
         if getattr(bundle, name) is None:
             continue
-        parts[name] = fitters[name](bundle, mesh, progress=stage(f"{name.replace('_', ' ')}: fit"))
+        parts[name] = fitters[name](bundle, mesh, progress=stage(f"{name.replace('_', ' ')}: fit"),
+                                    **(fit_options or {}).get(name, {}))
         residuals[name] = parts[name].diagnostics
     provenance = {"bundle": bundle_id or {"name": bundle.name},
                   "software": f"physcan {__version__}",
                   "geometry_source": mesh.source,
                   "residuals": residuals,
-                  "created_by": bundle.manifest.get("created_by", {})}
+                  "created_by": bundle.manifest.get("created_by", {}),
+                  **({"preparation": prep} if (prep := bundle.manifest.get("object", {}).get("preparation")) else {})}
     return BehaviorModel(name=bundle.name, mesh=mesh, provenance=provenance, **parts)
 
 
@@ -235,22 +239,27 @@ def scan_object(obj, out_dir, *, seed: int = 0, modalities=None, levels: int = D
     """Scan ``obj`` into ``out_dir/NAME.bundle/`` and ``out_dir/NAME.glb``.
 
     The model is fitted from the bundle as read back from disk, exactly as
-    ``physcan fit`` would do it. Both files are written atomically.
+    ``physcan fit`` would do it. Both files are written atomically. ``out_dir`` is claimed
+    first (``physcan.outdir.claim_output``): an OutputError before any work if it cannot be
+    written or another run holds it; a failed scan removes the ``out_dir`` it created while
+    empty (a complete bundle written before a failed fit stays, for ``physcan fit``).
     """
     from .bundle import bundle_hash, read_bundle, write_bundle
     from .modelfile import write_model
+    from .outdir import claim_output
     out_dir = Path(out_dir)
-    out_dir.mkdir(parents=True, exist_ok=True)
-    t0 = time.perf_counter()
-    bundle = acquire_bundle(obj, seed=seed, modalities=modalities, levels=levels,
-                            base_vertices=base_vertices, plan_options=plan_options, geometry=geometry,
-                            stage=stage)
-    t1 = time.perf_counter()
-    bundle_path = write_bundle(bundle, out_dir / f"{obj.name}.bundle")
-    on_disk = read_bundle(bundle_path)
-    model = fit_bundle(on_disk, stage=stage, texture=texture,
-                       bundle_id={"name": bundle_path.name, "sha256": bundle_hash(bundle_path)})
-    t2 = time.perf_counter()
-    model_path = write_model(model, out_dir / f"{obj.name}.glb")
+    # Checked, locked and cleaned of killed runs' leftovers before acquiring (physcan.outdir).
+    with claim_output(out_dir, is_dir=True, names=(f"{obj.name}.bundle", f"{obj.name}.glb")):
+        t0 = time.perf_counter()
+        bundle = acquire_bundle(obj, seed=seed, modalities=modalities, levels=levels,
+                                base_vertices=base_vertices, plan_options=plan_options,
+                                geometry=geometry, stage=stage)
+        t1 = time.perf_counter()
+        bundle_path = write_bundle(bundle, out_dir / f"{obj.name}.bundle")
+        on_disk = read_bundle(bundle_path)
+        model = fit_bundle(on_disk, stage=stage, texture=texture,
+                           bundle_id={"name": bundle_path.name, "sha256": bundle_hash(bundle_path)})
+        t2 = time.perf_counter()
+        model_path = write_model(model, out_dir / f"{obj.name}.glb")
     return ScanResult(model_path=Path(model_path), bundle_path=Path(bundle_path), model=model,
                       seconds={"acquire": round(t1 - t0, 2), "fit": round(t2 - t1, 2)})
