@@ -8,7 +8,7 @@ VIEWER  := viewer
 CHROMIUM := /usr/bin/chromium
 SEED    ?= 1
 
-.PHONY: all install demo test bench clean node viewer browser
+.PHONY: all install demo test bench clean node viewer browser sound-bench-deps
 
 all: demo
 
@@ -41,6 +41,11 @@ $(CHROMIUM):
 
 browser: $(CHROMIUM)
 
+# Debian packages of the sound benchmarks: harminv (the peer) and hydrogen's drum kits (the
+# real recordings of benchmarks/sound_real).
+sound-bench-deps:
+	apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq harminv libharminv3 hydrogen-drumkits
+
 install: $(STAMP) node viewer
 
 demo: install
@@ -59,7 +64,7 @@ demo: install
 test: install browser
 	PHYSCAN_REQUIRE_BROWSER=1 OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 $(VENV)/bin/python -m pytest -q
 
-bench: install
+bench: install sound-bench-deps
 	@for b in benchmarks/*/run.py; do echo "== $$b"; $(VPY) $$b || exit 1; done
 
 clean:

@@ -22,6 +22,7 @@ from scipy.signal import welch
 from ..bundle.calibration import calibrate_audio
 from ..bundle.findings import raise_first_error, warnings_of
 from ..errors import BundleError
+from .budget import DEFAULT_MAX_MODES, select_modes
 from .gains import amplitudes_to_gains, fit_amplitudes, modal_snr
 from .model import ModalModel
 from .paper import paper_poles
@@ -37,6 +38,11 @@ METHODS = {"pencil": pencil_poles, "paper": paper_poles}
 #: The joint refinement costs O(T N²) per step: above this many modes (real recordings with
 #: hundreds of partials) the pencil's poles are kept as they are
 REFINE_MAX_MODES = 160
+#: ... and its cost is bounded to about this many T·(2N)² flops by refining on the first
+#: T = REFINE_MAX_WORK / (2N)² samples only (≥ REFINE_MIN_SAMPLES): the early, loud part of
+#: a ring-out fixes the poles; the gains are then fitted on every sample
+REFINE_MAX_WORK = 4e8
+REFINE_MIN_SAMPLES = 4096
 
 
 def _noise_psd_fn(background, fs, repeats, floor):
@@ -53,7 +59,7 @@ def fit_recordings(Y: np.ndarray, fs: float, *, trigger_index: int = 0, backgrou
                    repeats: int = 1, pulse_width_s: float | None = None, impulse_n_s: float = 1.0,
                    width_jitter: float = 0.0, method: str = "pencil", f_range=(20.0, 20000.0),
                    snr_min_db: float = 15.0, strikes=None, strike_groups=None, refine: bool | None = None,
-                   first_sample: int = 0, progress=None) -> dict:
+                   first_sample: int = 0, max_modes: int | None = None, progress=None) -> dict:
     """Fit Eq. 3 to recordings Y (K, T) in Pa (row k: the mean of ``repeats`` pings at vertex k).
 
     Parameters
@@ -68,6 +74,8 @@ def fit_recordings(Y: np.ndarray, fs: float, *, trigger_index: int = 0, backgrou
         ``pencil.pencil_poles`` (used by benchmarks/sound_fit for harminv); f_range : (lo, hi) Hz; snr_min_db : mode acceptance
     refine : refine the accepted poles on the full-band signal by variable projection and
         split near-degenerate pairs (``refine.py``); None (default): only for "pencil"
+    max_modes : a mode budget: keep at most this many modes, chosen for the resynthesis
+        error they remove across the vertices (``budget.select_modes``); None: no budget
     first_sample : samples before it are left out of the fit (the clipped head of a
         recording, ``preconditions.clip_end``); the model's t = 0 stays at ``trigger_index``
 
@@ -107,16 +115,23 @@ def fit_recordings(Y: np.ndarray, fs: float, *, trigger_index: int = 0, backgrou
     snr = modal_snr(c, poles, noise_psd, duration_s=Yv.shape[1] / fs)
     keep = np.max(snr, axis=0, initial=0.0) >= 10 ** (snr_min_db / 10) if poles.size else np.zeros(0, bool)
     poles = poles[keep]
+    if max_modes is not None and len(poles) > max_modes:
+        diag = {**diag, "budget": {"max_modes": int(max_modes), "candidates": int(len(poles))}}
+        poles = poles[select_modes(Yv, t, poles, max_modes)]
     do_refine = (method == "pencil" if refine is None else refine) and poles.size
     if do_refine and len(poles) > REFINE_MAX_MODES:
         diag = {**diag, "refine_skipped": f"{len(poles)} modes > REFINE_MAX_MODES={REFINE_MAX_MODES}"}
     elif do_refine:
-        poles, rdiag = refine_poles(Yv, t, poles, lines, f_range=f_range)
-        poles, sdiag = split_poles(Yv, t, poles, lambda f: noise_psd(f) * fs / 2, lines, f_range=f_range)
+        Tr = min(Yv.shape[1], max(REFINE_MIN_SAMPLES, int(REFINE_MAX_WORK / (2 * len(poles)) ** 2)))
+        poles, rdiag = refine_poles(Yv[:, :Tr], t[:Tr], poles, lines, f_range=f_range)
+        poles, sdiag = split_poles(Yv[:, :Tr], t[:Tr], poles, lambda f: noise_psd(f) * fs / 2, lines, f_range=f_range)
+        rdiag["refine_samples"] = int(Tr)
         if sdiag["split_kept_hz"]:
             c, _ = fit_amplitudes(Yv, t, poles, lines)
             snr = modal_snr(c, poles, noise_psd, duration_s=Yv.shape[1] / fs)
             poles = poles[np.max(snr, axis=0) >= 10 ** (snr_min_db / 10)]
+            if max_modes is not None and len(poles) > max_modes:
+                poles = poles[select_modes(Yv, t, poles, max_modes)]
         diag = {**diag, **rdiag, **sdiag}
     c, resid = fit_amplitudes(Yv, t, poles, lines)
     extra = {}
@@ -182,8 +197,11 @@ def ping_matrix(bundle, *, skip_holdout: bool = True, with_strikes: bool = False
 
 
 def fit_sound(bundle, mesh, *, method: str = "pencil", progress=None, snr_min_db: float = 15.0,
-              f_range=(20.0, 20000.0)) -> ModalModel:
+              f_range=(20.0, 20000.0), max_modes: int | None = DEFAULT_MAX_MODES) -> ModalModel:
     """The modal model of the pinged vertices from a scan bundle (never reads the truth).
+
+    ``max_modes`` is the mode budget (``budget.py``; default ``DEFAULT_MAX_MODES`` = 100, so
+    a tap model stays compact; None: every mode above the noise).
 
     Raises
     ------
@@ -212,7 +230,8 @@ def fit_sound(bundle, mesh, *, method: str = "pencil", progress=None, snr_min_db
                          pulse_width_s=pinger.get("pulse_width_s"), impulse_n_s=J,
                          width_jitter=float(pinger.get("width_jitter", 0.1)), method=method,
                          f_range=f_range, snr_min_db=snr_min_db, strikes=strikes, strike_groups=rows,
-                         first_sample=clip_end(p.audio for p in bundle.sound.pings), progress=progress)
+                         first_sample=clip_end(p.audio for p in bundle.sound.pings), max_modes=max_modes,
+                         progress=progress)
     res["diagnostics"]["warnings"] = [f.message() for f in warnings_of(findings)]
     if len(res["frequencies"]) == 0:
         dg = res["diagnostics"]

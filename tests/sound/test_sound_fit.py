@@ -111,3 +111,14 @@ def test_no_sound_in_bundle_is_an_error(plate_scan):
 def test_unknown_method_is_an_error():
     with pytest.raises(ValueError, match="method"):
         fit_recordings(np.zeros((1, 1000)), FS, method="magic")
+
+
+def test_mode_budget_keeps_the_strongest_truth_modes(plate_scan):
+    obj, mesh, plan, bundle = plate_scan
+    full = fit_sound(bundle, mesh, max_modes=None)
+    small = fit_sound(bundle, mesh, max_modes=3)
+    assert len(full.frequencies) > 3 and len(small.frequencies) == 3
+    assert small.diagnostics["budget"] == {"max_modes": 3, "candidates": len(full.frequencies)}
+    energy = np.sum(full.gains.astype(float) ** 2, axis=1) / (2 * full.decay_rates)
+    top = np.sort(full.frequencies[np.argsort(-energy)[:3]])
+    assert np.allclose(np.sort(small.frequencies), top, rtol=1e-4)   # here the loudest also explain the most

@@ -1,0 +1,101 @@
+"""A mode budget: the N modes that matter most for resynthesis across the vertices.
+
+With the poles s_n fixed, each recording y_k (T,) is a linear combination of the real
+columns Im e^{s_n t} and Re e^{s_n t} (two per mode: amplitude and phase). The budget is
+filled greedily (orthogonal matching pursuit in blocks of two columns; Pati, Rezaiifar &
+Krishnaprasad 1993): at each step the mode whose columns, after projecting out the modes
+already chosen, remove the most residual energy summed over all K vertices is added. So a
+mode is chosen for the error it removes, not for its amplitude alone: of two modes that
+explain the same part of the signal (a close pair, a pole split in two) only the better is
+taken before the rest of the spectrum is served.
+
+Everything runs on the (2N, 2N) Gram matrix of the columns, which is a geometric sum in
+closed form, Σ_m e^{(s_i+s_j)(t0+m/fs)} = e^{(s_i+s_j)t0} expm1(T x)/expm1(x),
+x = (s_i+s_j)/fs (and the same with s̄_j), and on the (2N, K) correlations with the data:
+O(T N K + N² + budget · N · budget) instead of a (T, 2N) least-squares problem per step.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+#: Default budget of ``fit_sound`` / ``physcan fit --max-modes``: a tap model stays compact
+DEFAULT_MAX_MODES = 100
+
+
+def _geometric(x: np.ndarray, t0: float, fs: float, T: int) -> np.ndarray:
+    """Σ_{m<T} e^{x (t0 fs + m)} for complex x (per sample), elementwise."""
+    small = np.abs(x) < 1e-12
+    xs = np.where(small, 1.0, x)
+    ratio = np.where(small, T, np.expm1(T * xs) / np.expm1(xs))
+    return np.exp(x * t0 * fs) * ratio
+
+
+def mode_gram(poles: np.ndarray, t0: float, fs: float, T: int) -> np.ndarray:
+    """Gram matrix (2N, 2N) of the columns [Im e^{s t}, Re e^{s t}], t = t0 + m/fs, m < T."""
+    s = np.asarray(poles, dtype=np.complex128) / fs
+    P = _geometric(s[:, None] + s[None, :], t0, fs, T)            # Σ u_i u_j
+    Q = _geometric(s[:, None] + np.conj(s)[None, :], t0, fs, T)   # Σ u_i ū_j
+    ii = (Q.real - P.real) / 2
+    rr = (Q.real + P.real) / 2
+    ir = (P.imag + Q.imag) / 2                                    # Σ Im u_i Re u_j
+    return np.block([[ii, ir], [ir.T, rr]])
+
+
+def select_modes(Y: np.ndarray, t: np.ndarray, poles: np.ndarray, max_modes: int) -> np.ndarray:
+    """Indices (≤ max_modes,) into ``poles`` of the modes chosen, in the order chosen.
+
+    Parameters
+    ----------
+    Y : (K, T) recordings, Pa; t : (T,) s, evenly spaced (the model's time axis)
+    poles : (N,) complex 1/s; max_modes : the budget (≥ 1)
+
+    Raises
+    ------
+    ValueError
+        max_modes < 1, or t not evenly spaced.
+    """
+    if int(max_modes) != max_modes or max_modes < 1:
+        raise ValueError(f"max_modes={max_modes!r}; allowed: an integer ≥ 1")
+    poles = np.asarray(poles, dtype=np.complex128)
+    N = len(poles)
+    if N <= max_modes:
+        return np.arange(N)
+    Y = np.atleast_2d(np.asarray(Y, dtype=np.float64))
+    t = np.asarray(t, dtype=np.float64)
+    fs = (len(t) - 1) / (t[-1] - t[0])
+    if not np.allclose(np.diff(t), 1 / fs, rtol=1e-6, atol=0):
+        raise ValueError("t must be evenly spaced")
+    G = mode_gram(poles, float(t[0]), fs, len(t))
+    B = np.empty((2 * N, Y.shape[0]))
+    for lo in range(0, N, 256):                                   # (T, 256) complex at a time
+        hi = min(lo + 256, N)
+        YE = Y @ np.exp(np.outer(t, poles[lo:hi]))
+        B[lo:hi], B[N + lo:N + hi] = YE.imag.T, YE.real.T
+    scale = 1.0 / np.sqrt(np.maximum(np.diag(G), 1e-300))
+    G = G * scale[:, None] * scale[None, :]
+    B = B * scale[:, None]
+    pair = np.stack([np.arange(N), N + np.arange(N)], axis=1)     # (N, 2) columns of mode n
+    W = np.zeros((2 * N, 0))                                      # G[:, S] L^{-T}
+    Z = np.zeros((0, Y.shape[0]))                                 # L^{-1} B[S]
+    chosen: list[int] = []
+    free = np.ones(N, bool)
+    for _ in range(int(max_modes)):
+        Rb = B - W @ Z                                            # (2N, K) projected correlations
+        gain = np.full(N, -np.inf)
+        Wp = W[pair]                                              # (N, 2, |S|)
+        Gp = G[pair[:, :, None], pair[:, None, :]] - Wp @ Wp.transpose(0, 2, 1)   # (N, 2, 2)
+        Gp += 1e-12 * np.eye(2)
+        r = Rb[pair]                                              # (N, 2, K)
+        sol = np.linalg.solve(Gp[free], r[free])
+        gain[free] = np.einsum("nik,nik->n", r[free], sol)
+        j = int(np.argmax(gain))
+        if not np.isfinite(gain[j]) or gain[j] <= 0:
+            break
+        chosen.append(j)
+        free[j] = False
+        L = np.linalg.cholesky(Gp[j])                             # 2×2 block of the new factor
+        Wn = np.linalg.solve(L, (G[:, pair[j]] - W @ Wp[j].T).T).T   # (2N, 2)
+        Zn = np.linalg.solve(L, Rb[pair[j]])                      # (2, K)
+        W = np.hstack([W, Wn])
+        Z = np.vstack([Z, Zn])
+    return np.array(chosen, dtype=np.int64)
