@@ -11,6 +11,7 @@ import numpy as np
 
 from physcan.errors import BundleError
 from physcan.bundle import layout
+from physcan.limits import JSONLimitError, loads_json_limited
 
 _UNIT_HINTS = {
     "mm": "lengths are in metres: divide millimetres by 1000",
@@ -45,9 +46,12 @@ def _reject_constant(token: str):
 
 
 def parse_manifest(data: bytes, name: str = layout.MANIFEST) -> dict:
-    """bundle.json bytes → dict; BundleError on invalid UTF-8/JSON or NaN/Infinity."""
+    """bundle.json bytes → dict; BundleError on invalid UTF-8/JSON, NaN/Infinity, or a
+    document over the size or nesting limit (``physcan.limits``)."""
     try:
-        manifest = json.loads(data.decode("utf-8"), parse_constant=_reject_constant)
+        manifest = loads_json_limited(data, parse_constant=_reject_constant)
+    except JSONLimitError as exc:
+        raise BundleError(name, f"(json {exc.field})", exc.value, exc.allowed) from None
     except (UnicodeDecodeError, ValueError) as exc:
         raise BundleError(name, "(json)", str(exc), "a UTF-8 JSON object") from None
     if not isinstance(manifest, dict):

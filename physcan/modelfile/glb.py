@@ -13,6 +13,7 @@ import struct
 import numpy as np
 
 from ..errors import ModelFileError
+from ..limits import JSONLimitError, loads_json_limited
 
 MAGIC = b"glTF"
 CHUNK_JSON = 0x4E4F534A
@@ -81,7 +82,9 @@ def read_glb(f, file: str) -> tuple[dict, int, int]:
         raise ModelFileError(file, "JSON chunk", f"type {json_type:#x}, length {json_len}",
                              f"type {CHUNK_JSON:#x} within the file's {length} bytes")
     try:
-        gltf = json.loads(f.read(json_len).decode("utf-8"))
+        gltf = loads_json_limited(f.read(json_len))
+    except JSONLimitError as e:
+        raise ModelFileError(file, f"JSON chunk {e.field}", e.value, e.allowed) from None
     except (UnicodeDecodeError, json.JSONDecodeError) as e:
         raise ModelFileError(file, "JSON chunk", str(e), "UTF-8 JSON") from None
     if not isinstance(gltf, dict):
