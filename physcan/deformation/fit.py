@@ -1,90 +1,33 @@
 """Estimate the Green's function U from probe and range-flow records (paper §5).
 
 Pipeline: calibrated probes → per probed vertex j, P (m, 3) tractions and Y (m, 3n)
-displacements → FAST-LTS subset shared over all outputs, reweighted
-(``lts.py``) → TSVD per output pattern (``tsvd.py``), with entries far off the fit (flow
-outlier patches) dropped and refitted → reciprocity fill of hidden blocks between measured columns, then Laplace fill of the
-remaining unobserved rows (``laplace.py``) →
-multiresolution inference of odd-vertex columns (``multires.py``). Reads only the bundle.
+displacements → one block column (``column.py``: rank from the tractions, FAST-LTS probe
+selection on the outputs that carry signal, flow outlier entries dropped, per-output
+James–Stein shrinkage from each output's own noise) → reciprocity fill of hidden blocks
+between measured columns, then Laplace fill of the remaining unobserved rows
+(``laplace.py``) → multiresolution inference of odd-vertex columns (``multires.py``). Reads only the bundle.
 """
 from __future__ import annotations
-
 
 import numpy as np
 
 from ..geometry.model import MultiresMesh
+from .column import fit_column
 from .laplace import laplace_fill
-from .lts import lts_subset
 from .measurements import read_probes
 from .model import GreensFunction
 from .multires import infer_odd_columns
-from .tsvd import tsvd_solve
-
-ENTRY_REJECT = 5.0      # robust σ units beyond which a single (probe, output) entry is dropped
-ENTRY_PASSES = 2        # at most this many entries dropped per output
 
 
-def _solve_column(P, Y, sigma_p):
-    """X (3, N) with NaN for outputs observed in fewer than 3 rows, and the rank.
-
-    The rank comes from the fully observed outputs (the identifiability of P does not depend
-    on the output); partially observed outputs reuse it.
-    """
-    N = Y.shape[1]
-    common = np.all(np.isfinite(Y), axis=0)
-    rank = tsvd_solve(P, Y[:, common], sigma_p)[1] if common.any() else None
-    X = np.full((3, N), np.nan)
-    obs = np.isfinite(Y)
-    keys = np.packbits(obs, axis=0).T
-    _, grp = np.unique(keys, axis=0, return_inverse=True)
-    grp = grp.ravel()
-    for g in np.unique(grp):
-        cols = np.flatnonzero(grp == g)
-        rows = np.flatnonzero(obs[:, cols[0]])
-        if len(rows) < 3:
-            continue
-        X[:, cols] = tsvd_solve(P[rows], Y[np.ix_(rows, cols)], sigma_p, rank=rank)[0]
-    return X, 3 if rank is None else rank
-
-
-def fit_block_column(P: np.ndarray, Y: np.ndarray, sigma_p: float, *, seed: int = 0,
-                     noise_floor: float = 0.0, robust: bool = True) -> tuple:
-    """(U_:j)ᵀ as X (3, N) from the m probes of one vertex; NaN where not estimable.
-
-    P (m, 3) Pa, Y (m, N) m (NaN = unobserved), sigma_p Pa: traction noise; noise_floor m: the
-    smallest residual scale used to reject single entries (the flow's own noise), so model
-    error on clean data is not mistaken for outliers. ``robust=False``: plain TSVD least
-    squares over every probe and entry (for comparison).
-
-    Returns X, kept (m,) bool probes, rank, n_entries_rejected.
-    """
-    m = len(P)
-    common = np.all(np.isfinite(Y), axis=0)
-    keep = np.ones(m, dtype=bool)
-    # always LTS: a poor plain fit can hide its outliers (masking); reweighting readmits
-    # every good probe, so clean data loses nothing
-    if robust and m >= 4 and common.any():
-        keep = lts_subset(P, Y[:, common], seed=seed)
-    Pk, Yk = P[keep], Y[keep].copy()
-    X, rank = _solve_column(Pk, Yk, sigma_p)
-    lev = np.einsum("mi,ij,mj->m", Pk, np.linalg.pinv(Pk.T @ Pk), Pk)
-    n_bad = 0
-    for _ in range(ENTRY_PASSES if robust else 0):
-        # deleted residuals: a single wrong entry shows at full size, not shrunk by its leverage
-        D = (Yk - Pk @ np.nan_to_num(X)) / np.maximum(1.0 - lev, 0.05)[:, None]
-        fin = np.isfinite(D) & np.isfinite(X)[0][None]
-        if not fin.any():
-            break
-        scale = max(1.4826 * np.median(np.abs(D[fin])), noise_floor, 1e-300)
-        A = np.where(fin, np.abs(D), 0.0)
-        worst = np.argmax(A, axis=0)
-        cols = np.flatnonzero(A[worst, np.arange(A.shape[1])] > ENTRY_REJECT * scale)
-        if not len(cols):
-            break
-        Yk[worst[cols], cols] = np.nan
-        n_bad += len(cols)
-        X, rank = _solve_column(Pk, Yk, sigma_p)
-    return X, keep, rank, n_bad
+def _tip_noise(samples, c, N):
+    """σ_y (N,) m: NaN (estimate from the flow) except the probed vertex's own output c, whose
+    noise is the tip's: the position scatter plus the force noise carried through the
+    response (errors in variables), the median over the vertex's probes."""
+    sig = np.full(N, np.nan)
+    rel_f = [s.force_noise / np.sqrt(s.n_hold) / max(np.linalg.norm(s.force), 1e-300) for s in samples]
+    tip = [np.hypot(s.tip_noise, r * np.linalg.norm(s.tip)) for s, r in zip(samples, rel_f)]
+    sig[3 * c:3 * c + 3] = float(np.median(tip))
+    return sig
 
 
 def fill_by_reciprocity(U: np.ndarray, have: np.ndarray, areas: np.ndarray) -> int:
@@ -148,28 +91,28 @@ def fit_deformation(bundle, mesh: MultiresMesh, *, progress=None, symmetrize: bo
     report(0.0, "deformation: reading probes and range-flow")
     samples = read_probes(bundle, v.astype(np.float64), f, skip=plan.get("holdout", ()))
     n = len(free)
-    floor = 0.5 * float(bundle.manifest.get("instruments", {}).get("range_flow", {}).get("noise_std", 0.0))
     U = np.full((3 * n, 3 * n), np.nan)
     have = np.zeros(n, dtype=bool)
     by_vertex: dict[int, list] = {}
     for s in samples:
         by_vertex.setdefault(s.vertex, []).append(s)
-    n_spoiled, n_rejected, deficient = 0, 0, []
+    n_spoiled, n_rejected, deficient, trimmed = 0, 0, [], []
     for k, (j, ss) in enumerate(sorted(by_vertex.items())):
         P = np.array([s.force for s in ss]) / areas[j]
         Y = np.stack([s.u[free].reshape(-1) for s in ss])
         sigma_p = float(np.median([s.force_noise / np.sqrt(s.n_hold) for s in ss])) / areas[j]
-        X, keep, rank, rej = fit_block_column(P, Y, sigma_p, seed=j, noise_floor=floor,
-                                              robust=robust)
-        if rank < 3:
-            deficient.append({"vertex": int(j), "rank": int(rank)})
-        n_spoiled += int((~keep).sum())
-        n_rejected += rej
-        U[:, 3 * pos[j]:3 * pos[j] + 3] = X.T
+        col = fit_column(P, Y, sigma_p, _tip_noise(ss, pos[j], 3 * n), seed=j, robust=robust)
+        if col["rank"] < 3:
+            deficient.append({"vertex": int(j), "rank": int(col["rank"])})
+        n_spoiled += int((~col["keep"]).sum())
+        trimmed += [s.probe_id for s, kept in zip(ss, col["keep"]) if not kept]
+        n_rejected += col["rejected"]
+        U[:, 3 * pos[j]:3 * pos[j] + 3] = col["X"].T
         have[pos[j]] = True
         if k % 10 == 0:
             report(0.1 + 0.7 * k / max(len(by_vertex), 1), f"deformation: column {k}/{len(by_vertex)}")
-    diag = {"probes_used": len(samples), "probes_trimmed": n_spoiled, "entries_rejected": n_rejected,
+    diag = {"probes_used": len(samples), "probes_trimmed": n_spoiled, "trimmed_ids": sorted(trimmed),
+            "entries_rejected": n_rejected,
             "rank_deficient": deficient}
     cols = np.flatnonzero(have)
     unobs = np.isnan(U[:, np.repeat(have, 3)]).reshape(n, 3, -1).any(1)   # (n, 3·|have|)

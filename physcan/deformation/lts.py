@@ -25,12 +25,12 @@ def _fit(P, Y, H):
     return np.linalg.pinv(P[H]) @ Y[H]
 
 
-def _resid(P, Y, X, clip2=np.inf):
-    """Per-probe residuals (S, M): Σ_o min(e², clip2), so a probe whose only fault is a
-    local patch of bad outputs costs little, while a spoiled probe (every output wrong) costs
-    a lot."""
-    E = (Y[None] - P[None] @ X) ** 2
-    return np.sum(np.minimum(E, clip2), axis=2)
+def _resid(P, Y, X, clip2=np.inf, w=None):
+    """Per-probe residuals (S, M): Σ_o w_o min(e², clip2), so a probe whose only fault is a
+    local patch of bad outputs costs little, while a spoiled probe (every output wrong, or
+    its strongest outputs) costs a lot."""
+    E = np.minimum((Y[None] - P[None] @ X) ** 2, clip2)
+    return np.sum(E, axis=2) if w is None else E @ w
 
 
 def _clip2(P, Y, X, clip):
@@ -41,7 +41,8 @@ def _clip2(P, Y, X, clip):
 
 
 def lts_subset(P: np.ndarray, Y: np.ndarray, *, h: int | None = None, n_starts: int = 500,
-               seed: int = 0, cutoff: float = 3.0, max_csteps: int = 20, clip: float = 3.0) -> np.ndarray:
+               seed: int = 0, cutoff: float = 3.0, max_csteps: int = 20, clip: float = 3.0,
+               weights=None, scale: float | None = None) -> np.ndarray:
     """Boolean mask (M,) of the probes kept (the reweighted LTS subset).
 
     Parameters
@@ -51,6 +52,8 @@ def lts_subset(P: np.ndarray, Y: np.ndarray, *, h: int | None = None, n_starts: 
     n_starts : random 3-subsets when there are more than this many
     cutoff : reweighting threshold (ratio to the median leverage-corrected residual)
     clip : squared residuals are clipped at (clip · σ)² per output (see ``_resid``)
+    weights : (N,) per-output weights of the objective and of ``reweight``'s vote
+    scale : a known residual scale, passed to ``reweight``
 
     Raises
     ------
@@ -67,6 +70,7 @@ def lts_subset(P: np.ndarray, Y: np.ndarray, *, h: int | None = None, n_starts: 
     if not (np.all(np.isfinite(P)) and np.all(np.isfinite(Y))):
         raise ValueError("P and Y must be finite for LTS")
     h = (M + 4) // 2 if h is None else int(h)
+    w = None if weights is None else np.asarray(weights, dtype=np.float64)
     if comb(M, 3) <= n_starts:
         starts = np.array(list(combinations(range(M), 3)))
     else:
@@ -76,42 +80,51 @@ def lts_subset(P: np.ndarray, Y: np.ndarray, *, h: int | None = None, n_starts: 
     c2 = np.inf
     for _ in range(2):                                            # two C-steps for every start
         c2 = _clip2(P, Y, X, clip)
-        H = np.argsort(_resid(P, Y, X, c2), axis=1)[:, :h]
+        H = np.argsort(_resid(P, Y, X, c2, w), axis=1)[:, :h]
         X = _fit(P, Y, H)
     c2 = _clip2(P, Y, X, clip)
-    obj = np.sort(_resid(P, Y, X, c2), axis=1)[:, :h].sum(1)
+    obj = np.sort(_resid(P, Y, X, c2, w), axis=1)[:, :h].sum(1)
     best = np.argsort(obj)[:10]
     X = X[best]
-    H = np.sort(np.argsort(_resid(P, Y, X, c2), axis=1)[:, :h], axis=1)
+    H = np.sort(np.argsort(_resid(P, Y, X, c2, w), axis=1)[:, :h], axis=1)
     for _ in range(max_csteps):
         X = _fit(P, Y, H)
-        H2 = np.sort(np.argsort(_resid(P, Y, X, c2), axis=1)[:, :h], axis=1)
+        H2 = np.sort(np.argsort(_resid(P, Y, X, c2, w), axis=1)[:, :h], axis=1)
         if np.array_equal(H2, H):
             break
         H = H2
-    r = _resid(P, Y, X, c2)
+    r = _resid(P, Y, X, c2, w)
     k = int(np.argmin(np.sort(r, axis=1)[:, :h].sum(1)))
     keep = np.zeros(M, dtype=bool)
     keep[H[k]] = True
-    return reweight(P, Y, keep, cutoff, c2)
+    return reweight(P, Y, keep, cutoff, c2, weights=weights, scale=scale)
 
 
 def reweight(P: np.ndarray, Y: np.ndarray, keep: np.ndarray, cutoff: float = 3.0,
-             clip2: float = np.inf, max_outlying: float = 0.25) -> np.ndarray:
+             clip2: float = np.inf, max_outlying: float = 0.25, *, weights=None,
+             scale: float | None = None) -> np.ndarray:
     """Probes (M,) bool consistent with the fit on ``keep``.
 
     An output of probe m is outlying if its residual exceeds ``cutoff`` robust σ, scaled by
     √(1 − h_m) inside the subset and √(1 + h_m) outside (h_m the leverage); a probe is
-    spoiled if more than ``max_outlying`` of its outputs are (a local flow patch is not: its
-    entries are dropped one by one later). ``clip2`` is unused here, kept for symmetry.
+    spoiled if more than ``max_outlying`` of its outputs are, each output counted with its
+    ``weights`` (N,) (default 1; ``column.py`` passes the outputs' SNR) — a local flow patch
+    is not: its entries are dropped one by one later. ``scale``: a known residual scale (Y
+    whitened: 1), used as a floor under the robust σ, so noise-free data trims nothing.
+    ``clip2`` is unused here, kept for symmetry.
     """
     X = np.linalg.pinv(P[keep]) @ Y[keep]
     E = Y - P @ X
     G = np.linalg.pinv(P[keep].T @ P[keep])
     lev = np.einsum("mi,ij,mj->m", P, G, P)
-    scale = np.sqrt(np.where(keep, np.maximum(1 - lev, 1e-3), 1 + lev))
-    Z = np.abs(E) / scale[:, None]
-    sigma = 1.4826 * float(np.median(Z[keep]))
+    lev_scale = np.sqrt(np.where(keep, np.maximum(1 - lev, 1e-3), 1 + lev))
+    Z = np.abs(E) / lev_scale[:, None]
+    sigma = max(1.4826 * float(np.median(Z[keep])), 0.0 if scale is None else float(scale))
     if not sigma > 0:
         return keep.copy()
-    return np.mean(Z > cutoff * sigma, axis=1) <= max_outlying
+    if weights is None:
+        return np.mean(Z > cutoff * sigma, axis=1) <= max_outlying
+    # weighted outputs: each output's own robust scale (model error differs per output)
+    sig_o = np.maximum(1.4826 * np.median(Z[keep], axis=0), sigma)
+    w = np.asarray(weights, dtype=np.float64)
+    return (Z > cutoff * sig_o) @ w <= max_outlying * w.sum()

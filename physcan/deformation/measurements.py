@@ -18,7 +18,8 @@ from .flow import FlowMap, build_flow_map, flow_to_vertices
 @dataclass(frozen=True, eq=False)
 class ProbeSample:
     """One probe: vertex id, force (3,) N, tip displacement (3,) m, vertex displacements
-    (V_l, 3) m (NaN = unobserved), rest-force noise std (N), hold sample count."""
+    (V_l, 3) m (NaN = unobserved), rest-force noise std (N), hold sample count, and the tip
+    displacement's own noise std per component (m, from the position samples' scatter)."""
 
     probe_id: int
     vertex: int
@@ -27,6 +28,7 @@ class ProbeSample:
     u: np.ndarray
     force_noise: float
     n_hold: int
+    tip_noise: float = 0.0
 
 
 def _timing(manifest: dict) -> tuple[float, float]:
@@ -64,6 +66,8 @@ def read_probes(bundle, vertices: np.ndarray, faces: np.ndarray, *, skip=(), onl
         force = F[hold, :3].mean(0)
         noise = float(np.mean(F[rest, :3].std(0)))
         tip = pr.position[phold].mean(0) - pr.position[prest].mean(0)
+        tip_noise = float(np.sqrt(np.mean(pr.position[phold].var(0)) / phold.sum()
+                                  + np.mean(pr.position[prest].var(0)) / prest.sum()))
         u = np.full((len(vertices), 3), np.nan)
         if pr.flows:
             starts = np.concatenate([np.asarray(f.start, dtype=np.float64) for f in pr.flows])
@@ -73,5 +77,6 @@ def read_probes(bundle, vertices: np.ndarray, faces: np.ndarray, *, skip=(), onl
                 maps[key] = build_flow_map(vertices, faces, starts)
             u = flow_to_vertices(maps[key], disp)
         u[int(pr.vertex)] = tip
-        out.append(ProbeSample(int(pr.probe_id), int(pr.vertex), force, tip, u, noise, int(hold.sum())))
+        out.append(ProbeSample(int(pr.probe_id), int(pr.vertex), force, tip, u, noise, int(hold.sum()),
+                               tip_noise))
     return out

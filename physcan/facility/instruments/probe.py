@@ -64,7 +64,8 @@ def _unit_fields(obj, mesh, level, verts, system, B, areas, report):
 def plan_probes(mesh: MultiresMesh, *, seed: int = 0, level: int = 1, probe_level: int = 0,
                 repeats: int = 8, holdout_fraction: float = 0.1, depth: float | None = None,
                 half_angle_deg: float = 40.0, spoil_rate: float = 0.05, n_views: int = 2,
-                flow_density: float = 3.0, support_tol: float | None = None) -> dict:
+                flow_density: float = 3.0, support_tol: float | None = None,
+                probe_fraction: float = 1.0) -> dict:
     """Which vertices to poke, in which directions, how deep (JSON-serialisable).
 
     Parameters
@@ -77,6 +78,8 @@ def plan_probes(mesh: MultiresMesh, *, seed: int = 0, level: int = 1, probe_leve
     spoil_rate : probability that a (non-holdout) probe slips or makes bad contact (a plan
         may instead list ``"spoil_ids"``: exactly those probes are spoiled, for benchmarks)
     flow_density : flow features per level-``level`` triangle
+    probe_fraction : fraction in (0, 1] of the probe level's free vertices probed (a random
+        subset; the rest are left to inference, as a rig short of time would)
 
     Raises
     ------
@@ -103,12 +106,20 @@ def plan_probes(mesh: MultiresMesh, *, seed: int = 0, level: int = 1, probe_leve
         raise ValueError(f"depth={depth!r} m; must be > 0")
     ha = np.radians(half_angle_deg)
     targets = np.setdiff1d(np.arange(mesh.level_vertex_counts[probe_level]), fixed)
+    if not 0 < probe_fraction <= 1:
+        raise ValueError(f"probe_fraction={probe_fraction!r}; allowed: (0, 1]")
+    unprobed = np.zeros(0, dtype=np.int64)
+    if probe_fraction < 1:
+        pick = np.sort(rng.choice(len(targets), max(1, int(round(probe_fraction * len(targets)))),
+                              replace=False))
+        unprobed, targets = np.setdiff1d(targets, targets[pick]), targets[pick]
     probes = []
     for j in targets:
         for d in _cone_directions(normals[j], repeats, ha, rng):
             probes.append({"id": len(probes), "vertex": int(j), "direction": d.tolist(), "holdout": False})
     n_hold = int(round(holdout_fraction * len(probes)))
     odd = np.setdiff1d(np.arange(mesh.level_vertex_counts[probe_level], mesh.level_vertex_counts[level]), fixed)
+    odd = np.union1d(odd, unprobed)
     for k in range(n_hold):
         pool = odd if (k % 2 == 0 and len(odd)) else targets
         j = int(pool[rng.integers(len(pool))])

@@ -1,16 +1,17 @@
-"""Ground-truth objects by name ("tiger", "pot", "block") or by mesh file path."""
+"""Ground-truth objects by name ("tiger", "pot", "block", "foam_block") or by mesh file path."""
 from __future__ import annotations
 
 import dataclasses
 from pathlib import Path
 
 from physcan.facility.objects.block import make_block
+from physcan.facility.objects.foam_block import make_foam_block
 from physcan.facility.objects.pot import make_pot
 from physcan.facility.objects.tiger import make_tiger
 from physcan.facility.objects.user_mesh import SUFFIXES, load_user_object
 from physcan.facility.objects.virtual_object import VirtualObject
 
-OBJECTS = {"tiger": make_tiger, "pot": make_pot, "block": make_block}
+OBJECTS = {"tiger": make_tiger, "pot": make_pot, "block": make_block, "foam_block": make_foam_block}
 
 
 def get_object(name_or_path, material=None, **params) -> VirtualObject:

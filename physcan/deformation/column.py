@@ -1,0 +1,175 @@
+"""One block column of U from the probes of one vertex (paper §5, "Estimation").
+
+The m probes of vertex j give P (m, 3) tractions (Pa) and Y (m, N) displacements (m) of N
+outputs (3 per free vertex; the probed vertex's own output is the probe tip, the others
+range flow). The column X (3, N) solves P X ≈ Y. Four steps, each decided on what carries
+information about that step and nothing else:
+
+1. **Rank from the tractions.** Which directions of the column are identifiable is a
+   property of P alone: a singular value of P counts if it exceeds ``tau`` times the
+   spectral size of the traction noise, σ_p (√m + √3). (The earlier discrepancy test pooled
+   the residuals of every output; on an object with a local response most outputs are
+   far-field noise, and it kept rank 0 or 1 for well-measured self blocks: on the foam pad
+   self-block error 0.61 against the oracle's 0.011.)
+2. **Robust probe selection on the outputs that carry signal.** Outputs are whitened by
+   their own noise; only those whose RMS over the probes exceeds ``SIGNAL_SNR`` noise units
+   take part (the tip and the near field when the response is local, most outputs when it
+   is global). FAST-LTS (``lts.py``) runs on them, and its reweighting calls a probe spoiled
+   when the SNR-weighted share of its outlying outputs exceeds one quarter, so a flow patch
+   over a few weak outputs does not, and a wrong tip or near field does.
+3. **Single bad entries** (flow outlier patches) are dropped by their whitened deleted
+   residual (beyond ``ENTRY_REJECT`` σ), at most ``ENTRY_PASSES`` per output.
+4. **Per-output noise and shrinkage.** Each output's noise σ_o is its own residual
+   variance (m − k degrees of freedom) pooled with the vertex's robust flow-noise level
+   (``PRIOR_DOF`` pseudo-observations). Each output vertex's 3 × k coefficients are then
+   shrunk by the positive-part James–Stein factor max(0, 1 − (d − 2)/T), T the fitted signal
+   energy in its own noise units and d = 3k (James & Stein 1961; Efron & Morris 1973). A
+   self block a hundred noise units strong keeps factor ≈ 1, whatever the far field does;
+   far-field outputs at the noise level go to (near) zero instead of adding noise.
+   ``shrink="hard"`` (keep or zero at the χ²_d 99 % point) and ``"none"`` are kept for the
+   benchmark; James–Stein measured best on whole columns (``benchmarks/deformation_fit``).
+"""
+from __future__ import annotations
+
+import numpy as np
+from scipy.stats import chi2
+
+from .lts import lts_subset
+from .tsvd import tsvd_solve
+
+SIGNAL_SNR = 3.0        # outputs at least this many noise units (RMS over probes) select probes
+MAX_SIGNAL = 300        # the strongest outputs used for probe selection, at most (speed)
+ENTRY_REJECT = 5.0      # whitened deleted residual beyond which one entry is dropped
+ENTRY_PASSES = 2        # at most this many entries dropped per output
+PRIOR_DOF = 10.0        # pseudo-observations of the pooled flow noise in each output's σ
+NOISE_FLOOR = 1e-6      # relative to the column's largest displacement: float32 resolution
+
+
+def traction_rank(P: np.ndarray, sigma_p: float, tau: float = 3.0) -> int:
+    """Identifiable directions k ∈ {0…3} of P (m, 3) Pa against traction noise σ_p (Pa)."""
+    s = np.linalg.svd(np.asarray(P, dtype=np.float64), compute_uv=False)
+    return int(np.sum(s > tau * float(sigma_p) * (np.sqrt(len(P)) + np.sqrt(3)) + 1e-300))
+
+
+def _solve(P, Y, sigma_p, rank):
+    """X (3, N) per observation pattern at ``rank``; NaN for outputs seen in < 3 probes."""
+    X = np.full((3, Y.shape[1]), np.nan)
+    obs = np.isfinite(Y)
+    keys = np.packbits(obs, axis=0).T
+    _, grp = np.unique(keys, axis=0, return_inverse=True)
+    grp = grp.ravel()
+    for g in np.unique(grp):
+        cols = np.flatnonzero(grp == g)
+        rows = np.flatnonzero(obs[:, cols[0]])
+        if len(rows) >= 3:
+            X[:, cols] = tsvd_solve(P[rows], Y[np.ix_(rows, cols)], sigma_p, rank=rank)[0]
+    return X
+
+
+def _pooled_scale(P, Y, sigma_y):
+    """σ (N,) m: ``sigma_y`` where given, else the robust scale of this vertex's plain
+    least-squares residuals over every output without a given noise (leverage corrected)."""
+    sig = np.array(sigma_y, dtype=np.float64)
+    unknown = ~np.isfinite(sig)
+    common = np.all(np.isfinite(Y), axis=0) & unknown
+    if unknown.any():
+        s0 = np.nan
+        if common.sum() and len(P) > 3:
+            E = Y[:, common] - P @ np.linalg.lstsq(P, Y[:, common], rcond=None)[0]
+            s0 = 1.4826 * float(np.median(np.abs(E))) * np.sqrt(len(P) / (len(P) - 3))
+        sig[unknown] = s0 if np.isfinite(s0) else np.nanmedian(np.abs(Y))
+    return sig
+
+
+def select_probes(P, Y, sigma, *, seed=0):
+    """Kept probes (m,) bool: LTS on the whitened outputs that carry signal (step 2)."""
+    common = np.flatnonzero(np.all(np.isfinite(Y), axis=0))
+    if len(P) < 4 or not len(common):
+        return np.ones(len(P), dtype=bool)
+    Z = Y[:, common] / sigma[common]
+    snr = np.sqrt(np.median(Z * Z, axis=0))
+    order = np.argsort(-snr)
+    sel = order[: max(3, min(MAX_SIGNAL, int(np.sum(snr > SIGNAL_SNR))))]
+    return lts_subset(P, Z[:, sel], seed=seed, weights=snr[sel] ** 2, scale=1.0)
+
+
+def _reject_entries(P, Y, X, sigma, rank, sigma_p):
+    """Drop single entries far off the fit (step 3), in place; returns (X, n dropped)."""
+    lev = np.einsum("mi,ij,mj->m", P, np.linalg.pinv(P.T @ P), P)
+    n_bad = 0
+    for _ in range(ENTRY_PASSES):
+        D = (Y - P @ np.nan_to_num(X)) / np.maximum(1.0 - lev, 0.05)[:, None] / sigma
+        fin = np.isfinite(D) & np.isfinite(X)[0][None]
+        if not fin.any():
+            break
+        scale = max(1.4826 * float(np.median(np.abs(D[fin]))), 1.0)
+        A = np.where(fin, np.abs(D), 0.0)
+        worst = np.argmax(A, axis=0)
+        cols = np.flatnonzero(A[worst, np.arange(A.shape[1])] > ENTRY_REJECT * scale)
+        if not len(cols):
+            break
+        Y[worst[cols], cols] = np.nan
+        n_bad += len(cols)
+        X = _solve(P, Y, sigma_p, rank)
+    return X, n_bad
+
+
+def _output_noise(P, Y, X, prior, rank):
+    """σ_o (N,) m: each output's residual variance pooled with its prior (step 4)."""
+    E = np.where(np.isfinite(Y), Y - P @ np.nan_to_num(X), 0.0)
+    dof = np.maximum(np.isfinite(Y).sum(0) - rank, 0)
+    return np.sqrt((np.sum(E * E, axis=0) + PRIOR_DOF * prior ** 2) / (dof + PRIOR_DOF))
+
+
+def shrink_blocks(P, Y, X, sigma, rank, groups, method="js"):
+    """X (3, N) with each output group's coefficients shrunk by its own SNR (step 4)."""
+    if method == "none" or rank == 0:
+        return X
+    obs = np.isfinite(Y)
+    F = np.where(obs, P @ np.nan_to_num(X), 0.0)
+    T = np.bincount(groups, weights=np.sum(F * F, axis=0) / sigma ** 2)
+    d = rank * np.bincount(groups)
+    if method == "js":
+        factor = np.maximum(0.0, 1.0 - np.maximum(d - 2, 0) / np.maximum(T, 1e-300))
+    elif method == "hard":
+        factor = (T > chi2.ppf(0.99, np.maximum(d, 1))).astype(np.float64)
+    else:
+        raise ValueError(f"shrink={method!r}; allowed: 'js', 'hard' or 'none'")
+    return X * factor[groups][None]
+
+
+def fit_column(P: np.ndarray, Y: np.ndarray, sigma_p: float, sigma_y=None, *, seed: int = 0,
+               robust: bool = True, shrink: str = "js", groups=None) -> dict:
+    """The block column X (3, N) of one probed vertex and how it was found.
+
+    Parameters
+    ----------
+    P : (m, 3) Pa, tractions of the probes of one vertex
+    Y : (m, N) m, displacements of the N outputs (NaN = unobserved)
+    sigma_p : Pa, traction noise per component of one probe
+    sigma_y : (N,) m, known noise per output (NaN = estimate from the data), e.g. the tip
+    robust : probe selection and entry rejection (False: least squares over everything)
+    shrink : "js", "hard" or "none" (see module docstring)
+    groups : (N,) int, output → output vertex (default o // 3), the unit of shrinkage
+
+    Returns
+    -------
+    dict with ``X`` (3, N) (NaN where not estimable), ``keep`` (m,) bool, ``rank``,
+    ``rejected`` (entries dropped) and ``sigma`` (N,) m (each output's noise).
+    """
+    P = np.asarray(P, dtype=np.float64)
+    Y = np.array(Y, dtype=np.float64)
+    N = Y.shape[1]
+    groups = np.arange(N) // 3 if groups is None else np.asarray(groups, dtype=np.int64)
+    rank = traction_rank(P, sigma_p)
+    prior = _pooled_scale(P, Y, np.full(N, np.nan) if sigma_y is None else sigma_y)
+    prior = np.maximum(prior, NOISE_FLOOR * max(float(np.nanmax(np.abs(Y), initial=0.0)), 1e-300))
+    keep = select_probes(P, Y, prior, seed=seed) if robust else np.ones(len(P), dtype=bool)
+    Pk, Yk = P[keep], Y[keep]
+    X = _solve(Pk, Yk, sigma_p, rank)
+    n_bad = 0
+    if robust:
+        X, n_bad = _reject_entries(Pk, Yk, X, prior, rank, sigma_p)
+    sigma = _output_noise(Pk, Yk, X, prior, rank)
+    X = shrink_blocks(Pk, Yk, X, sigma, rank, groups, shrink)
+    return {"X": X, "keep": keep, "rank": rank, "rejected": n_bad, "sigma": sigma}
