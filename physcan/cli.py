@@ -262,7 +262,10 @@ def render(model: Path = typer.Argument(..., help="behavior model (.glb) with so
                 y = render_scrape_wav(m, scrape, out, normal_force=normal_force, fs=fs)
     except (PhyscanError, ValueError, OSError) as err:
         _fail(err)
-    typer.echo(f"wrote {out}: {len(y) / fs:.2f} s, peak {float(abs(y).max()):.3g} Pa")
+    from .sound.wav import PEAK_DBFS
+    peak = float(abs(y).max())
+    typer.echo(f"wrote {out}: {len(y) / fs:.2f} s, peak {peak:.3g} Pa; normalised: the peak sits at {PEAK_DBFS:g} dBFS "
+               f"(full scale = {peak / 10 ** (PEAK_DBFS / 20) if peak > 0 else 1.0:.4g} Pa, recorded in the WAV's comment)")
     if play:
         from .sound.playback import play as play_samples
         try:

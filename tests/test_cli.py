@@ -87,6 +87,7 @@ def test_render_impact_writes_a_wav_that_rings_at_the_model_frequencies(sound_on
     result = runner.invoke(app, ["render", str(sound_only_model), "--impact", "2", "--out", str(out)])
     assert result.exit_code == 0, result.output
     x, fs, gain = read_rendered_wav(out)
+    assert "normalised" in result.output and f"full scale = {gain:.4g} Pa" in result.output
     spectrum = np.abs(np.fft.rfft(x * gain))
     peak_hz = np.fft.rfftfreq(len(x), 1 / fs)[np.argmax(spectrum)]
     assert min(abs(peak_hz - 440.0), abs(peak_hz - 1250.0)) < 2.0
@@ -126,3 +127,15 @@ def test_render_wavetable_scrape_and_play_without_a_device(sound_only_model, tmp
     bad = runner.invoke(app, ["render", str(sound_only_model), "--impact", "2", "--wavetable", str(table),
                               "--out", str(tmp_path / "y.wav")])
     assert bad.exit_code == 2 and "--scrape" in bad.output and not (tmp_path / "y.wav").exists()
+
+
+def test_scan_of_a_millimetre_mesh_asks_for_units_or_size(tmp_path):
+    import trimesh
+    path = tmp_path / "cup.stl"
+    trimesh.creation.icosphere(2, radius=60.0).export(path)        # 12 cm, in mm
+    result = runner.invoke(app, ["scan", str(path), "--out", str(tmp_path / "o")])
+    assert result.exit_code == 2
+    assert "longest side 120" in result.output and "--units" in result.output and "--size" in result.output
+    result = runner.invoke(app, ["scan", "tiger", "--units", "mm", "--out", str(tmp_path / "o")])
+    assert result.exit_code == 2 and "apply to a mesh file" in result.output
+    assert "--units" in runner.invoke(app, ["scan", "--help"]).output
