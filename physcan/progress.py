@@ -35,3 +35,37 @@ def rich_progress(enabled: bool = True) -> Iterator[Callable[[str], Progress]]:
                 bar.update(task, completed=min(max(float(fraction), 0.0), 1.0), note=message)
             return report
         yield stage
+
+
+@contextmanager
+def line_progress(stream=None) -> Iterator[Callable[[str], Progress]]:
+    """Yield ``stage(name) -> progress`` that writes plain lines (no terminal needed, e.g. output
+    redirected to a log): one when a stage starts reporting, one at each further quarter
+    done, and one when it is done, each with the stage's latest message and elapsed seconds."""
+    import sys
+    import time
+    out = stream or sys.stdout
+    t0 = time.perf_counter()
+
+    def stage(name: str) -> Progress:
+        state = {"step": -1}
+
+        def report(fraction: float, message: str = "") -> None:
+            step = int(4 * min(max(float(fraction), 0.0), 1.0))
+            if step <= state["step"]:
+                return
+            state["step"] = step
+            note = f" — {message}" if message else ""
+            print(f"[{time.perf_counter() - t0:7.1f} s] {name}: {25 * step:3d} %{note}", file=out, flush=True)
+        return report
+    yield stage
+
+
+def stage_progress(enabled: bool = True, stream=None):
+    """``rich_progress`` when standard output is a terminal, ``line_progress`` to it otherwise;
+    nothing if not ``enabled``."""
+    import sys
+    out = stream or sys.stdout
+    if enabled and not (hasattr(out, "isatty") and out.isatty()):
+        return line_progress(out)
+    return rich_progress(enabled)

@@ -1,7 +1,8 @@
 """Sampled distances between two surfaces, for tests and benchmarks.
 
 Points are sampled uniformly by area on each surface (trimesh, seeded) and their exact
-closest points found on the other (``trimesh.proximity.closest_point``); the statistics
+closest points found on the other (libigl's AABB tree through ``gpytoolbox.squared_distance``,
+much faster than trimesh's on large meshes); the statistics
 are taken over both directions together, so the measure is symmetric.
 """
 from __future__ import annotations
@@ -57,8 +58,8 @@ def surface_distance(
     seeds = rng.integers(0, 2**31 - 1, size=2)
     pa, _ = trimesh.sample.sample_surface(a, int(samples), seed=int(seeds[0]))
     pb, fb = trimesh.sample.sample_surface(b, int(samples), seed=int(seeds[1]))
-    _, da, _ = trimesh.proximity.closest_point(b, pa)
-    _, db, _ = trimesh.proximity.closest_point(a, pb)
+    da = _distance_to(pa, b)
+    db = _distance_to(pb, a)
     d = np.concatenate([da, db])
     out = {
         "rms_m": float(np.sqrt(np.mean(d**2))),
@@ -68,6 +69,15 @@ def surface_distance(
     if per_point:
         out.update(points=(pa, pb), reference_faces=fb, distances=(da, db))
     return out
+
+
+def _distance_to(points: np.ndarray, mesh: trimesh.Trimesh) -> np.ndarray:
+    """(P,) exact distance, m, from each point (P, 3) to the nearest point of ``mesh``."""
+    import gpytoolbox
+    d2, _, _ = gpytoolbox.squared_distance(np.asarray(points, dtype=np.float64),
+                                           np.asarray(mesh.vertices, dtype=np.float64),
+                                           np.asarray(mesh.faces, dtype=np.int32), use_cpp=True)
+    return np.sqrt(np.maximum(d2, 0.0))
 
 
 def _mesh(v, f, name) -> trimesh.Trimesh:

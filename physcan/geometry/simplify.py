@@ -16,6 +16,7 @@ import manifold3d
 import numpy as np
 import trimesh
 
+from physcan.geometry.fans import has_non_manifold_vertex
 from physcan.geometry.subdivide import unique_edges
 
 # Tried in order until one result is a valid closed manifold: (agg, target scale).
@@ -115,8 +116,9 @@ def clean_surface(vertices: np.ndarray, faces: np.ndarray, keep_largest: bool = 
 
 
 def is_closed_manifold(vertices: np.ndarray, faces: np.ndarray) -> bool:
-    """True for a watertight, winding-consistent oriented 2-manifold (trimesh and manifold3d agree)."""
-    if len(faces) == 0:
+    """True for a watertight, winding-consistent oriented 2-manifold (trimesh and manifold3d
+    agree, and one fan of faces around every vertex, which neither checks: ``geometry.fans``)."""
+    if len(faces) == 0 or has_non_manifold_vertex(faces):
         return False
     tm = trimesh.Trimesh(vertices, faces, process=False, validate=False)
     if not (tm.is_watertight and tm.is_winding_consistent):

@@ -16,7 +16,8 @@ OBJECTS = {"tiger": make_tiger, "pot": make_pot, "block": make_block, "foam_bloc
 
 def get_object(name_or_path, material=None, **params) -> VirtualObject:
     """The named built-in object (``params`` go to its maker, e.g. ``resolution``), or a user
-    mesh file loaded with ``material`` (default "plastic"). Deterministic.
+    mesh file loaded with ``material`` (default "plastic"; ``params`` go to
+    ``load_user_object``, e.g. ``units``, ``size``, ``progress``). Deterministic.
 
     Raises
     ------
@@ -33,7 +34,7 @@ def get_object(name_or_path, material=None, **params) -> VirtualObject:
             params["material"] = material
         return dataclasses.replace(OBJECTS[key](**params), recipe={"object": key, "params": dict(params)})
     if Path(key).suffix.lower() in SUFFIXES:
-        return load_user_object(key, "plastic" if material is None else material)
+        return load_user_object(key, "plastic" if material is None else material, **params)
     raise ValueError(f"unknown object {key!r}; allowed: {', '.join(OBJECTS)} or a mesh file "
                      f"path ending in {', '.join(SUFFIXES)}")
 

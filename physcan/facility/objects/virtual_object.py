@@ -50,6 +50,9 @@ class VirtualObject:
     recipe : dict or None, how to rebuild this object (``{"object": name, "params": {...}}``
         for a built-in, set by ``get_object``); recorded in a virtual scan's manifest so a
         report can grade the model against the truth. Estimators never read it.
+    preparation : dict or None, what was done to a user's mesh to make it this truth (scale,
+        repair counts and Hausdorff distances, truth and FEM sizes; ``user_mesh``); recorded
+        in a scan's manifest and the model's provenance
     """
 
     name: str
@@ -66,3 +69,4 @@ class VirtualObject:
     maps: SurfaceMaps
     material: str
     recipe: dict | None = None
+    preparation: dict | None = None

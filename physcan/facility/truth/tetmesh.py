@@ -230,7 +230,7 @@ def _interior_lattice(v, f, h) -> np.ndarray:
                          0.5 * (t[:, 2] + t[:, 0])])
     d, _ = cKDTree(samples).query(pts)
     pts = pts[d > 0.5 * h]
-    return pts[points_inside(v, f, pts)]
+    return pts[points_inside(v, f, pts)] if len(pts) else pts
 
 
 def _classify(nodes, tets, v, f) -> np.ndarray:

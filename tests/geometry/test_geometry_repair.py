@@ -1,0 +1,138 @@
+"""Repair of broken surfaces: each defect a raw scan has, on a sphere whose truth is known."""
+import numpy as np
+import pytest
+import trimesh
+
+from physcan.geometry.measure import enclosed_volume
+from physcan.geometry.repair import repair_surface, split_non_manifold_vertices
+from physcan.geometry.simplify import is_closed_manifold
+
+R = 0.05
+#: A repaired closed-input surface must stay within this fraction of the bounding-box
+#: diagonal of the input (the issue's goal: 1 %).
+HAUSDORFF_GOAL = 0.01
+
+
+@pytest.fixture(scope="module")
+def sphere():
+    s = trimesh.creation.icosphere(3, radius=R)
+    return np.array(s.vertices), np.array(s.faces)
+
+
+def _ok(v, f, rel=0.01):
+    """A closed manifold enclosing the icosphere's volume (to ``rel``)."""
+    assert is_closed_manifold(v, f)
+    s = trimesh.creation.icosphere(3, radius=R)
+    assert enclosed_volume(v, f) == pytest.approx(s.volume, rel=rel)
+
+
+def test_closed_manifold_is_left_alone(sphere):
+    v, f, r = repair_surface(*sphere)
+    assert r.method == "none" and r.changes() == [] and len(f) == len(sphere[1])
+
+
+def test_holes_are_filled(sphere):
+    v, f = sphere
+    # two holes: the fans of faces around the top and the bottom vertex
+    poles = [int(np.argmax(v[:, 2])), int(np.argmin(v[:, 2]))]
+    fan = np.isin(f, poles).any(axis=1)
+    rv, rf, r = repair_surface(v, f[~fan])
+    _ok(rv, rf)
+    assert r.holes_filled == 2 and r.method == "patched"
+    # the cap's points are at most the hole's radius from the input's rim
+    ring = v[np.setdiff1d(np.unique(f[fan & np.isin(f, poles[0]).any(axis=1)]), poles)]
+    radius = np.linalg.norm(ring[:, :2], axis=1).max()
+    assert 0.5 * radius < r.hausdorff_m <= radius
+
+
+def test_flipped_faces_are_reoriented_outward(sphere):
+    v, f = sphere
+    g = f.copy()
+    g[::5] = g[::5, ::-1]
+    rv, rf, r = repair_surface(v, g)
+    _ok(rv, rf, rel=1e-9)
+    assert r.flipped_faces == len(g[::5])
+    rv, rf, r = repair_surface(v, f[:, ::-1])        # all inside out
+    assert enclosed_volume(rv, rf) > 0 and r.flipped_faces == len(f)
+
+
+def test_duplicate_faces_and_vertices_are_dropped(sphere):
+    v, f = sphere
+    # a second copy of every vertex used by the last 100 faces, and 40 repeated faces
+    vv = np.vstack([v, v])
+    ff = np.vstack([f[:-100], f[-100:] + len(v), f[:30], f[40:50, ::-1]])
+    rv, rf, r = repair_surface(vv, ff)
+    _ok(rv, rf, rel=1e-9)
+    assert r.duplicate_faces == 40 and r.merged_vertices >= 1
+    assert r.hausdorff_fraction < 1e-9
+
+
+def test_stray_sheet_is_dropped_even_when_wider(sphere):
+    v, f = sphere
+    sheet = trimesh.creation.box((0.3, 0.3, 1e-4))        # wider than the sphere
+    sheet.apply_translation((0, 0, 0.2))
+    top = sheet.triangles_center[:, 2] > 0.2
+    sf = np.asarray(sheet.faces)[top] + len(v)
+    rv, rf, r = repair_surface(np.vstack([v, sheet.vertices]), np.vstack([f, sf]))
+    _ok(rv, rf, rel=1e-9)
+    assert r.dropped_parts == 1 and r.dropped_faces == len(sf)
+
+
+def test_sheet_glued_along_an_edge_is_cut_off(sphere):
+    v, f = sphere
+    a, b = f[0, 0], f[0, 1]
+    fin = np.array([[a, b, len(v)]])                    # a fin: a third face on edge a–b
+    tip = (v[a] + v[b]) / 2 * 1.5
+    rv, rf, r = repair_surface(np.vstack([v, tip]), np.vstack([f, fin]))
+    _ok(rv, rf, rel=1e-9)
+    assert r.non_manifold_faces == 1
+
+
+def test_one_non_manifold_vertex_is_split(sphere):
+    # two spheres touching at one shared vertex pass trimesh's watertight check
+    v, f = sphere
+    top = int(np.argmax(v[:, 2]))
+    w = v.copy()
+    w[:, 2] = 2 * v[top, 2] - v[:, 2]
+    m = trimesh.Trimesh(np.vstack([v, w]), np.vstack([f, f[:, ::-1] + len(v)]))   # merges
+    assert m.is_watertight and not is_closed_manifold(m.vertices, m.faces)
+    rv, rf, r = repair_surface(m.vertices, m.faces)
+    _ok(rv, rf, rel=1e-9)
+    assert r.split_vertices == 1 and r.dropped_parts == 1
+
+
+def test_split_non_manifold_vertices_keeps_a_manifold(sphere):
+    v, f = sphere
+    nv, nf, n = split_non_manifold_vertices(v, f)
+    assert n == 0 and len(nv) == len(v) and np.array_equal(nv[nf], v[f])
+
+
+def test_overlapping_solids_become_their_union(sphere):
+    v, f = sphere
+    w = v + (0.05, 0, 0)
+    rv, rf, r = repair_surface(np.vstack([v, w]), np.vstack([f, f + len(v)]))
+    assert r.method == "winding-number" and is_closed_manifold(rv, rf)
+    # union of two spheres of radius R at distance R: 2·V − lens; lens = 5πR³/12
+    union = 2 * 4 / 3 * np.pi * R ** 3 - 5 * np.pi * R ** 3 / 12
+    assert enclosed_volume(rv, rf) == pytest.approx(union, rel=0.05)
+
+
+def test_single_open_sheet_is_refused():
+    g = trimesh.creation.box((0.1, 0.1, 0.0))
+    flat = trimesh.Trimesh(*trimesh.remesh.subdivide(g.vertices, g.faces[g.face_normals[:, 2] > 0.5]))
+    with pytest.raises(ValueError, match="sheet.*encloses no volume|encloses no volume"):
+        repair_surface(flat.vertices, flat.faces, name="sheet.ply")
+
+
+def test_point_cloud_gets_its_own_message():
+    with pytest.raises(ValueError, match="cloud.ply: no faces.*point cloud"):
+        repair_surface(np.random.default_rng(0).normal(size=(50, 3)), np.zeros((0, 3), int),
+                       name="cloud.ply")
+
+
+def test_summary_names_changes_and_hausdorff(sphere):
+    v, f = sphere
+    _, _, r = repair_surface(v, f[3:])
+    text = r.summary()
+    assert "holes filled" in text and "Hausdorff" in text and "mm" in text
+    assert r.as_dict()["input_faces"] == len(f) - 3
