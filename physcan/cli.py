@@ -59,6 +59,7 @@ def scan(obj: str = typer.Argument(..., metavar="OBJECT", help="tiger, pot, bloc
          texture: bool = typer.Option(True, "--texture/--no-texture", help="pack the texture atlas from the colour images (reconstructed geometry)"),
          units: Optional[str] = typer.Option(None, "--units", help="length unit of a mesh file: mm, cm, m or in (files carry none)"),
          size: Optional[str] = typer.Option(None, "--size", help="scale a mesh file to this longest side, e.g. 15cm, 0.2m, 6in"),
+         allow_partial: bool = typer.Option(False, "--allow-partial", help="exit 0 even when a modality came out partial, unusable or degenerate"),
          as_json: bool = typer.Option(False, "--json", help="print a JSON summary instead of progress bars")):
     """Plan, acquire on the virtual facility, estimate, and write OBJECT.glb plus its scan bundle.
 
@@ -68,6 +69,10 @@ def scan(obj: str = typer.Argument(..., metavar="OBJECT", help="tiger, pot, bloc
     (≤ 3,000 surface vertices, ~9,000 FEM nodes) whatever its triangle count. Budget: up to
     1 M triangles in ≤ 5 min and ≤ 4 GB on 2 cores (benchmarks/user_meshes). Without a
     terminal, progress is one line per stage.
+
+    Exit status: 0 a whole model; 2 bad input (nothing written); 3 written, but a modality
+    came out partial, unusable or degenerate (a Green's function of zeros, no modes in band;
+    each named with its reason and what to change), unless --allow-partial.
     """
     from .facility.objects.registry import get_object
     from .modelfile.summary import format_summary, summarize_model
@@ -84,16 +89,22 @@ def scan(obj: str = typer.Argument(..., metavar="OBJECT", help="tiger, pot, bloc
                                  stage=stage)
     except (PhyscanError, ValueError, OSError) as err:
         _fail(err)
+    from .facility.outcome import degenerate_modalities, merge_into_status
+    from .fit_status import fit_status, format_status
     summary = summarize_model(result.model)
+    status = merge_into_status(fit_status(result.model), degenerate_modalities(result.model, target))
     if as_json:
         _print_json({"model": str(result.model_path), "bundle": str(result.bundle_path),
-                     "seconds": result.seconds, "summary": summary})
+                     "seconds": result.seconds, "summary": summary, "fit_status": status,
+                     "preparation": target.preparation})
     else:
-        typer.echo(format_summary(summary))
+        typer.echo(format_summary(summary) + f"\n{format_status(status)}")
         if target.preparation:
             typer.echo(target.preparation["repair_summary"])
         typer.echo(f"\nwrote {result.model_path} and {Path(out) / result.bundle_path.name}/ "
                    f"(acquire {result.seconds['acquire']} s, fit {result.seconds['fit']} s)")
+    if status["degraded"] and not allow_partial:
+        raise typer.Exit(code=status["exit_code"])
 
 
 @app.command()

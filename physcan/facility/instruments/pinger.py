@@ -103,8 +103,8 @@ def acquire_pings(obj: VirtualObject, mesh: MultiresMesh, plan: dict, *, seed: i
     truth = true_modal_model(obj, mesh, verts, f_max=min(opts["f_max"], 0.45 * fs),
                              max_modes=opts["max_modes"], boundary=opts["boundary"], sample_rate=fs)
     if len(truth.frequencies) == 0:
-        raise ValueError(f"object {obj.name!r} has no vibration modes below "
-                         f"{opts['f_max']} Hz; nothing to ping (try boundary='free' or a larger object)")
+        from physcan.facility.outcome import no_modes_message
+        raise ValueError(no_modes_message(obj, min(opts["f_max"], 0.45 * fs), opts["boundary"]))
     rng = np.random.default_rng(seed)
     R = int(plan["repeats"])
     n_samp = int(round(opts["duration_s"] * fs))
