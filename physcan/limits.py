@@ -12,7 +12,7 @@ environment variable            default         what it bounds
 ==============================  ==============  ==================================================
 ``PHYSCAN_JSON_MAX_BYTES``      64 MiB          a JSON document (bundle.json, a model's JSON chunk)
 ``PHYSCAN_JSON_MAX_DEPTH``      64              nesting of arrays and objects in a JSON document
-``PHYSCAN_ZIP_MAX_ENTRY_BYTES`` 2 GiB − 1       one zip member's uncompressed size
+``PHYSCAN_ZIP_MAX_ENTRY_BYTES`` 1 GiB           one zip member's uncompressed size
 ``PHYSCAN_ZIP_MAX_TOTAL_BYTES`` 4 GiB           the sum of a zip's uncompressed sizes
 ``PHYSCAN_ZIP_MAX_RATIO``       200             uncompressed/compressed size of a member over 1 MiB
 ``PHYSCAN_ZIP_MAX_ENTRIES``     100000          members in one zip
@@ -73,7 +73,7 @@ class ZipLimits:
     max_entries : int, members in the archive
     """
 
-    max_entry_bytes: int = 2 * GiB - 1
+    max_entry_bytes: int = GiB
     max_total_bytes: int = 4 * GiB
     max_ratio: float = 200.0
     ratio_floor_bytes: int = MiB

@@ -2,14 +2,61 @@
 
 A zip may hold the bundle at its root or inside one top-level folder. Names are
 bundle-relative POSIX paths. Nothing here writes to disk.
+
+A zip's central directory is checked before any member is read (``check_zip_members``):
+member count, each member's uncompressed size, the total, the compression ratio
+(``physcan.limits.ZipLimits``, configurable through ``PHYSCAN_ZIP_*``), and no symbolic
+links. A member whose data does not match its declared size or CRC is a BundleError, never
+more than the declared size in memory. In a bundle directory, a file that resolves (through
+a symbolic link) outside the directory is refused.
 """
 from __future__ import annotations
 
+import stat
 import zipfile
+import zlib
 from pathlib import Path, PurePosixPath
 
 from physcan.errors import BundleError
 from physcan.bundle import layout
+from physcan.limits import ZipLimits, zip_limits
+
+
+def check_zip_members(path, infos, limits: ZipLimits | None = None) -> int:
+    """Check a zip's members (``zipfile.ZipInfo`` list) against ``limits``; their total
+    uncompressed size in bytes.
+
+    Raises
+    ------
+    BundleError
+        Naming the zip, the member and the limit (with its environment variable) for too
+        many members, a member or a total over the size limit, a member over the ratio
+        limit (a zip bomb), or a symbolic-link member.
+    """
+    limits = limits or zip_limits()
+    file = str(path)
+    if len(infos) > limits.max_entries:
+        raise BundleError(file, "(zip members)", len(infos),
+                          f"≤ {limits.max_entries} members (PHYSCAN_ZIP_MAX_ENTRIES)")
+    total = 0
+    for info in infos:
+        if info.create_system == 3 and stat.S_ISLNK(info.external_attr >> 16):
+            raise BundleError(file, "(member)", info.filename, "regular files and folders",
+                              "symbolic links are refused: zip the files themselves (no zip -y)")
+        size = info.file_size
+        if size > limits.max_entry_bytes:
+            raise BundleError(file, f"(member {info.filename}) uncompressed size", f"{size} bytes",
+                              f"≤ {limits.max_entry_bytes} bytes (PHYSCAN_ZIP_MAX_ENTRY_BYTES)")
+        ratio = size / max(info.compress_size, 1)
+        if size > limits.ratio_floor_bytes and ratio > limits.max_ratio:
+            raise BundleError(file, f"(member {info.filename}) compression ratio", f"{ratio:.0f}",
+                              f"≤ {limits.max_ratio:g} for members over {limits.ratio_floor_bytes} bytes "
+                              "(PHYSCAN_ZIP_MAX_RATIO)", "a zip bomb, or data that is almost all zeros")
+        total += size
+    if total > limits.max_total_bytes:
+        raise BundleError(file, "(zip) total uncompressed size", f"{total} bytes",
+                          f"≤ {limits.max_total_bytes} bytes (PHYSCAN_ZIP_MAX_TOTAL_BYTES)")
+    return total
 
 
 def _safe(name: str) -> bool:
@@ -32,9 +79,18 @@ class BundleSource:
             self._files = {p.relative_to(self.path).as_posix(): p
                            for p in self.path.rglob("*") if p.is_file()}
             self._zip = None
+            root = self.path.resolve()
+            for name, p in self._files.items():
+                if root not in p.resolve().parents:
+                    raise BundleError(str(self.path), "(file)", name, "files inside the bundle directory",
+                                      f"it is a symbolic link to {p.resolve()}, outside the bundle")
         elif self.path.is_file() and zipfile.is_zipfile(self.path):
             self.kind = "zip"
-            self._zip = zipfile.ZipFile(self.path)
+            try:
+                self._zip = zipfile.ZipFile(self.path)
+            except (zipfile.BadZipFile, OSError, ValueError) as exc:
+                raise BundleError(str(self.path), "(zip)", str(exc), "a readable zip archive") from None
+            check_zip_members(self.path, self._zip.infolist())
             members = {i.filename: i for i in self._zip.infolist() if not i.is_dir()}
             prefix = self._zip_prefix(members)
             self._files = {n[len(prefix):]: i for n, i in members.items() if n.startswith(prefix)}
@@ -75,7 +131,11 @@ class BundleSource:
         if self.kind == "memory":
             return entry
         if self._zip is not None:
-            return self._zip.read(entry)
+            try:    # zipfile stops at the declared size, then checks the CRC
+                return self._zip.read(entry)
+            except (zipfile.BadZipFile, zlib.error, NotImplementedError, RuntimeError, EOFError) as exc:
+                raise BundleError(str(self.path), f"(member {entry.filename})", str(exc),
+                                  "a member whose data matches its declared size and CRC") from None
         return entry.read_bytes()
 
     def size(self, name: str) -> int:

@@ -15,8 +15,9 @@ Hardened against a hostile web page in the same browser and hostile names on dis
 - a malformed path (a NUL or control character, ``%`` not followed by two hex digits, a
   percent-encoding that is not UTF-8) gets 400, and no traceback;
 - every answer carries ``X-Content-Type-Options: nosniff``, ``Cache-Control: no-store``
-  and ``CSP`` (below): the page's own scripts, styles, images and worklet; ``blob:`` and
-  ``data:`` only for the textures GLTFLoader decodes; no frames, forms or plug-ins.
+  and ``CSP`` (below): the page's own scripts, styles, images and worklet; ``blob:`` images
+  and fetches for the textures GLTFLoader decodes, ``data:`` images for the page's empty
+  icon; no eval, no inline script or style, no frames, forms or plug-ins.
 
 ``serve_viewer`` checks the model before serving: a file that is not a physcan behavior
 model (GLB magic, a JSON chunk, ``PHYSCAN_behavior`` in ``extensionsUsed``) is refused.
@@ -38,7 +39,7 @@ _TYPES = {".js": "text/javascript", ".css": "text/css", ".html": "text/html; cha
           ".glb": "model/gltf-binary", ".png": "image/png"}
 #: What the viewer needs and nothing more (checked by the browser tests in tests/viewer).
 CSP = ("default-src 'none'; script-src 'self'; style-src 'self'; img-src 'self' data: blob:; "
-       "connect-src 'self' data: blob:; worker-src 'self'; base-uri 'none'; form-action 'none'; "
+       "connect-src 'self' blob:; worker-src 'self'; base-uri 'none'; form-action 'none'; "
        "frame-ancestors 'none'")
 _BAD_ESCAPE = re.compile(r"%(?![0-9A-Fa-f]{2})")
 _ALLOWED_HOSTS = ("127.0.0.1", "localhost", "[::1]")

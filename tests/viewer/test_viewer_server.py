@@ -130,3 +130,17 @@ def test_a_file_that_is_not_a_model_is_refused_before_serving(tmp_path):
         check_model_file(_glb(tmp_path / "plain.glb", extensions=()))
     with pytest.raises(FileNotFoundError):
         check_model_file(tmp_path / "missing.glb")
+
+
+def test_the_viewer_runs_under_its_csp(open_viewer, models):
+    """Without Playwright's CSP bypass: the textured model loads, a tap starts the audio
+    worklet and sounds, and the browser reports no CSP violation and no console error."""
+    v = open_viewer(models["textured"], bypass_csp=False)
+    page = v.page
+    assert page.evaluate("document.body.dataset.state") == "ready"
+    assert page.evaluate("!!physcan.viewer.mesh.material.map")          # the texture decoded
+    box = page.locator("#view").bounding_box()
+    page.mouse.click(box["x"] + 0.5 * box["width"], box["y"] + 0.45 * box["height"])
+    v.wait_for("(() => { const s = physcan.audioState(); return s.strikes === 1 && s.peak > 1e-3; })()",
+               timeout_s=30.0)
+    assert v.csp_violations == [] and v.errors == []
