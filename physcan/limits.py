@@ -136,3 +136,40 @@ def loads_json_limited(data: bytes, **kw):
     if depth > max_depth:
         raise JSONLimitError("depth", f"{depth} levels", f"≤ {max_depth} levels of nesting (PHYSCAN_JSON_MAX_DEPTH)")
     return obj
+
+
+#: Plausible magnitudes of the measured columns at the bundle boundary, SI units: column
+#: name → (largest |value|, unit). Far outside any rig physcan models (the virtual probe
+#: pushes ≤ 5 N, rubs at ≤ 1 m/s, pings with ≤ 1 N·s) yet far inside float64, so a value
+#: past them is a unit mix-up or a corrupt file, never a measurement; the fit would
+#: otherwise drop the record silently or overflow.
+MAGNITUDES = {
+    "t": (1e10, "s"),          # Unix-epoch timestamps pass
+    "x": (100.0, "m"), "y": (100.0, "m"), "z": (100.0, "m"),
+    "x0": (100.0, "m"), "y0": (100.0, "m"), "z0": (100.0, "m"),
+    "dx": (100.0, "m"), "dy": (100.0, "m"), "dz": (100.0, "m"),
+    "Fx": (1e4, "N"), "Fy": (1e4, "N"), "Fz": (1e4, "N"),
+    "Tx": (1e3, "N*m"), "Ty": (1e3, "N*m"), "Tz": (1e3, "N*m"),
+    "speed_m_s": (100.0, "m/s"),
+    "normal_force_n": (1e4, "N"),
+    "impulse_n_s": (1e3, "N*s"),
+}
+
+
+def magnitude_range(column: str) -> str:
+    """The documented range of ``column``, e.g. ``"|Fz| ≤ 1e+04 N"``."""
+    limit, unit = MAGNITUDES[column]
+    return f"|{column}| ≤ {limit:g} {unit} (physcan.limits.MAGNITUDES)"
+
+
+def first_implausible(values, columns) -> tuple[int, int] | None:
+    """(row, column index) of the first value of the (N, len(columns)) float array
+    ``values`` outside ``MAGNITUDES``, or None. Columns without a declared range pass."""
+    import numpy as np
+    values = np.asarray(values, dtype=np.float64).reshape(len(values), -1)
+    for c, column in enumerate(columns):
+        if column in MAGNITUDES:
+            bad = np.flatnonzero(~(np.abs(values[:, c]) <= MAGNITUDES[column][0]))
+            if len(bad):
+                return int(bad[0]), c
+    return None

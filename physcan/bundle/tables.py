@@ -13,6 +13,7 @@ import io
 import numpy as np
 
 from physcan.errors import BundleError
+from physcan.limits import first_implausible, magnitude_range
 
 
 def encode_csv(columns: tuple, rows: list) -> bytes:
@@ -55,12 +56,16 @@ def parse_int(text: str, name: str, line: int, column: str) -> int:
 
 
 def parse_float(text: str, name: str, line: int, column: str) -> float:
+    """A finite float, within ``physcan.limits.MAGNITUDES`` if ``column`` is declared there."""
     try:
         x = float(text)
     except ValueError:
         raise BundleError(name, f"line {line}, column {column}", text, "a number") from None
     if not np.isfinite(x):
         raise BundleError(name, f"line {line}, column {column}", text, "a finite number")
+    if first_implausible([[x]], (column,)) is not None:
+        raise BundleError(name, f"line {line}, column {column}", x, magnitude_range(column),
+                          "check the unit (SI) and the file")
     return x
 
 
@@ -88,6 +93,10 @@ def decode_npy(data: bytes, name: str, columns: tuple, time_column: bool = True)
         raise BundleError(name, f"row {r}, column {c} ({columns[c]})", float(a[r, c]),
                           "a finite number", "NaN/inf means a dropped or saturated sample: "
                           "remove the row or re-record")
+    if (where := first_implausible(a, columns)) is not None:
+        r, c = where
+        raise BundleError(name, f"row {r}, column {c} ({columns[c]})", float(a[r, c]),
+                          magnitude_range(columns[c]), "check the unit (SI) and the file")
     if time_column and len(a) > 1:
         back = np.flatnonzero(np.diff(a[:, 0]) <= 0)
         if len(back):
