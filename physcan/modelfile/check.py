@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..errors import ModelFileError
-from .fields import ARRAY_FIELDS, COMPONENT_TYPE, MESH_SOURCES, PNG_SIGNATURE, U32
+from .fields import ARRAY_FIELDS, COMPONENT_TYPE, MESH_SOURCES, OPTIONAL_ARRAYS, PNG_SIGNATURE, U32
 
 _HINT_CAST = "cast explicitly, e.g. .astype(np.{})"
 
@@ -174,12 +174,17 @@ def check_sound(file: str, s, mesh) -> None:
            hint="positive, in 1/s, not dB/s")
     _shape(file, "sound.gains", s.gains, (n, k), "N modes × K sampled vertices")
     _finite(file, "sound.gains", s.gains)
+    if s.phases is not None:
+        _shape(file, "sound.phases", s.phases, (n, k), "one phase per gain (N × K)")
+        _range(file, "sound.phases", s.phases, -np.pi, np.pi, hint="rad, the phase of each mode's complex residue")
     _ids(file, "sound.vertex_ids", s.vertex_ids, len(mesh.vertices), "mesh.vertices")
     _scalar(file, "sound.sample_rate", s.sample_rate, float)
 
 
 def _arrays(file, behavior, obj):
     for name, dtype, ndim in ARRAY_FIELDS[behavior]:
+        if getattr(obj, name) is None and name in OPTIONAL_ARRAYS.get(behavior, ()):
+            continue
         check_array(file, f"{behavior}.{name}", getattr(obj, name), dtype, ndim)
 
 

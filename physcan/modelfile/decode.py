@@ -17,7 +17,8 @@ from ..errors import ModelFileError
 from ..geometry.model import MultiresMesh
 from ..sound.model import ModalModel
 from .behavior import BehaviorModel
-from .fields import ARRAY_FIELDS, COMPONENT_TYPE, DTYPE_OF_COMPONENT, F32, SCALAR_FIELDS, U32, WIDTH_OF_TYPE
+from .fields import (ARRAY_FIELDS, COMPONENT_TYPE, DTYPE_OF_COMPONENT, F32, OPTIONAL_ARRAYS, SCALAR_FIELDS, U32,
+                     WIDTH_OF_TYPE)
 
 _CLASSES = {"deformation": GreensFunction, "contact_texture": ContactTexture, "sound": ModalModel}
 
@@ -140,7 +141,8 @@ def _corner_uv(r: dict, vertices: np.ndarray, finest: np.ndarray, rd: BinReader)
 def _part(behavior: str, obj: dict, rd: BinReader):
     kw = {name: kind(obj[name]) for name, kind in SCALAR_FIELDS[behavior]}
     for name, dtype, _ in ARRAY_FIELDS[behavior]:
-        kw[name] = rd.array(obj[name], f"{behavior}.{name}", dtype)
+        if name in obj or name not in OPTIONAL_ARRAYS.get(behavior, ()):
+            kw[name] = rd.array(obj[name], f"{behavior}.{name}", dtype)
     return _CLASSES[behavior](diagnostics=obj["diagnostics"], **kw)
 
 

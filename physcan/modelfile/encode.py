@@ -150,7 +150,8 @@ def _behavior(obj, behavior: str, chunk: BinaryChunk, file: str) -> dict:
     for name, kind in SCALAR_FIELDS[behavior]:
         out[name] = kind(getattr(obj, name))
     for name, _, _ in ARRAY_FIELDS[behavior]:
-        out[name] = chunk.ref(getattr(obj, name))
+        if getattr(obj, name) is not None:         # an optional array left out (fields.OPTIONAL_ARRAYS)
+            out[name] = chunk.ref(getattr(obj, name))
     out["diagnostics"] = to_json(obj.diagnostics, file, f"{behavior}.diagnostics")
     return out
 

@@ -1,4 +1,4 @@
-"""The field table of the ``PHYSCAN_behavior`` extension, version 1.0 (docs/format.md).
+"""The field table of the ``PHYSCAN_behavior`` extension, version 1.1 (docs/format.md).
 
 One place says, for every behavior, which dataclass attributes are arrays (and their
 dtype and number of dimensions) and which are JSON scalars. The writer, the reader and
@@ -12,8 +12,9 @@ import numpy as np
 #: Name of the vendor extension on the glTF root object.
 EXTENSION = "PHYSCAN_behavior"
 #: Versions this reader understands (readers reject any other; see docs/format.md).
-VERSION = "1.0"
-SUPPORTED_VERSIONS = ("1.0",)
+VERSION = "1.1"
+#: 1.0 files have no sound phases (the paper's real gains); they read as phases = None
+SUPPORTED_VERSIONS = ("1.0", "1.1")
 
 F32, U32, U8 = np.dtype(np.float32), np.dtype(np.uint32), np.dtype(np.uint8)
 
@@ -54,8 +55,12 @@ ARRAY_FIELDS = {
         ("decay_rates", F32, 1),
         ("gains", F32, 2),
         ("vertex_ids", U32, 1),
+        ("phases", F32, 2),
     ],
 }
+
+#: behavior -> array fields that may be absent (attribute None; not written, read as None)
+OPTIONAL_ARRAYS = {"sound": ("phases",)}
 
 #: behavior attribute -> [(scalar field, Python type)] stored as JSON numbers
 SCALAR_FIELDS = {

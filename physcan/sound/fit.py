@@ -23,7 +23,7 @@ from ..bundle.calibration import calibrate_audio
 from ..bundle.findings import raise_first_error, warnings_of
 from ..errors import BundleError
 from .budget import DEFAULT_MAX_MODES, select_modes
-from .gains import amplitudes_to_gains, fit_amplitudes, modal_snr
+from .gains import amplitudes_to_gains, amplitudes_to_residues, fit_amplitudes, modal_snr
 from .model import ModalModel
 from .paper import paper_poles
 from .peaks import noise_lines
@@ -82,7 +82,8 @@ def fit_recordings(Y: np.ndarray, fs: float, *, trigger_index: int = 0, backgrou
     Returns
     -------
     dict with frequencies (N,) Hz, decay_rates (N,) 1/s, gains (N, K) Pa/(N·s), float64,
-    and diagnostics (JSON-serialisable).
+    phases (N, K) rad of the complex residues (None on the per-strike path, whose pulse
+    model already accounts for the phase), and diagnostics (JSON-serialisable).
 
     Raises
     ------
@@ -134,7 +135,7 @@ def fit_recordings(Y: np.ndarray, fs: float, *, trigger_index: int = 0, backgrou
                 poles = poles[select_modes(Yv, t, poles, max_modes)]
         diag = {**diag, **rdiag, **sdiag}
     c, resid = fit_amplitudes(Yv, t, poles, lines)
-    extra = {}
+    extra, phases = {}, None
     if strikes is not None and pulse_width_s and poles.size:
         cs, _ = fit_amplitudes(np.atleast_2d(np.asarray(strikes, dtype=np.float64))[:, start:], t, poles, lines)
         widths, edge = estimate_pulse_widths(cs, poles, pulse_width_s, width_jitter, noise_psd)
@@ -150,7 +151,7 @@ def fit_recordings(Y: np.ndarray, fs: float, *, trigger_index: int = 0, backgrou
                  "pulse_width_rel_mean": float(np.mean(widths) / pulse_width_s),
                  "pulse_width_rel_std": float(np.std(widths) / pulse_width_s), "pulse_width_fallbacks": int(edge.sum())})
     else:
-        A = amplitudes_to_gains(c, poles, pulse_width_s, impulse_n_s)
+        A, phases = amplitudes_to_residues(c, poles, pulse_width_s, impulse_n_s)
     band = np.linspace(f_range[0], f_range[1], 64)
     extra["noise_floor_pa2_per_hz_median"] = float(np.median(noise_psd(band)))
     extra["max_candidate_snr_db"] = float(10 * np.log10(max(float(np.max(snr, initial=0.0)), 1e-300)))
@@ -158,7 +159,7 @@ def fit_recordings(Y: np.ndarray, fs: float, *, trigger_index: int = 0, backgrou
     diag = {**diag, "method": getattr(method, "__name__", method), "n_modes": int(len(poles)), "relative_residual": rel,
             "noise_lines_hz": [float(x) for x in lines], "snr_min_db": float(snr_min_db), **extra}
     return {"frequencies": poles.imag / (2 * np.pi), "decay_rates": -poles.real, "gains": A,
-            "diagnostics": diag}
+            "phases": phases, "diagnostics": diag}
 
 
 def ping_matrix(bundle, *, skip_holdout: bool = True, with_strikes: bool = False):
@@ -197,11 +198,14 @@ def ping_matrix(bundle, *, skip_holdout: bool = True, with_strikes: bool = False
 
 
 def fit_sound(bundle, mesh, *, method: str = "pencil", progress=None, snr_min_db: float = 15.0,
-              f_range=(20.0, 20000.0), max_modes: int | None = DEFAULT_MAX_MODES) -> ModalModel:
+              f_range=(20.0, 20000.0), max_modes: int | None = DEFAULT_MAX_MODES,
+              gains: str = "complex") -> ModalModel:
     """The modal model of the pinged vertices from a scan bundle (never reads the truth).
 
     ``max_modes`` is the mode budget (``budget.py``; default ``DEFAULT_MAX_MODES`` = 100, so
-    a tap model stays compact; None: every mode above the noise).
+    a tap model stays compact; None: every mode above the noise). ``gains``: "complex"
+    (default) stores each mode's phase per vertex with its amplitude (``model.py``);
+    "real" is the paper's Eq. 3 (zero-phase sines).
 
     Raises
     ------
@@ -215,6 +219,8 @@ def fit_sound(bundle, mesh, *, method: str = "pencil", progress=None, snr_min_db
         room noise): the message names the strongest candidate's SNR and the noise floor.
         A zero-mode model would be silent, so none is returned.
     """
+    if gains not in ("complex", "real"):
+        raise ValueError(f"gains={gains!r}; allowed: 'complex' (amplitude and phase) or 'real' (Eq. 3)")
     findings = check_sound(bundle)
     raise_first_error(findings)
     ids, Y, reps, strikes, rows = ping_matrix(bundle, with_strikes=True)
@@ -244,4 +250,5 @@ def fit_sound(bundle, mesh, *, method: str = "pencil", progress=None, snr_min_db
     return ModalModel(frequencies=res["frequencies"].astype(np.float32),
                       decay_rates=res["decay_rates"].astype(np.float32),
                       gains=res["gains"].astype(np.float32), vertex_ids=ids.astype(np.uint32),
-                      sample_rate=fs, diagnostics=res["diagnostics"])
+                      sample_rate=fs, diagnostics=res["diagnostics"],
+                      phases=None if gains == "real" or res["phases"] is None else res["phases"].astype(np.float32))

@@ -51,3 +51,13 @@ def amplitudes_to_gains(c: np.ndarray, poles: np.ndarray, width_s: float | None,
     """Signed gains (N, K) Pa/(N·s) from complex amplitudes (K, N) Pa of a nominal pulse."""
     q = c / pulse_transfer(poles, width_s, impulse_n_s)[None, :]
     return (np.abs(q) * np.where(q.real >= 0, 1.0, -1.0)).T
+
+
+def amplitudes_to_residues(c: np.ndarray, poles: np.ndarray, width_s: float | None,
+                           impulse_n_s: float) -> tuple[np.ndarray, np.ndarray]:
+    """Signed gains (N, K) Pa/(N·s) and phases (N, K) rad of the complex residues
+    q = c / P(s) = a·e^{iφ}, φ folded into (−π/2, π/2] with the sign carried by a (so
+    dropping φ gives ``amplitudes_to_gains``' real-gain model)."""
+    q = (c / pulse_transfer(poles, width_s, impulse_n_s)[None, :]).T
+    sign = np.where(q.real >= 0, 1.0, -1.0)
+    return np.abs(q) * sign, np.angle(q * sign)

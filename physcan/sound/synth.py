@@ -4,7 +4,8 @@ Each mode n is z_n[k] = p_n z_n[k−1] + a_n x[k], output y[k] = Σ_n Im z_n[k],
 p_n = e^{(−d_n + 2πi f_n)/fs} computed in float64 and the state z in complex64
 (FIELD-NOTES: a float32 complex one-pole keeps f to ~1e-8; a float32 biquad does not).
 x[k] is the excitation in N·s per sample (an impulse J is one sample of value J), so
-an impulse at vertex k gives exactly Eq. 3: y = J Σ a_nk e^{−d_n t} sin(2π f_n t).
+an impulse at vertex k gives exactly Eq. 3: y = J Σ a_nk e^{−d_n t} sin(2π f_n t) (plus φ_nk
+inside the sine when the model stores phases: the gain injected is then a·e^{iφ}).
 
 The gains a_n weight the *input* (the contact location), so moving a contact changes
 only what is injected from then on: no clicks.
@@ -241,7 +242,8 @@ def gain_columns(model: ModalModel, mesh) -> dict:
 
 
 def contact_gains(model: ModalModel, where, *, columns: dict | None = None) -> np.ndarray:
-    """Gains (N,) float64 at a vertex id, or barycentrically interpolated over a triangle
+    """Gains (N,) float64 (complex128 residues a·e^{iφ} when the model has phases) at a vertex id,
+    or barycentrically interpolated over a triangle
     (paper §7).
 
     Parameters
@@ -257,7 +259,7 @@ def contact_gains(model: ModalModel, where, *, columns: dict | None = None) -> n
     """
     ids = np.asarray(model.vertex_ids, dtype=np.int64)
     col = columns if columns is not None else {int(v): i for i, v in enumerate(ids)}
-    G = np.asarray(model.gains, dtype=np.float64)
+    G = np.asarray(model.gains, dtype=np.float64) if model.phases is None else model.complex_gains()
 
     def column(v):
         if int(v) not in col:
