@@ -70,7 +70,18 @@ def _sound(s):
         "frequency_range_hz": _range(s.frequencies),
         "decay_range_per_s": _range(s.decay_rates),
         "sample_rate_hz": float(s.sample_rate),
+        "gains": "real (Eq. 3)" if s.phases is None else "complex (amplitude and phase)",
+        "mode_list": _mode_list(s),
     }
+
+
+def _mode_list(s) -> list:
+    """Every mode: f Hz, d 1/s, and its gains' RMS and largest |a| over the K vertices (Pa/(N·s))."""
+    g = np.abs(np.asarray(s.gains, dtype=np.float64)).reshape(len(s.frequencies), -1)
+    rms = np.sqrt(np.mean(g ** 2, axis=1)) if g.shape[1] else np.zeros(len(g))
+    peak = g.max(axis=1) if g.shape[1] else np.zeros(len(g))
+    return [{"f_hz": float(f), "d_per_s": float(d), "gain_rms": float(r), "gain_max_abs": float(p)}
+            for f, d, r, p in zip(s.frequencies, s.decay_rates, rms, peak)]
 
 
 def summarize_model(model: BehaviorModel) -> dict:

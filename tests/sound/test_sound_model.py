@@ -54,3 +54,15 @@ def test_rendering_with_phases_is_eq3_with_a_phase():
     a, ph = s.gains[:, k].astype(float), s.phases[:, k].astype(float)
     want = np.sum(a[:, None] * np.exp(-d[:, None] * t) * np.sin(2 * np.pi * f[:, None] * t + ph[:, None]), axis=0)
     assert np.max(np.abs(y - want)) < RENDER_REL * np.max(np.abs(want)) * len(f)
+
+
+def test_info_json_lists_every_mode_and_the_gain_kind():
+    from physcan.modelfile.summary import summarize_model
+    m = _with_phases(make_model())
+    so = summarize_model(m)["sound"]
+    assert so["gains"].startswith("complex") and len(so["mode_list"]) == len(m.sound.frequencies)
+    first = so["mode_list"][0]
+    g = np.abs(m.sound.gains[0].astype(float))
+    assert first["f_hz"] == float(m.sound.frequencies[0]) and first["d_per_s"] == float(m.sound.decay_rates[0])
+    assert np.isclose(first["gain_rms"], np.sqrt(np.mean(g ** 2))) and first["gain_max_abs"] == g.max()
+    assert summarize_model(make_model())["sound"]["gains"].startswith("real")
