@@ -5,7 +5,9 @@ displacements → one block column (``column.py``: rank from the tractions, FAST
 selection on the outputs that carry signal, flow outlier entries dropped, per-output
 James–Stein shrinkage from each output's own noise) → reciprocity fill of hidden blocks
 between measured columns, then Laplace fill of the remaining unobserved rows
-(``laplace.py``) → multiresolution inference of odd-vertex columns (``multires.py``). Reads only the bundle.
+(``laplace.py``) → columns of unprobed vertices from their measured neighbours' shifted
+responses (``unprobed.py``) and of odd vertices by multiresolution inference
+(``multires.py``). Reads only the bundle.
 """
 from __future__ import annotations
 
@@ -17,6 +19,7 @@ from .laplace import laplace_fill
 from .measurements import read_probes
 from .model import GreensFunction
 from .multires import infer_odd_columns
+from .unprobed import infer_unprobed_columns
 
 
 def _tip_noise(samples, c, N):
@@ -28,6 +31,25 @@ def _tip_noise(samples, c, N):
     tip = [np.hypot(s.tip_noise, r * np.linalg.norm(s.tip)) for s, r in zip(samples, rel_f)]
     sig[3 * c:3 * c + 3] = float(np.median(tip))
     return sig
+
+
+def _infer_unprobed(U, free, have, mesh, level, probe_level, method, diag):
+    """Unprobed probe-level vertices by shifted neighbour responses, then odd vertices of
+    finer levels by multiresolution (from measured and inferred parents), then anything
+    left by shifted neighbour responses again; returns the inferred mask (n,)."""
+    v, f = mesh.level(level)
+    geo = {"vertices": v.astype(np.float64), "faces": f, "areas": mesh.vertex_areas(level),
+           "normals": mesh.vertex_normals(level).astype(np.float64)}
+    even = free < mesh.level_vertex_counts[probe_level]
+    first = infer_unprobed_columns(U, free, have, targets=even, **geo)
+    inferred = first["inferred"]
+    if level > probe_level:
+        inferred |= infer_odd_columns(U, free, have | inferred, mesh, level, method=method)
+    rest = infer_unprobed_columns(U, free, have | inferred, **geo)
+    inferred |= rest["inferred"]
+    diag["inferred_shifted"] = int(first["inferred"].sum() + rest["inferred"].sum())
+    diag["inferred_any_normal"] = first["any_normal"] + rest["any_normal"]
+    return inferred
 
 
 def fill_by_reciprocity(U: np.ndarray, have: np.ndarray, areas: np.ndarray) -> int:
@@ -131,9 +153,9 @@ def fit_deformation(bundle, mesh: MultiresMesh, *, progress=None, symmetrize: bo
         full = laplace_fill(full.reshape(nv, -1), f, fixed).reshape(nv, 3, -1)
         U[:, dof] = full[free].reshape(3 * n, -1)
     inferred = np.zeros(n, dtype=bool)
-    if infer != "none" and level > rec.probe_level:
-        report(0.9, "deformation: multiresolution inference")
-        inferred = infer_odd_columns(U, free, have, mesh, level, method=infer)
+    if infer != "none" and fill and have.any():
+        report(0.9, "deformation: inference of unprobed columns")
+        inferred = _infer_unprobed(U, free, have, mesh, level, rec.probe_level, infer, diag)
     missing = ~(have | inferred)
     diag["unknown_columns"] = free[missing].tolist()
     U[:, np.repeat(missing, 3)] = 0.0

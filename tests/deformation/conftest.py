@@ -41,3 +41,31 @@ def scan(block, mesh):
 def fitted(scan, mesh):
     from physcan.deformation.fit import fit_deformation
     return fit_deformation(scan[3], mesh)
+
+
+@pytest.fixture(scope="session")
+def foam():
+    """The issue-11 object: a stiff heterogeneous foam pad, local response, one level."""
+    from physcan.facility.objects.foam_block import make_foam_block, make_foam_block_mesh
+    obj = make_foam_block()
+    return obj, make_foam_block_mesh(obj)
+
+
+@pytest.fixture(scope="session")
+def foam_scan(foam):
+    """15 % of the free vertices probed 8 times, 2 of every 8 spoiled, one camera, a flow
+    outlier patch per probe: (plan, records, instruments, bundle, spoiled ids)."""
+    from deformation_helpers import local_scan
+    return local_scan(*foam)
+
+
+@pytest.fixture(scope="session")
+def foam_fit(foam, foam_scan):
+    from physcan.deformation.fit import fit_deformation
+    return fit_deformation(foam_scan[3], foam[1])
+
+
+@pytest.fixture(scope="session")
+def foam_truth(foam):
+    from physcan.facility.truth.elasticity import true_greens_function
+    return true_greens_function(*foam, 0)

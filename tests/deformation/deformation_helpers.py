@@ -17,6 +17,12 @@ TOL = {
     "laplace_30": 0.15,             # Laplace-filled entries, 30 % unobserved, load one-ring observed
     "contact_vs_fem": 1e-6,         # contact solver vs direct FEM constrained solve (relative)
     "incremental": 1e-9,            # incremental C⁻¹ vs refactored (relative)
+    "local_vs_oracle": 1.2,         # self / near-field error within this factor of the oracle's
+    "spoiled_recall": 0.9,          # share of spoiled probes trimmed, at least
+    "good_trimmed": 0.02,           # share of good probes trimmed, at most
+    "clean_vs_plain": 1.05,         # robust fit on clean data within this factor of plain LS
+    "poke_probed": 0.10,            # 2 mm poke force at a probed vertex vs the truth's
+    "poke_unprobed": 0.5,           # ... at an unprobed (inferred) vertex
 }
 
 
@@ -81,7 +87,6 @@ def oracle_columns(bundle, mesh, level, clean_ids) -> dict:
     """The oracle: plain least squares at full rank per probed vertex and output, on only the
     clean (unspoiled) probes; {free position: X (3n, 3)} with NaN for unobserved outputs."""
     from physcan.deformation.measurements import read_probes
-    from physcan.deformation.topology import support_vertices
     v, f = mesh.level(level)
     fixed = np.asarray(bundle.deformation.fixed_vertices, dtype=np.int64)
     free = np.setdiff1d(np.arange(len(v)), fixed)
@@ -99,26 +104,45 @@ def oracle_columns(bundle, mesh, level, clean_ids) -> dict:
         Y = np.stack([s.u[free].reshape(-1) for s in ss])
         X = np.full((3 * len(free), 3), np.nan)
         obs = np.isfinite(Y)
-        for o in range(Y.shape[1]):
-            r = obs[:, o]
+        _, grp = np.unique(np.packbits(obs, axis=0).T, axis=0, return_inverse=True)
+        for g in np.unique(grp):
+            cols = np.flatnonzero(grp.ravel() == g)
+            r = obs[:, cols[0]]
             if r.sum() >= 3:
-                X[o] = np.linalg.lstsq(P[r], Y[r, o], rcond=None)[0]
+                X[cols] = np.linalg.lstsq(P[r], Y[np.ix_(r, cols)], rcond=None)[0].T
         out[pos[j]] = X
     return out
 
 
-def local_errors(U, T, cols, xyz, radius=0.015) -> dict:
+def local_errors(U, T, cols, xyz, radius=0.015, observed=None) -> dict:
     """Median relative errors over block columns ``cols`` of U against the truth T (both
     (3n, 3n)): self block, near field (rows within ``radius`` m of the probe, self
-    included), whole column, and the floor "exact near field, zero beyond" (whole column)."""
+    included; only rows ``observed[c]`` (3n,) bool if given), whole column, and the floor
+    "exact near field, zero beyond" (whole column)."""
     out = {"self": [], "near": [], "column": [], "floor": []}
     for c in cols:
         s = slice(3 * c, 3 * c + 3)
         near = np.repeat(np.linalg.norm(xyz - xyz[c], axis=1) <= radius, 3)
+        out["floor"].append(np.linalg.norm(T[~near, s]) / np.linalg.norm(T[:, s]))
+        if observed is not None:
+            near = near & observed[c]
         e, t = U[:, s], T[:, s]
         nt = np.linalg.norm(t)
         out["self"].append(np.linalg.norm(e[s] - t[s]) / np.linalg.norm(t[s]))
         out["near"].append(np.linalg.norm(e[near] - t[near]) / np.linalg.norm(t[near]))
         out["column"].append(np.linalg.norm(e - t) / nt)
-        out["floor"].append(np.linalg.norm(t[~near]) / nt)
     return {k: float(np.median(v)) for k, v in out.items()}
+
+
+def poke_force(gf, mesh, cols, radius=0.008, depth=0.002) -> np.ndarray:
+    """|force| (k,) N of a ``radius`` m sphere pressed ``depth`` m along the normal into
+    free vertex positions ``cols`` of ``gf`` (the contact solver, one step from rest)."""
+    from physcan.deformation.contact import init_contact, step_contact
+    free = np.asarray(gf.free_ids, dtype=np.int64)
+    x = mesh.level(gf.level)[0][free].astype(np.float64)
+    nrm = mesh.vertex_normals(gf.level)[free].astype(np.float64)
+    out = []
+    for c in cols:
+        st = init_contact(gf, mesh, radius=radius, backend="numpy")
+        out.append(np.linalg.norm(step_contact(st, x[c] + (radius - depth) * nrm[c], displacement=False)))
+    return np.array(out)
