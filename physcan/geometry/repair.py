@@ -49,7 +49,9 @@ class RepairReport:
     ``method`` is "none" (the input was a closed manifold), "patched" (steps 1–5) or
     "winding-number" (rebuilt from inside/outside); ``hausdorff_m`` is the sampled
     symmetric Hausdorff distance (m) between input and result and ``hausdorff_fraction``
-    the same over the input's bounding-box diagonal.
+    the same over the input's bounding-box diagonal; its two directed parts tell surface
+    that was added (``repaired_to_input_m``: hole caps, the winding-number grid) from input
+    that was left out (``input_to_repaired_m``: dropped parts and sheets, lost detail).
     """
 
     input_vertices: int
@@ -59,6 +61,7 @@ class RepairReport:
     duplicate_faces: int = 0
     non_manifold_faces: int = 0
     split_vertices: int = 0
+    decimated_faces: int = 0
     dropped_parts: int = 0
     dropped_faces: int = 0
     holes_filled: int = 0
@@ -67,6 +70,8 @@ class RepairReport:
     method: str = "none"
     hausdorff_m: float = 0.0
     hausdorff_fraction: float = 0.0
+    repaired_to_input_m: float = 0.0
+    input_to_repaired_m: float = 0.0
 
     def as_dict(self) -> dict:
         return asdict(self)
@@ -74,6 +79,7 @@ class RepairReport:
     def changes(self) -> list[str]:
         """One short phrase per change made, for a person (empty when nothing changed)."""
         names = (("merged_vertices", "duplicate vertices merged"),
+                 ("decimated_faces", "faces removed by decimating first"),
                  ("degenerate_faces", "degenerate faces dropped"),
                  ("duplicate_faces", "duplicate faces dropped"),
                  ("non_manifold_faces", "faces on non-manifold edges dropped"),
@@ -92,10 +98,18 @@ class RepairReport:
             return "repair: none needed (closed manifold)"   # merging shared vertices is not one
         return (f"repair ({self.method}): " + "; ".join(self.changes())
                 + f"; Hausdorff input↔repaired {self.hausdorff_m * 1e3:.3g} mm "
-                  f"({100 * self.hausdorff_fraction:.2f} % of the bounding-box diagonal)")
+                  f"({100 * self.hausdorff_fraction:.2f} % of the bounding-box diagonal; "
+                  f"repaired→input {self.repaired_to_input_m * 1e3:.3g} mm, "
+                  f"input→repaired {self.input_to_repaired_m * 1e3:.3g} mm)")
 
 
-def repair_surface(vertices, faces, *, grid: int = 64, name: str = "mesh", samples: int = 5000):
+#: Inputs with more faces are decimated to this many before repair (the truth keeps far
+#: fewer; repairing 1 M faces would cost minutes for nothing).
+MAX_REPAIR_FACES = 200_000
+
+
+def repair_surface(vertices, faces, *, grid: int = 64, name: str = "mesh", samples: int = 5000,
+                   max_faces: int = MAX_REPAIR_FACES):
     """A closed, outward-oriented 2-manifold made from any triangle surface.
 
     Parameters
@@ -108,6 +122,9 @@ def repair_surface(vertices, faces, *, grid: int = 64, name: str = "mesh", sampl
         What to call the input in error messages (e.g. its file name).
     samples : int
         Points sampled on each surface for the Hausdorff distance.
+    max_faces : int
+        A larger input is first decimated to this many faces (quadric edge collapse,
+        fast-simplification), after its vertices are merged.
 
     Returns
     -------
@@ -133,19 +150,29 @@ def repair_surface(vertices, faces, *, grid: int = 64, name: str = "mesh", sampl
     counts = {"input_vertices": len(v), "input_faces": len(f)}
     # vertices at one position are one vertex (an STL repeats them per face): not a repair
     mv, mf = merge_vertices(v, f)
-    if is_closed_manifold(mv, mf) and enclosed_volume(mv, mf) > 0 and _face_parts(mf).max() == 0:
+    if _face_parts(mf).max() == 0 and is_closed_manifold(mv, mf) and enclosed_volume(mv, mf) > 0:
         return mv, mf, RepairReport(**counts, merged_vertices=len(v) - len(mv))
-    pv, pf, steps, overlapping = _patch(v, f)
+    cv, cf, decimated = v, f, 0
+    if len(mf) > max_faces:
+        cv, cf = decimate(mv, mf, max_faces)
+        decimated = len(mf) - len(cf)
+    pv, pf, steps, overlapping = _patch(cv, cf)
     method = "patched"
     if overlapping or len(pf) < 4 or not is_closed_manifold(pv, pf):
         # overlapping solids (their union is the object) or a surface patching cannot close
-        pv, pf, dropped = solid_from_winding_number(v, f, grid=grid)
+        pv, pf, dropped = solid_from_winding_number(cv, cf, grid=grid)
         steps, method = {"dropped_parts": dropped}, "winding-number"
+    steps["decimated_faces"] = decimated
+    if decimated:
+        steps["merged_vertices"] = len(v) - len(mv)
     _refuse_without_volume(pv, pf, name)
-    d = surface_distance(pv, pf, v, f, samples=samples)["hausdorff_m"]
+    dist = surface_distance(pv, pf, v, f, samples=samples, per_point=True)["distances"]
+    added, left_out = float(dist[0].max()), float(dist[1].max())
+    d = max(added, left_out)
     diag = float(np.linalg.norm(np.ptp(v[np.unique(f)], axis=0)))
     return pv, pf, RepairReport(**counts, **steps, method=method, hausdorff_m=d,
-                                hausdorff_fraction=d / diag if diag > 0 else 0.0)
+                                hausdorff_fraction=d / diag if diag > 0 else 0.0,
+                                repaired_to_input_m=added, input_to_repaired_m=left_out)
 
 
 def _patch(v: np.ndarray, f: np.ndarray):
@@ -183,6 +210,14 @@ def _orient(v: np.ndarray, f: np.ndarray, outward: bool = True) -> np.ndarray:
     if outward and enclosed_volume(v, out) < 0:
         out = out[:, ::-1].copy()
     return out
+
+
+def decimate(v: np.ndarray, f: np.ndarray, faces: int) -> tuple[np.ndarray, np.ndarray]:
+    """Quadric edge collapse (fast-simplification) of any triangle mesh to about ``faces``."""
+    import fast_simplification
+    centre, size = v.mean(0), float(np.ptp(v, axis=0).max()) or 1.0
+    dv, df = fast_simplification.simplify((v - centre) / size, f, target_count=int(faces), agg=7.0)
+    return np.asarray(dv, dtype=np.float64) * size + centre, np.asarray(df, dtype=np.int64)
 
 
 def merge_vertices(v: np.ndarray, f: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -17,6 +17,7 @@ from ..errors import ModelFileError
 from ..geometry.model import MultiresMesh
 from ..sound.model import ModalModel
 from .behavior import BehaviorModel
+from .greens import decode_greens_U
 from .fields import (ARRAY_FIELDS, COMPONENT_TYPE, DTYPE_OF_COMPONENT, F32, OPTIONAL_ARRAYS, SCALAR_FIELDS, U32,
                      WIDTH_OF_TYPE)
 
@@ -53,8 +54,9 @@ class BinReader:
         self.f.seek(self.bin_offset + start)
         return self.f.read(length)
 
-    def array(self, ref: dict, field: str, dtype: np.dtype) -> np.ndarray:
-        """The array that extension reference ``ref`` (``{"accessor", "shape"}``) points to."""
+    def array(self, ref: dict, field: str, dtype: np.dtype, normalized: bool = False) -> np.ndarray:
+        """The array that extension reference ``ref`` (``{"accessor", "shape"}``) points to;
+        ``normalized``: the accessor must be a normalized integer one (raw integers returned)."""
         shape = tuple(ref["shape"])
         size = math.prod(shape)
         if "accessor" not in ref:
@@ -75,8 +77,9 @@ class BinReader:
         if count * width != size or (width > 1 and (len(shape) != 2 or shape[1] != width)):
             raise ModelFileError(self.file, f"{field}.shape", list(shape),
                                  f"a shape matching accessor {i}: {count} × {acc.get('type')}")
-        if acc.get("sparse") is not None or acc.get("normalized"):
-            raise ModelFileError(self.file, where, "sparse or normalized", "a plain dense accessor")
+        if acc.get("sparse") is not None or bool(acc.get("normalized")) != normalized:
+            raise ModelFileError(self.file, where, "sparse or normalized" if not normalized else "not normalized",
+                                 "a normalized dense accessor" if normalized else "a plain dense accessor")
         v = acc.get("bufferView")
         start, length = self.view_bytes_range(v, f"{where}.bufferView")
         stride = self._item("bufferViews", v, where).get("byteStride")
@@ -141,7 +144,9 @@ def _corner_uv(r: dict, vertices: np.ndarray, finest: np.ndarray, rd: BinReader)
 def _part(behavior: str, obj: dict, rd: BinReader):
     kw = {name: kind(obj[name]) for name, kind in SCALAR_FIELDS[behavior]}
     for name, dtype, _ in ARRAY_FIELDS[behavior]:
-        if name in obj or name not in OPTIONAL_ARRAYS.get(behavior, ()):
+        if behavior == "deformation" and name == "U":    # plain (1.0/1.1) or compact (1.2)
+            kw[name] = decode_greens_U(obj[name], rd)
+        elif name in obj or name not in OPTIONAL_ARRAYS.get(behavior, ()):
             kw[name] = rd.array(obj[name], f"{behavior}.{name}", dtype)
     return _CLASSES[behavior](diagnostics=obj["diagnostics"], **kw)
 

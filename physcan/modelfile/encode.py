@@ -13,6 +13,7 @@ import numpy as np
 
 from .fields import ARRAY_FIELDS, COMPONENT_TYPE, EXTENSION, SCALAR_FIELDS, TYPE_OF_WIDTH, VERSION
 from .glb import align4
+from .greens import encode_greens_U
 from .metadata import to_json
 
 ARRAY_BUFFER, ELEMENT_ARRAY_BUFFER = 34962, 34963
@@ -39,12 +40,15 @@ class BinaryChunk:
         return len(self.views) - 1
 
     def add_accessor(self, a: np.ndarray, target: int | None = None, flat: bool = False,
-                     minmax: bool = False) -> int:
-        """Add ``a`` (non-empty) as one accessor; ``flat`` forces SCALAR (indices)."""
+                     minmax: bool = False, normalized: bool = False) -> int:
+        """Add ``a`` (non-empty) as one accessor; ``flat`` forces SCALAR (indices);
+        ``normalized`` marks integers read as q / max (``greens.py``'s int8 U)."""
         a = np.ascontiguousarray(a)
         width = a.shape[1] if (a.ndim == 2 and a.shape[1] in TYPE_OF_WIDTH and not flat) else 1
         acc = {"bufferView": self.add_view(a, target), "componentType": COMPONENT_TYPE[a.dtype],
                "count": a.size // width, "type": TYPE_OF_WIDTH[width]}
+        if normalized:
+            acc["normalized"] = True
         if minmax:
             flat2 = a.reshape(-1, width)
             acc["min"] = [float(x) for x in flat2.min(axis=0)]
@@ -145,19 +149,21 @@ def _material_and_mesh(model, chunk, attrs, indices, ext, textured) -> dict:
     return out
 
 
-def _behavior(obj, behavior: str, chunk: BinaryChunk, file: str) -> dict:
+def _behavior(obj, behavior: str, chunk: BinaryChunk, file: str, u_encoding: str = "float32") -> dict:
     out = {}
     for name, kind in SCALAR_FIELDS[behavior]:
         out[name] = kind(getattr(obj, name))
     for name, _, _ in ARRAY_FIELDS[behavior]:
-        if getattr(obj, name) is not None:         # an optional array left out (fields.OPTIONAL_ARRAYS)
+        if behavior == "deformation" and name == "U":   # compact: no zero columns (greens.py)
+            out[name] = encode_greens_U(obj.U, chunk, u_encoding)
+        elif getattr(obj, name) is not None:         # an optional array left out (fields.OPTIONAL_ARRAYS)
             out[name] = chunk.ref(getattr(obj, name))
     out["diagnostics"] = to_json(obj.diagnostics, file, f"{behavior}.diagnostics")
     return out
 
 
-def encode_model(model, file: str, generator: str) -> tuple[dict, list, int]:
-    """Lay out a checked BehaviorModel.
+def encode_model(model, file: str, generator: str, u_encoding: str = "float32") -> tuple[dict, list, int]:
+    """Lay out a checked BehaviorModel (``u_encoding``: how U is stored, ``greens.ENCODINGS``).
 
     Returns
     -------
@@ -171,7 +177,7 @@ def encode_model(model, file: str, generator: str) -> tuple[dict, list, int]:
     for behavior in ARRAY_FIELDS:
         part = getattr(model, behavior)
         if part is not None:
-            ext[behavior] = _behavior(part, behavior, chunk, file)
+            ext[behavior] = _behavior(part, behavior, chunk, file, u_encoding)
     ext["provenance"] = to_json(model.provenance, file, "provenance")
     gltf = {
         "asset": {"version": "2.0", "generator": generator},

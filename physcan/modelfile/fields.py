@@ -12,9 +12,9 @@ import numpy as np
 #: Name of the vendor extension on the glTF root object.
 EXTENSION = "PHYSCAN_behavior"
 #: Versions this reader understands (readers reject any other; see docs/format.md).
-VERSION = "1.1"
+VERSION = "1.2"
 #: 1.0 files have no sound phases (the paper's real gains); they read as phases = None
-SUPPORTED_VERSIONS = ("1.0", "1.1")
+SUPPORTED_VERSIONS = ("1.0", "1.1", "1.2")
 
 F32, U32, U8 = np.dtype(np.float32), np.dtype(np.uint32), np.dtype(np.uint8)
 

@@ -23,7 +23,7 @@ def _generator() -> str:
     return f"physcan {__version__}"
 
 
-def write_model(model: BehaviorModel, path) -> Path:
+def write_model(model: BehaviorModel, path, *, u_encoding: str = "float32") -> Path:
     """Write ``model`` to ``path`` as a .glb with the ``PHYSCAN_behavior`` extension.
 
     Parameters
@@ -33,6 +33,11 @@ def write_model(model: BehaviorModel, path) -> Path:
         nothing is cast.
     path : str or os.PathLike
         Target file; its directory must exist. Conventionally ends in ``.glb``.
+    u_encoding : {"float32", "int8-column-scaled"}
+        How the Green's function U is stored (``physcan.modelfile.greens``): exactly, or
+        with every entry within 1/254 of its column's largest magnitude (a quarter of the
+        bytes; what ``physcan scan`` and ``physcan fit`` write). All-zero block columns are
+        never stored.
 
     Returns
     -------
@@ -46,7 +51,8 @@ def write_model(model: BehaviorModel, path) -> Path:
 
     Notes
     -----
-    Layout: docs/format.md. The Green's function U alone takes 36·n² bytes.
+    Layout: docs/format.md. The Green's function U takes up to 36·n² bytes (float32), 9·n²
+    (int8).
     """
     path = Path(path)
     file = str(path)
@@ -55,7 +61,7 @@ def write_model(model: BehaviorModel, path) -> Path:
     if not path.parent.is_dir():
         raise ModelFileError(file, "path", str(path.parent), "an existing directory")
     check_model(file, model)
-    gltf, blobs, bin_length = encode_model(model, file, _generator())
+    gltf, blobs, bin_length = encode_model(model, file, _generator(), u_encoding)
     with atomic_path(path) as tmp, open(tmp, "wb") as f:
         write_glb(f, gltf, blobs, bin_length, file)
     return path

@@ -76,6 +76,8 @@ def test_stray_sheet_is_dropped_even_when_wider(sphere):
     rv, rf, r = repair_surface(np.vstack([v, sheet.vertices]), np.vstack([f, sf]))
     _ok(rv, rf, rel=1e-9)
     assert r.dropped_parts == 1 and r.dropped_faces == len(sf)
+    # what was left out is far; nothing was added
+    assert r.input_to_repaired_m > 0.1 and r.repaired_to_input_m < 1e-9
 
 
 def test_sheet_glued_along_an_edge_is_cut_off(sphere):
@@ -136,3 +138,12 @@ def test_summary_names_changes_and_hausdorff(sphere):
     text = r.summary()
     assert "holes filled" in text and "Hausdorff" in text and "mm" in text
     assert r.as_dict()["input_faces"] == len(f) - 3
+
+
+def test_a_big_input_is_decimated_before_repair():
+    s = trimesh.creation.icosphere(4, radius=R)              # 5,120 faces
+    f = np.asarray(s.faces)[1:]                               # and a hole
+    rv, rf, r = repair_surface(s.vertices, f, max_faces=1000)
+    assert is_closed_manifold(rv, rf) and r.method == "patched"   # the hole may collapse first
+    assert r.decimated_faces >= len(f) - 1000 and len(rf) <= 1000 + r.hole_faces
+    assert r.hausdorff_fraction < HAUSDORFF_GOAL

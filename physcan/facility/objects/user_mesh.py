@@ -134,14 +134,22 @@ def truth_surface(v: np.ndarray, f: np.ndarray, target: int) -> tuple[np.ndarray
     """The repaired surface at the truth resolution, its triangles flipped towards Delaunay for
     the tetrahedralizer.
 
-    Above ``target`` vertices: quadric decimation (``geometry.simplify``). Below a sixth of it
+    Above ``target`` vertices: quadric decimation (``geometry.simplify``; where it finds no
+    manifold of the input's genus, of the winding-number solid instead). Below a sixth of it
     (a low-poly model: a 12-triangle box would give a 10-node FEM): isotropic remeshing
     (Botsch & Kobbelt 2004, ``gpytoolbox.remesh_botsch``) to about ``target / 2`` vertices,
     kept only if it stays a closed manifold.
     """
     from physcan.geometry.simplify import is_closed_manifold, simplify_surface
     if len(v) > target:
-        v, f = simplify_surface(v, f, target_vertices=target, keep_largest=True)
+        try:
+            v, f = simplify_surface(v, f, target_vertices=target, keep_largest=True)
+        except ValueError:
+            # edge collapse found no manifold of this genus: decimate the winding-number
+            # solid instead (closed by construction; thin handles may close up)
+            from physcan.geometry.repair import solid_from_winding_number
+            wv, wf, _ = solid_from_winding_number(v, f, grid=128)
+            v, f = simplify_surface(wv, wf, target_vertices=target, keep_largest=True)
     elif len(v) < target // 6:
         v, f = _remeshed(v, f, target // 2, is_closed_manifold)
     return np.asarray(v, dtype=np.float64), flip_to_delaunay(v, f)

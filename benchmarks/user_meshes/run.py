@@ -1,0 +1,186 @@
+"""User-mesh corpus benchmark (issue 17): does every mesh a user brings scan, or get refused
+for a reason the user can act on, within 5 min and 4 GB up to 1 M triangles?
+
+For every corpus mesh (``corpus.py``: a public range-scan reconstruction and broken
+variants) it runs, each in its own process so the peak RSS is that run's alone:
+
+1. **prepare** — ``load_user_object`` (read, scale, repair, truth surface, FEM truth):
+   outcome (prepared / refused with the message), the repair made, the Hausdorff distances
+   input↔repaired and repaired↔truth surface, seconds, peak RSS;
+2. **scan** (for the meshes named by ``--scan``; default the original and the 1 M input) —
+   ``physcan scan FILE --out DIR --json`` with every modality: exit status, each
+   modality's status, seconds, peak RSS, and the Khronos glTF-Validator's errors/warnings.
+
+The peer is the state before this issue: the old loader refused every mesh that was not
+already a single watertight, consistently oriented manifold and had no unit options; its
+verdict per mesh is reported beside ours (``old_loader``), computed by the same checks it
+made (trimesh ``is_watertight``, ``is_winding_consistent``, one part).
+
+Prints a markdown table and writes benchmarks/results/user_meshes.json. Timings are
+machine-dependent (2 cores, shared); the JSON records the load average at the start.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE))
+sys.path.insert(0, str(HERE.parent))
+from corpus import make_corpus  # noqa: E402
+from record import write_result  # noqa: E402
+
+PYTHON = sys.executable
+PHYSCAN = str(Path(sys.executable).with_name("physcan"))
+GOAL_S, GOAL_GB = 300.0, 4.0
+
+_PREPARE = r"""
+import json, sys, time
+from physcan.facility.objects.user_mesh import load_user_object
+path, opts = sys.argv[1], json.loads(sys.argv[2])
+t = time.perf_counter()
+try:
+    o = load_user_object(path, **opts)
+    print(json.dumps({"outcome": "prepared", "preparation": o.preparation,
+                      "seconds": time.perf_counter() - t}))
+except ValueError as err:
+    print(json.dumps({"outcome": "refused", "message": str(err), "seconds": time.perf_counter() - t}))
+"""
+
+_OLD_LOADER = r"""
+import json, sys, trimesh
+m = trimesh.load(sys.argv[1], force="mesh")
+m.merge_vertices(); m.update_faces(m.nondegenerate_faces()); m.remove_unreferenced_vertices()
+ok = len(m.faces) > 0 and m.is_watertight and m.is_winding_consistent and len(m.split(only_watertight=False)) == 1
+print(json.dumps({"accepted": bool(ok)}))
+"""
+
+
+def _run(cmd: list, timeout: float = 1800.0) -> tuple[int, str, float, float]:
+    """(exit status, stdout, wall seconds, peak RSS in GB) of one child process."""
+    env = {**os.environ, "OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1"}
+    t = time.perf_counter()
+    with tempfile.TemporaryFile("w+") as out:
+        proc = subprocess.Popen(cmd, stdout=out, stderr=subprocess.STDOUT, env=env)
+        deadline = time.monotonic() + timeout
+        while True:
+            pid, status, usage = os.wait4(proc.pid, os.WNOHANG)
+            if pid:
+                break
+            if time.monotonic() > deadline:
+                proc.kill()
+                pid, status, usage = os.wait4(proc.pid, 0)
+                break
+            time.sleep(0.2)
+        out.seek(0)
+        text = out.read()
+    code = os.waitstatus_to_exitcode(status)
+    return code, text, time.perf_counter() - t, usage.ru_maxrss / 1e6   # KiB → GB (≈)
+
+
+def _options(entry) -> dict:
+    o, opts = entry["options"], {}
+    for flag, key in (("--size", "size"), ("--units", "units")):
+        if flag in o:
+            opts[key] = o[o.index(flag) + 1]
+    return opts
+
+
+def _last_json(text: str):
+    for line in reversed(text.strip().splitlines()):
+        if line.startswith("{"):
+            return json.loads(line)
+    start = text.find("{\n")
+    return json.loads(text[start:]) if start >= 0 else None
+
+
+def prepare(entry) -> dict:
+    code, text, wall, gb = _run([PYTHON, "-c", _PREPARE, entry["path"], json.dumps(_options(entry))])
+    res = _last_json(text) or {"outcome": "crashed", "message": text[-400:]}
+    _, old, _, _ = _run([PYTHON, "-c", _OLD_LOADER, entry["path"]])
+    try:
+        res["old_loader"] = "accepted" if json.loads(old.strip().splitlines()[-1])["accepted"] else "refused"
+    except (ValueError, IndexError, KeyError):
+        res["old_loader"] = "error"
+    res.update(wall_s=round(wall, 1), peak_rss_gb=round(gb, 2), exit=code)
+    return res
+
+
+def scan(entry, out_dir: Path) -> dict:
+    from physcan.modelfile.gltf_validator import GltfValidatorMissing, run_gltf_validator
+    out = out_dir / entry["name"]
+    code, text, wall, gb = _run([PHYSCAN, "scan", entry["path"], "--out", str(out), "--json",
+                                 *entry["options"]])
+    res = {"exit": code, "wall_s": round(wall, 1), "peak_rss_gb": round(gb, 2)}
+    try:
+        js = json.loads(text[text.index("{"):])
+        res["status"] = {k: v["status"] for k, v in js.get("fit_status", {}).items() if isinstance(v, dict)}
+        res["seconds"] = js.get("seconds")
+        glb = Path(js["model"])
+        try:
+            rep = run_gltf_validator(glb)["issues"]
+            res["gltf_validator"] = {"errors": rep["numErrors"], "warnings": rep["numWarnings"]}
+        except GltfValidatorMissing as err:
+            res["gltf_validator"] = f"not run: {err}"
+        res["model_mb"] = round(glb.stat().st_size / 1e6, 2)
+    except (ValueError, KeyError):
+        res["message"] = text[-600:]
+    return res
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--scan", default="original,1M", help="comma-separated corpus names to scan fully ('all' for every one)")
+    ap.add_argument("--no-big", action="store_true", help="leave the 1 M-triangle mesh out")
+    args = ap.parse_args()
+    work = Path(tempfile.mkdtemp(prefix="physcan-user-meshes-"))
+    entries = make_corpus(work / "corpus", big=not args.no_big)
+    chosen = {e["name"] for e in entries} if args.scan == "all" else set(args.scan.split(","))
+    rows = []
+    print("| mesh | faces | old loader | outcome | repair | Hausdorff in↔rep | truth Hausdorff | "
+          "prepare s | prepare GB | scan exit | modalities | scan s | scan GB | glTF-Validator |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    for e in entries:
+        p = prepare(e)
+        row = {"name": e["name"], "faces": e["faces"], "expect": e["expect"], "options": e["options"],
+               "prepare": p}
+        if e["name"] in chosen and p["outcome"] == "prepared":
+            row["scan"] = scan(e, work / "out")
+        rows.append(row)
+        prep = p.get("preparation") or {}
+        rep = prep.get("repair", {})
+        s = row.get("scan", {})
+        what = (prep.get("repair_summary", "").split(": ", 1)[-1][:70] if p["outcome"] == "prepared"
+                else p.get("message", "")[:90])
+        gv = s.get("gltf_validator")
+        gv_text = f"{gv['errors']} errors, {gv['warnings']} warnings" if isinstance(gv, dict) else (gv or "")
+        print(f"| {e['name']} | {e['faces']:,} | {p['old_loader']} | {p['outcome']} | {what} | "
+              f"{rep.get('hausdorff_m', 0) * 1e3:.2f} mm | {prep.get('truth_hausdorff_m', 0) * 1e3:.2f} mm | "
+              f"{p['wall_s']} | {p['peak_rss_gb']} | {s.get('exit', '')} | "
+              f"{', '.join(f'{k} {v}' for k, v in s.get('status', {}).items())} | {s.get('wall_s', '')} | "
+              f"{s.get('peak_rss_gb', '')} | {gv_text} |", flush=True)
+    ok = sum((r["prepare"]["outcome"] == "prepared") == (r["expect"] == "scan") for r in rows)
+    big = [r for r in rows if r["name"] == "1M" and "scan" in r]
+    summary = {
+        "as_expected": f"{ok}/{len(rows)}",
+        "old_loader_accepted": sum(r["prepare"]["old_loader"] == "accepted" for r in rows),
+        "goal_1M": None if not big else {
+            "wall_s": big[0]["scan"]["wall_s"], "peak_rss_gb": big[0]["scan"]["peak_rss_gb"],
+            "met": big[0]["scan"]["wall_s"] <= GOAL_S and big[0]["scan"]["peak_rss_gb"] <= GOAL_GB},
+    }
+    print(f"\nas expected (scans where it should, refused where it should): {summary['as_expected']}; "
+          f"old loader accepted {summary['old_loader_accepted']}; 1 M goal: {summary['goal_1M']}")
+    write_result("user_meshes", {"config": {"scanned": sorted(chosen), "big": not args.no_big,
+                                            "note": "prepare for every mesh; full scan (all modalities) "
+                                                    "only for the listed ones (reduced run)"},
+                                 "summary": summary, "rows": rows})
+
+
+if __name__ == "__main__":
+    main()
