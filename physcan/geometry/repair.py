@@ -105,7 +105,7 @@ class RepairReport:
 
 #: Inputs with more faces are decimated to this many before repair (the truth keeps far
 #: fewer; repairing 1 M faces would cost minutes for nothing).
-MAX_REPAIR_FACES = 200_000
+MAX_REPAIR_FACES = 100_000
 
 
 def repair_surface(vertices, faces, *, grid: int = 64, name: str = "mesh", samples: int = 5000,
