@@ -167,7 +167,7 @@ def acquire_bundle(obj, *, seed: int = 0, modalities=None, levels: int = DEFAULT
         instruments.update(used)
     manifest = {
         "schema": "physcan-bundle",
-        "schema_version": "1.0",
+        "schema_version": "1.1",          # compact range-flow and range scans (docs/bundle.md)
         "object": {"name": obj.name, "description": f"virtual {obj.name} ({obj.material})",
                    **({"truth_recipe": obj.recipe} if obj.recipe else {}),
                    **({"preparation": obj.preparation} if getattr(obj, "preparation", None) else {})},

@@ -1,7 +1,9 @@
 """ScanBundle → the bundle's files as ``{bundle-relative name: bytes}`` (docs/bundle.md).
 
 Deterministic: the same ScanBundle gives the same bytes (sorted JSON keys, ``repr``
-floats in CSV, no timestamps in PLY/NPY/WAV headers). The manifest's file sections
+floats in CSV, no timestamps in PLY/NPY/WAV headers or compact files). Format 1.1
+(``schema_version: "1.1"``) writes range-flow and range scans as compact arrays
+(``compact``). The manifest's file sections
 (``geometry.levels``/``source``, ``deformation``, ``contact_texture``, ``sound``) are
 rebuilt from the records with the names of ``layout``; the rest is kept as given.
 """
@@ -13,8 +15,10 @@ import numpy as np
 
 from physcan.errors import BundleError
 from physcan.bundle import layout
+from physcan.bundle.compact import (FLOW_STEP_M, FORCE_LOG, RUB_SAMPLES, encode_compact,
+                                    encode_compact_scan)
 from physcan.bundle.manifest import check_manifest, encode_manifest, manifest_to_plain
-from physcan.bundle.ply import encode_ply
+from physcan.bundle.ply import decode_scan_ply, encode_ply
 from physcan.bundle.records import ScanBundle
 from physcan.bundle.tables import encode_csv, encode_npy
 from physcan.bundle.wav import encode_wav
@@ -68,6 +72,8 @@ def encode_bundle(bundle: ScanBundle) -> dict[str, bytes]:
     """All files of ``bundle``; BundleError for a manifest the schema rejects or a record
     that cannot be written (see docs/bundle.md)."""
     manifest = build_manifest(bundle)
+    compact = manifest["schema_version"] in layout.COMPACT_VERSIONS
+    extra = _compact_scans(manifest, bundle.extra) if compact else bundle.extra
     files = {layout.MANIFEST: encode_manifest(manifest)}
     geo = bundle.geometry
     vertices = np.asarray(geo.level_vertices, dtype=np.float64)
@@ -77,14 +83,15 @@ def encode_bundle(bundle: ScanBundle) -> dict[str, bytes]:
         colors = geo.vertex_colors if finest else None
         files[layout.level_file(l)] = encode_ply(vertices[:n], faces, colors)
     if bundle.deformation is not None:
-        _encode_deformation(bundle.deformation, files)
+        _encode_deformation(bundle.deformation, files, compact)
     if bundle.contact_texture is not None:
         rows = []
         for r in bundle.contact_texture.rubs:
             path_file, samples_file = layout.rub_path_file(r.rub_id), layout.rub_samples_file(r.rub_id)
             files[path_file] = encode_npy(_columns(path_file, [r.path], [3]))
-            files[samples_file] = encode_npy(_columns(
-                samples_file, [r.t, r.position, r.force_raw, r.stroke], [1, 3, 6, 1]))
+            samples_file = layout.compact_name(samples_file) if compact else samples_file
+            cols = _columns(samples_file, [r.t, r.position, r.force_raw, r.stroke], [1, 3, 6, 1])
+            files[samples_file] = encode_compact(cols, *RUB_SAMPLES) if compact else encode_npy(cols)
             rows.append([int(r.rub_id), int(r.vertex), float(r.speed), float(r.normal_force),
                          path_file, samples_file])
         files[layout.RUBS] = encode_csv(layout.RUBS_COLUMNS, rows)
@@ -99,22 +106,42 @@ def encode_bundle(bundle: ScanBundle) -> dict[str, bytes]:
             rows.append([int(p.ping_id), int(p.vertex), int(p.repeat), float(p.impulse), file])
         files[layout.PINGS] = encode_csv(layout.PINGS_COLUMNS, rows)
         files[layout.BACKGROUND] = _audio(layout.BACKGROUND, s.background, s.sample_rate)
-    _add_extra(bundle.extra, files)
+    _add_extra(extra, files)
     return files
 
 
-def _encode_deformation(d, files: dict) -> None:
+def _compact_scans(manifest: dict, extra: dict) -> dict:
+    """Format 1.1: each range-scan PLY of ``extra`` listed in ``manifest`` (edited in place)
+    re-encoded as a compact ``.pcz`` (``compact.encode_compact_scan``); the new extra dict."""
+    extra = dict(extra)
+    for entry in manifest.get("geometry", {}).get("range_scans", []):
+        name = entry["file"]
+        if name.endswith(".ply") and isinstance(extra.get(name), bytes):
+            scan = decode_scan_ply(extra.pop(name), name)
+            entry["file"] = layout.compact_name(name)
+            extra[entry["file"]] = encode_compact_scan(scan["points"], scan["confidence"], scan["pixels"])
+    return extra
+
+
+def _encode_deformation(d, files: dict, compact: bool = False) -> None:
     files[layout.FIXED_VERTICES] = encode_csv(
         layout.FIXED_COLUMNS, [[int(v)] for v in np.asarray(d.fixed_vertices).ravel()])
-    rows = []
+    rows, bases = [], {}
     for p in d.probes:
         force_file, pos_file = layout.probe_force_file(p.probe_id), layout.probe_position_file(p.probe_id)
-        files[force_file] = encode_npy(_columns(force_file, [p.force_t, p.force_raw], [1, 6]))
+        force_file = layout.compact_name(force_file) if compact else force_file
+        cols = _columns(force_file, [p.force_t, p.force_raw], [1, 6])
+        files[force_file] = encode_compact(cols, *FORCE_LOG) if compact else encode_npy(cols)
         files[pos_file] = encode_npy(_columns(pos_file, [p.position_t, p.position], [1, 3]))
         flow_files = []
         for fv in p.flows:
-            name = layout.probe_flow_file(p.probe_id, int(fv.view))
-            files[name] = encode_npy(_columns(name, [fv.start, fv.displacement], [3, 3]))
+            name = layout.probe_flow_file(p.probe_id, int(fv.view), compact)
+            cols = _columns(name, [fv.start, fv.displacement], [3, 3])
+            if not compact:
+                files[name] = encode_npy(cols)
+            else:   # a view's starts repeat from probe to probe: stored once, in its first file
+                base_name, base = bases.setdefault(int(fv.view), (name, cols))
+                files[name] = encode_compact(cols, FLOW_STEP_M, False, *((base, base_name) if base_name != name else ()))
             flow_files.append(name)
         direction = np.asarray(p.direction, dtype=np.float64).ravel()
         rows.append([int(p.probe_id), int(p.vertex), *map(float, direction), force_file, pos_file,

@@ -10,8 +10,12 @@ import re
 
 MANIFEST = "bundle.json"
 SCHEMA_NAME = "physcan-bundle"
-SCHEMA_VERSIONS = ("1.0",)
-SCHEMA_VERSION = SCHEMA_VERSIONS[-1]
+SCHEMA_VERSIONS = ("1.0", "1.1")
+SCHEMA_VERSION = "1.0"          # written when a manifest names no version
+#: Versions whose range-flow and range scans may be compact arrays (``compact.py``).
+COMPACT_VERSIONS = ("1.1",)
+#: One schema file describes every 1.x version (1.1 adds compact files, see docs/bundle.md).
+SCHEMA_FILE = "bundle-1.0.schema.json"
 
 SI_UNITS = {"length": "m", "force": "N", "torque": "N*m", "time": "s", "frequency": "Hz",
             "pressure": "Pa", "mass": "kg", "angle": "rad"}
@@ -35,7 +39,7 @@ FLOW_COLUMNS = ("x0", "y0", "z0", "dx", "dy", "dz")
 PATH_COLUMNS = ("x", "y", "z")
 RUB_SAMPLE_COLUMNS = ("t", "x", "y", "z", "Fx", "Fy", "Fz", "Tx", "Ty", "Tz", "stroke")
 
-FLOW_VIEW_PATTERN = re.compile(r"view(\d+)\.npy$")
+FLOW_VIEW_PATTERN = re.compile(r"view(\d+)\.(npy|pcz)$")
 
 #: A WAV is clipped where at least this many consecutive samples sit at full scale
 #: (int16 value 32767 or −32768).
@@ -54,8 +58,13 @@ def probe_position_file(probe_id: int) -> str:
     return f"deformation/probe_{probe_id:04d}_position.npy"
 
 
-def probe_flow_file(probe_id: int, view: int) -> str:
-    return f"deformation/probe_{probe_id:04d}_flow_view{view}.npy"
+def probe_flow_file(probe_id: int, view: int, compact: bool = False) -> str:
+    return f"deformation/probe_{probe_id:04d}_flow_view{view}.{'pcz' if compact else 'npy'}"
+
+
+def compact_name(name: str) -> str:
+    """The compact (1.1) name of an NPY or PLY file: same stem, ``.pcz``."""
+    return name[:-4] + ".pcz" if name.endswith((".ply", ".npy")) else name + ".pcz"
 
 
 def rub_path_file(rub_id: int) -> str:

@@ -35,9 +35,10 @@ _UNIT_HINTS = {
 
 @lru_cache(maxsize=None)
 def load_schema(version: str = layout.SCHEMA_VERSION) -> dict:
-    """The JSON Schema of bundle.json for ``version``."""
-    text = resources.files("physcan.bundle.schema").joinpath(
-        f"bundle-{version}.schema.json").read_text("utf-8")
+    """The JSON Schema of bundle.json for ``version`` (one file, ``layout.SCHEMA_FILE``, for 1.x)."""
+    if version not in layout.SCHEMA_VERSIONS:
+        raise ValueError(f"schema version {version!r}; allowed: {', '.join(layout.SCHEMA_VERSIONS)}")
+    text = resources.files("physcan.bundle.schema").joinpath(layout.SCHEMA_FILE).read_text("utf-8")
     return json.loads(text)
 
 

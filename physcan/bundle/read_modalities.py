@@ -11,7 +11,7 @@ from physcan.errors import BundleError
 from physcan.bundle import layout
 from physcan.bundle.records import (ContactTextureRecords, DeformationRecords, FlowView,
                                     PingRecord, ProbeRecord, RubRecord, SoundRecords)
-from physcan.bundle.tables import decode_csv, decode_npy, parse_float, parse_int
+from physcan.bundle.tables import decode_array, decode_csv, parse_float, parse_int
 from physcan.bundle.wav import decode_wav
 
 #: A probe direction must have unit length within this.
@@ -40,10 +40,13 @@ def _table(src, manifest_file, manifest_field, columns, used):
     return decode_csv(src.read(manifest_file, f"bundle.json: {manifest_field}"), manifest_file, columns)
 
 
-def _npy(src, file, table, line, column, columns, used, time_column=True):
+def _npy(src, file, table, line, column, columns, used, time_column=True, manifest=None, cache=None):
+    """An array file named in ``table``: NPY, or in format 1.1 also a compact ``.pcz``."""
     used.add(file)
-    return decode_npy(src.read(file, f"{table} line {line}, column {column}"), file, columns,
-                      time_column)
+    compact = manifest is not None and manifest.get("schema_version") in layout.COMPACT_VERSIONS
+    return decode_array(src.read(file, f"{table} line {line}, column {column}"), file, columns,
+                        time_column, compact, read=lambda base: src.read(base, f"{file}: base"),
+                        cache=cache)
 
 
 def read_deformation(src, manifest, used, n_vertices, n_levels) -> DeformationRecords:
@@ -56,7 +59,7 @@ def read_deformation(src, manifest, used, n_vertices, n_levels) -> DeformationRe
     fixed = [_vertex(r["vertex"], n_vertices, fixed_name, line)
              for line, r in _table(src, fixed_name, "$.deformation.fixed_vertices",
                                    layout.FIXED_COLUMNS, used)]
-    name, probes, seen = d["probes"], [], set()
+    name, probes, seen, bases = d["probes"], [], set(), {}
     for line, r in _table(src, name, "$.deformation.probes", layout.PROBES_COLUMNS, used):
         probe_id = _unique_id(r["probe_id"], seen, name, line, "probe_id")
         vertex = _vertex(r["vertex"], n_vertices, name, line)
@@ -64,16 +67,18 @@ def read_deformation(src, manifest, used, n_vertices, n_levels) -> DeformationRe
         if abs(np.linalg.norm(direction) - 1.0) > DIRECTION_NORM_TOL:
             raise BundleError(name, f"line {line}, columns dir_x..dir_z", direction.tolist(),
                               f"a unit vector (|d| = 1 ± {DIRECTION_NORM_TOL})")
-        force = _npy(src, r["force_file"], name, line, "force_file", layout.FORCE_COLUMNS, used)
-        pos = _npy(src, r["position_file"], name, line, "position_file", layout.POSITION_COLUMNS, used)
+        force = _npy(src, r["force_file"], name, line, "force_file", layout.FORCE_COLUMNS, used,
+                     manifest=manifest)
+        pos = _npy(src, r["position_file"], name, line, "position_file", layout.POSITION_COLUMNS, used,
+                   manifest=manifest)
         flows, views = [], set()
         for file in filter(None, (f.strip() for f in r["flow_files"].split(layout.FLOW_SEPARATOR))):
             m = layout.FLOW_VIEW_PATTERN.search(file)
             if m is None or int(m.group(1)) in views:
                 raise BundleError(name, f"line {line}, column flow_files", file,
-                                  "file names ending in view<N>.npy, one per view id N")
+                                  "file names ending in view<N>.npy (or .pcz in format 1.1), one per view id N")
             views.add(int(m.group(1)))
-            a = _npy(src, file, name, line, "flow_files", layout.FLOW_COLUMNS, used, False)
+            a = _npy(src, file, name, line, "flow_files", layout.FLOW_COLUMNS, used, False, manifest, bases)
             flows.append(FlowView(view=int(m.group(1)), start=np.ascontiguousarray(a[:, :3]),
                                   displacement=np.ascontiguousarray(a[:, 3:])))
         probes.append(ProbeRecord(
@@ -96,8 +101,9 @@ def read_contact_texture(src, manifest, used, n_vertices) -> ContactTextureRecor
         for column, value in (("speed_m_s", speed), ("normal_force_n", normal_force)):
             if value <= 0:
                 raise BundleError(name, f"line {line}, column {column}", value, "a positive number")
-        path = _npy(src, r["path_file"], name, line, "path_file", layout.PATH_COLUMNS, used, False)
-        s = _npy(src, r["samples_file"], name, line, "samples_file", layout.RUB_SAMPLE_COLUMNS, used)
+        path = _npy(src, r["path_file"], name, line, "path_file", layout.PATH_COLUMNS, used, False, manifest)
+        s = _npy(src, r["samples_file"], name, line, "samples_file", layout.RUB_SAMPLE_COLUMNS, used,
+                 manifest=manifest)
         bad = np.flatnonzero((s[:, 10] != 1.0) & (s[:, 10] != -1.0))
         if len(bad):
             raise BundleError(r["samples_file"], f"row {bad[0]}, column 10 (stroke)",

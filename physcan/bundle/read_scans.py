@@ -21,6 +21,7 @@ import numpy as np
 
 from physcan.bundle import layout
 from physcan.bundle.ply import decode_scan_ply
+from physcan.bundle.compact import decode_compact_scan
 from physcan.errors import BundleError
 
 #: |RᵀR − I| allowed in a pose or extrinsics (float text round-off of a rotation).
@@ -99,7 +100,8 @@ def read_range_scans(src, manifest: dict) -> list:
     for i, e in enumerate(entries):
         field = f"$.geometry.range_scans[{i}]"
         pose = check_rigid(e["pose"], layout.MANIFEST, f"{field}.pose")
-        scan = decode_scan_ply(src.read(e["file"], f"bundle.json: {field}.file"), e["file"])
+        data = src.read(e["file"], f"bundle.json: {field}.file")
+        scan = decode_compact_scan(data, e["file"]) if e["file"].endswith(".pcz") else decode_scan_ply(data, e["file"])
         px = scan["pixels"]
         bad = (px[:, 0] < 0) | (px[:, 0] >= h) | (px[:, 1] < 0) | (px[:, 1] >= w)
         if bad.any():

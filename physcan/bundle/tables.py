@@ -75,6 +75,20 @@ def encode_npy(array: np.ndarray) -> bytes:
     return buf.getvalue()
 
 
+def decode_array(data: bytes, name: str, columns: tuple, time_column: bool = True,
+                 compact: bool = False, read=None, cache=None) -> np.ndarray:
+    """An array file's bytes → float64 (N, len(columns)), checked as ``decode_npy``: a
+    ``.npy`` file, or with ``compact`` (bundle format 1.1) a compact ``.pcz``
+    (``physcan.bundle.compact``; ``read(path) -> bytes`` opens the base file it names)."""
+    if not name.endswith(".pcz"):
+        return decode_npy(data, name, columns, time_column)
+    if not compact:
+        raise BundleError(name, "(file type)", ".pcz", "a .npy file",
+                          "compact .pcz arrays need schema_version \"1.1\"")
+    from physcan.bundle.compact import decode_compact
+    return check_array(decode_compact(data, name, len(columns), read, cache), name, columns, time_column)
+
+
 def decode_npy(data: bytes, name: str, columns: tuple, time_column: bool = True) -> np.ndarray:
     """NPY bytes → float64 (N, len(columns)); every value finite; if ``time_column``,
     column 0 (t, s) strictly increasing."""
@@ -83,6 +97,12 @@ def decode_npy(data: bytes, name: str, columns: tuple, time_column: bool = True)
     except Exception as exc:  # numpy raises ValueError/OSError/EOFError on broken files
         raise BundleError(name, "(format)", f"{type(exc).__name__}: {exc}",
                           "a .npy array (numpy format, no pickles)") from None
+    return check_array(a, name, columns, time_column)
+
+
+def check_array(a: np.ndarray, name: str, columns: tuple, time_column: bool = True) -> np.ndarray:
+    """A decoded array → float64 (N, len(columns)), every value finite, column 0 (t)
+    strictly increasing if ``time_column``; BundleError naming row and column otherwise."""
     if a.ndim != 2 or a.shape[1] != len(columns) or a.dtype.kind not in "fiu":
         raise BundleError(name, "(shape)", f"{a.dtype}{a.shape}",
                           f"a numeric (N, {len(columns)}) array with columns {', '.join(columns)}")

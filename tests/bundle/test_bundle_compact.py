@@ -1,0 +1,119 @@
+"""Format 1.1: range-flow and range scans as compact arrays, within the stated precision,
+deterministic, refused in a 1.0 bundle; 1.0 bundles still read (the other bundle tests)."""
+import copy
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from physcan.bundle import bundle_hash, read_bundle, write_bundle
+from physcan.bundle.compact import (FLOW_STEP_M, FORCE_STEP, SCAN_STEP_M, CONFIDENCE_STEP,
+                                    TIME_STEP_S, TORQUE_STEP, decode_compact, encode_compact)
+from physcan.bundle.ply import decode_scan_ply
+from physcan.errors import BundleError
+
+
+def as_v11(bundle):
+    m = copy.deepcopy(bundle.manifest)
+    m["schema_version"] = "1.1"
+    return replace(bundle, manifest=m)
+
+
+@pytest.fixture
+def v11_dir(bundle, tmp_path):
+    return write_bundle(as_v11(bundle), tmp_path / "octa11.bundle")
+
+
+def test_flows_read_back_within_half_a_step(bundle, v11_dir):
+    assert sorted(p.name for p in (v11_dir / "deformation").glob("*flow*")) == [
+        "probe_0000_flow_view0.pcz", "probe_0000_flow_view1.pcz", "probe_0001_flow_view1.pcz"]
+    back = read_bundle(v11_dir)
+    for p, q in zip(bundle.deformation.probes, back.deformation.probes):
+        for f, g in zip(p.flows, q.flows):
+            assert np.abs(g.start - f.start).max() <= FLOW_STEP_M / 2 * (1 + 1e-6)
+            assert np.abs(g.displacement - f.displacement).max() <= FLOW_STEP_M / 2 * (1 + 1e-6)
+        assert np.abs(q.force_raw[:, :3] - p.force_raw[:, :3]).max() <= FORCE_STEP / 2 * (1 + 1e-6)
+        assert np.abs(q.force_raw[:, 3:] - p.force_raw[:, 3:]).max() <= TORQUE_STEP / 2 * (1 + 1e-6)
+        assert np.abs(q.force_t - p.force_t).max() <= TIME_STEP_S / 2
+        np.testing.assert_array_equal(q.position, p.position)   # small logs stay exact NPY
+    for r, s in zip(bundle.contact_texture.rubs, back.contact_texture.rubs):
+        np.testing.assert_array_equal(s.stroke, r.stroke)
+        assert np.abs(s.force_raw - r.force_raw).max() <= FORCE_STEP / 2 * (1 + 1e-6)
+
+
+def test_range_scans_read_back_within_half_a_step(bundle, v11_dir):
+    import json
+    m = json.loads((v11_dir / "bundle.json").read_text())
+    assert m["geometry"]["range_scans"][0]["file"] == "geometry/scan_0.pcz"
+    from physcan.bundle.read_scans import read_range_scans
+    from physcan.bundle.source import BundleSource
+    with BundleSource(v11_dir) as src:
+        scan = read_range_scans(src, m)[0]
+    ply = decode_scan_ply(bundle.extra["geometry/scan_0.ply"], "scan")
+    assert np.abs(scan["points"] - ply["points"]).max() <= SCAN_STEP_M / 2 * (1 + 1e-6)
+    assert np.abs(scan["confidence"] - ply["confidence"]).max() <= CONFIDENCE_STEP / 2 * (1 + 1e-6)
+    np.testing.assert_array_equal(scan["pixels"], ply["pixels"])
+
+
+def test_compact_bundles_are_deterministic(bundle, tmp_path):
+    a = write_bundle(as_v11(bundle), tmp_path / "a")
+    b = write_bundle(as_v11(bundle), tmp_path / "b")
+    assert bundle_hash(a) == bundle_hash(b)
+
+
+def test_a_compact_file_in_a_1_0_bundle_is_refused(bundle_dir, v11_dir):
+    src = v11_dir / "deformation" / "probe_0001_flow_view1.pcz"
+    (bundle_dir / "deformation" / "probe_0001_flow_view1.npy").unlink()
+    (bundle_dir / "deformation" / "probe_0001_flow_view1.pcz").write_bytes(src.read_bytes())
+    csv = bundle_dir / "deformation" / "probes.csv"
+    csv.write_text(csv.read_text().replace("probe_0001_flow_view1.npy", "probe_0001_flow_view1.pcz"))
+    with pytest.raises(BundleError, match="1.1"):
+        read_bundle(bundle_dir)
+
+
+def test_a_broken_compact_file_names_the_file(v11_dir):
+    name = "deformation/probe_0000_flow_view0.pcz"
+    (v11_dir / name).write_bytes(b"PHYSCAN\x01\x05\x00\x00\x00{bad}")
+    with pytest.raises(BundleError) as info:
+        read_bundle(v11_dir)
+    assert info.value.file == name and info.value.field == "(format)"
+
+
+def test_exact_columns_and_deltas_round_trip():
+    rng = np.random.default_rng(1)
+    a = np.column_stack([np.cumsum(rng.uniform(0, 1e-3, 500)), rng.standard_normal(500), np.arange(500.0)])
+    back = decode_compact(encode_compact(a, [1e-6, 0.0, 1.0], [True, False, True]), "x", 3)
+    assert np.abs(back[:, 0] - a[:, 0]).max() <= 5e-7 * (1 + 1e-6)
+    np.testing.assert_array_equal(back[:, 1:], a[:, 1:])
+
+
+def test_flow_like_data_shrinks_at_least_3_5_fold():
+    """Worst case: starts uniform at random (a real range image is spatially ordered)."""
+    rng = np.random.default_rng(2)
+    flow = np.column_stack([rng.uniform(-0.1, 0.1, (20000, 3)), 2e-4 * rng.standard_normal((20000, 3))])
+    assert len(encode_compact(flow, FLOW_STEP_M, False)) * 3.5 <= flow.nbytes   # 3.6× measured
+
+
+def test_starts_repeated_across_probes_are_stored_once(bundle, tmp_path):
+    """Probe 1's view-1 starts equal probe 0's (as on physcan's rig): its file refers to
+    probe 0's for them, decodes to the same values, and is smaller."""
+    p0, p1 = bundle.deformation.probes
+    f1 = replace(p1.flows[0], start=p0.flows[1].start.copy())
+    d = replace(bundle.deformation, probes=(p0, replace(p1, flows=(f1,))))
+    path = write_bundle(as_v11(replace(bundle, deformation=d)), tmp_path / "shared")
+    name = path / "deformation" / "probe_0001_flow_view1.pcz"
+    from physcan.bundle.compact import _ints
+    head = _ints(name.read_bytes(), "x", 6)
+    assert head["base"] == "deformation/probe_0000_flow_view1.pcz" and head["based"] == [0, 1, 2]
+    back = read_bundle(path).deformation.probes[1].flows[0]
+    assert np.abs(back.start - f1.start).max() <= FLOW_STEP_M / 2 * (1 + 1e-6)
+    assert np.abs(back.displacement - f1.displacement).max() <= FLOW_STEP_M / 2 * (1 + 1e-6)
+    rng = np.random.default_rng(3)
+    starts = rng.uniform(-0.1, 0.1, (2000, 3))
+    own = np.column_stack([starts, 2e-4 * rng.standard_normal((2000, 3))])
+    other = np.column_stack([starts, 2e-4 * rng.standard_normal((2000, 3))])
+    assert len(encode_compact(own, FLOW_STEP_M, False, other, "b.pcz")) * 2 < len(encode_compact(own, FLOW_STEP_M, False))
+    (path / "deformation" / "probe_0000_flow_view1.pcz").unlink()
+    with pytest.raises(BundleError) as info:
+        read_bundle(path)
+    assert info.value.file == "deformation/probe_0000_flow_view1.pcz"
