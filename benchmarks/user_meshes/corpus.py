@@ -55,14 +55,20 @@ def _patch(v, f, centre, radius):
 def make_corpus(out: Path, cache: Path = CACHE, big: bool = True) -> list[dict]:
     """Write the corpus files into ``out``; returns one dict per mesh: ``name``, ``path``,
     ``options`` (extra ``physcan scan`` arguments), ``expect`` ("scan" or "refuse")."""
+    return make_variants(*fetch_bunny(cache), out, big=big)
+
+
+def make_variants(v: np.ndarray, f: np.ndarray, out: Path, big: bool = True, stem: str = "bunny",
+                  size_option: str = "15cm") -> list[dict]:
+    """The original closed mesh (v, f) (unknown units) and its broken variants, as files in
+    ``out`` (see the module docstring); the same list as ``make_corpus``."""
     out.mkdir(parents=True, exist_ok=True)
-    v, f = fetch_bunny(cache)
     size = float(np.ptp(v, axis=0).max())
     rng = np.random.default_rng(17)
     entries = []
 
-    def put(name, verts, faces, options=("--size", "15cm"), expect="scan", suffix=".ply"):
-        path = out / f"bunny-{name}{suffix}"
+    def put(name, verts, faces, options=("--size", size_option), expect="scan", suffix=".ply"):
+        path = out / f"{stem}-{name}{suffix}"
         if faces is None:
             trimesh.PointCloud(verts).export(path)
         else:

@@ -21,7 +21,8 @@ SIGGRAPH 2018, from gpytoolbox) is sampled on a grid and its ½ level set extrac
 marching cubes (scikit-image), which is a closed surface by construction; its accuracy is
 the grid step (``grid`` cells along the longest side).
 
-What has no volume at all (a single open sheet) is refused, saying so. Every change is
+What has no volume of its own is refused, saying so: a flat sheet, or an open sheet whose
+hole caps would be most of the surface (``MAX_HOLE_SHARE``). Every change is
 counted in a ``RepairReport`` together with the sampled Hausdorff distance between the
 input and the repaired surface (``geometry.measure.surface_distance``).
 """
@@ -40,6 +41,10 @@ from physcan.geometry.simplify import is_closed_manifold
 
 #: A repaired surface enclosing less than this fraction of its longest side cubed has no volume.
 MIN_VOLUME_FRACTION = 1e-4
+
+#: Hole caps making more of the repaired surface than this mean the input was an open sheet
+#: (a hemisphere's cap is 33 %, a flat sheet's 50 %; a scan missing its underside ~10–20 %).
+MAX_HOLE_SHARE = 0.4
 
 
 @dataclass(frozen=True)
@@ -165,6 +170,8 @@ def repair_surface(vertices, faces, *, grid: int = 64, name: str = "mesh", sampl
     steps["decimated_faces"] = decimated
     if decimated:
         steps["merged_vertices"] = len(v) - len(mv)
+    if method == "patched" and steps.get("hole_faces"):
+        _refuse_open_sheet(pv, pf, steps["hole_faces"], name)
     _refuse_without_volume(pv, pf, name)
     dist = surface_distance(pv, pf, v, f, samples=samples, per_point=True)["distances"]
     added, left_out = float(dist[0].max()), float(dist[1].max())
@@ -389,6 +396,17 @@ def solid_from_winding_number(v: np.ndarray, f: np.ndarray, grid: int = 96):
     if len(rf) and enclosed_volume(rv, rf) < 0:
         rf = rf[:, ::-1].copy()
     return rv, rf, max(len(parts) - 1, 0)
+
+
+def _refuse_open_sheet(v, f, hole_faces, name):
+    """Refuse a surface whose hole caps (the last ``hole_faces`` faces) are most of it."""
+    area = _areas(v, f)
+    share = float(area[-hole_faces:].sum() / max(area.sum(), 1e-300))
+    if share > MAX_HOLE_SHARE:
+        raise ValueError(f"{name}: an open sheet, not a solid: its holes are {100 * share:.0f} % "
+                         f"of the closed surface (allowed up to {100 * MAX_HOLE_SHARE:.0f} %), so "
+                         "it encloses no volume of its own. Scan or model the object all round, "
+                         "or give the sheet a thickness")
 
 
 def _refuse_without_volume(v, f, name):

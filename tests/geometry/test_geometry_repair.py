@@ -147,3 +147,12 @@ def test_a_big_input_is_decimated_before_repair():
     assert is_closed_manifold(rv, rf) and r.method == "patched"   # the hole may collapse first
     assert r.decimated_faces >= len(f) - 1000 and len(rf) <= 1000 + r.hole_faces
     assert r.hausdorff_fraction < HAUSDORFF_GOAL
+
+
+def test_a_curved_open_sheet_is_refused_but_a_bowl_scan_is_closed(sphere):
+    v, f = sphere
+    c = trimesh.Trimesh(v, f).triangles_center[:, 2]
+    with pytest.raises(ValueError, match="cap.ply: an open sheet.*holes are"):
+        repair_surface(v, f[c > 0.6 * R], name="cap.ply")           # a small cap
+    rv, rf, r = repair_surface(v, f[c > -0.3 * R])                   # the underside missing
+    assert is_closed_manifold(rv, rf) and r.holes_filled == 1

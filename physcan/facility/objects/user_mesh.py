@@ -34,7 +34,7 @@ from physcan.progress import null_progress
 
 SUFFIXES = (".ply", ".obj", ".stl", ".off", ".glb", ".gltf")
 
-#: Surface vertices of a user mesh's truth (the tiger's is 2,717).
+#: Surface vertices of a user mesh's truth (the tiger's is 2,717); up to 1.25× more are kept.
 TRUTH_VERTICES = 3000
 
 #: Tet nodes of a user mesh's FEM truth (the tiger's is 9,327; 30k DOF factor in seconds).
@@ -134,21 +134,21 @@ def truth_surface(v: np.ndarray, f: np.ndarray, target: int) -> tuple[np.ndarray
     """The repaired surface at the truth resolution, its triangles flipped towards Delaunay for
     the tetrahedralizer.
 
-    Above ``target`` vertices: quadric decimation (``geometry.simplify``; where it finds no
+    Above 1.25 ``target`` vertices: quadric decimation (``geometry.simplify``; where it finds no
     manifold of the input's genus, of the winding-number solid instead). Below a sixth of it
     (a low-poly model: a 12-triangle box would give a 10-node FEM): isotropic remeshing
     (Botsch & Kobbelt 2004, ``gpytoolbox.remesh_botsch``) to about ``target / 2`` vertices,
     kept only if it stays a closed manifold.
     """
     from physcan.geometry.simplify import is_closed_manifold, simplify_surface
-    if len(v) > target:
+    if len(v) > 1.25 * target:        # a few more than asked for is not worth a decimation
         try:
             v, f = simplify_surface(v, f, target_vertices=target, keep_largest=True)
         except ValueError:
             # edge collapse found no manifold of this genus: decimate the winding-number
             # solid instead (closed by construction; thin handles may close up)
             from physcan.geometry.repair import solid_from_winding_number
-            wv, wf, _ = solid_from_winding_number(v, f, grid=128)
+            wv, wf, _ = solid_from_winding_number(v, f, grid=96)
             v, f = simplify_surface(wv, wf, target_vertices=target, keep_largest=True)
     elif len(v) < target // 6:
         v, f = _remeshed(v, f, target // 2, is_closed_manifold)
