@@ -33,11 +33,11 @@ def write_model(model: BehaviorModel, path, *, u_encoding: str = "float32") -> P
         nothing is cast.
     path : str or os.PathLike
         Target file; its directory must exist. Conventionally ends in ``.glb``.
-    u_encoding : {"float32", "int8-column-scaled"}
+    u_encoding : {"float32", "int8-block-scaled"}
         How the Green's function U is stored (``physcan.modelfile.greens``): exactly, or
-        with every entry within 1/254 of its column's largest magnitude (a quarter of the
-        bytes; what ``physcan scan`` and ``physcan fit`` write). All-zero block columns are
-        never stored.
+        as int8 with every entry within 1/254 of the largest magnitude in its 24-row block
+        of its column (~30 % of the bytes; what ``physcan scan`` and ``physcan fit``
+        write). All-zero block columns are never stored.
 
     Returns
     -------
