@@ -41,8 +41,10 @@ def mode_gram(poles: np.ndarray, t0: float, fs: float, T: int) -> np.ndarray:
     return np.block([[ii, ir], [ir.T, rr]])
 
 
-def select_modes(Y: np.ndarray, t: np.ndarray, poles: np.ndarray, max_modes: int) -> np.ndarray:
-    """Indices (≤ max_modes,) into ``poles`` of the modes chosen, in the order chosen.
+def select_modes(Y: np.ndarray, t: np.ndarray, poles: np.ndarray, max_modes: int, *,
+                 with_residual: bool = False):
+    """Indices (≤ max_modes,) into ``poles`` of the modes chosen, in the order chosen (and,
+    with ``with_residual``, the squared residual Pa² of Y fitted by the chosen modes).
 
     Parameters
     ----------
@@ -58,9 +60,9 @@ def select_modes(Y: np.ndarray, t: np.ndarray, poles: np.ndarray, max_modes: int
         raise ValueError(f"max_modes={max_modes!r}; allowed: an integer ≥ 1")
     poles = np.asarray(poles, dtype=np.complex128)
     N = len(poles)
-    if N <= max_modes:
-        return np.arange(N)
     Y = np.atleast_2d(np.asarray(Y, dtype=np.float64))
+    if N <= max_modes and not with_residual:
+        return np.arange(N)
     t = np.asarray(t, dtype=np.float64)
     fs = (len(t) - 1) / (t[-1] - t[0])
     if not np.allclose(np.diff(t), 1 / fs, rtol=1e-6, atol=0):
@@ -79,7 +81,7 @@ def select_modes(Y: np.ndarray, t: np.ndarray, poles: np.ndarray, max_modes: int
     Z = np.zeros((0, Y.shape[0]))                                 # L^{-1} B[S]
     chosen: list[int] = []
     free = np.ones(N, bool)
-    for _ in range(int(max_modes)):
+    for _ in range(min(int(max_modes), N)):
         Rb = B - W @ Z                                            # (2N, K) projected correlations
         gain = np.full(N, -np.inf)
         Wp = W[pair]                                              # (N, 2, |S|)
@@ -98,4 +100,5 @@ def select_modes(Y: np.ndarray, t: np.ndarray, poles: np.ndarray, max_modes: int
         Zn = np.linalg.solve(L, Rb[pair[j]])                      # (2, K)
         W = np.hstack([W, Wn])
         Z = np.vstack([Z, Zn])
-    return np.array(chosen, dtype=np.int64)
+    idx = np.array(chosen, dtype=np.int64)
+    return (idx, max(float(np.sum(Y ** 2) - np.sum(Z ** 2)), 0.0)) if with_residual else idx

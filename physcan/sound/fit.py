@@ -43,6 +43,15 @@ REFINE_MAX_MODES = 160
 #: a ring-out fixes the poles; the gains are then fitted on every sample
 REFINE_MAX_WORK = 4e8
 REFINE_MIN_SAMPLES = 4096
+#: ... and its iterations to REFINE_TOTAL_WORK / (T·(2N)²) within [REFINE_MIN_ITER, 30], and the
+#: pair-splitting test to the SPLIT_MAX_CANDIDATES strongest candidates: a few seconds at most
+REFINE_TOTAL_WORK = 4e9
+REFINE_MIN_ITER = 5
+SPLIT_MAX_CANDIDATES = 10
+#: Refinement polishes poles to the noise; when the modes to be refined leave a residual this
+#: many times the expected noise energy (a real recording: partials beyond the budget,
+#: nonlinear onsets), polishing cannot help and is skipped
+REFINE_MAX_MISFIT = 100.0
 
 
 def _noise_psd_fn(background, fs, repeats, floor):
@@ -112,21 +121,30 @@ def fit_recordings(Y: np.ndarray, fs: float, *, trigger_index: int = 0, backgrou
     if lines.size and poles.size:
         near = np.min(np.abs(poles.imag[:, None] / (2 * np.pi) - lines[None, :]), axis=1) < max(2.0, line_res)
         poles = poles[~near]
-    c, _ = fit_amplitudes(Yv, t, poles, lines)
+    c, resid0 = fit_amplitudes(Yv, t, poles, lines)
+    # misfit of the modes to be refined, in units of the noise energy expected in Yv
+    noise_energy = max(Yv.size * float(np.mean(noise_psd(np.linspace(0, fs / 2, 257)))) * fs / 2, 1e-300)
+    misfit = float(np.sum(resid0 ** 2)) / noise_energy
     snr = modal_snr(c, poles, noise_psd, duration_s=Yv.shape[1] / fs)
     keep = np.max(snr, axis=0, initial=0.0) >= 10 ** (snr_min_db / 10) if poles.size else np.zeros(0, bool)
     poles = poles[keep]
     if max_modes is not None and len(poles) > max_modes:
         diag = {**diag, "budget": {"max_modes": int(max_modes), "candidates": int(len(poles))}}
-        poles = poles[select_modes(Yv, t, poles, max_modes)]
+        sel, resid_energy = select_modes(Yv, t, poles, max_modes, with_residual=True)
+        poles, misfit = poles[sel], resid_energy / noise_energy
     do_refine = (method == "pencil" if refine is None else refine) and poles.size
     if do_refine and len(poles) > REFINE_MAX_MODES:
         diag = {**diag, "refine_skipped": f"{len(poles)} modes > REFINE_MAX_MODES={REFINE_MAX_MODES}"}
+    elif do_refine and misfit > REFINE_MAX_MISFIT:
+        diag = {**diag, "refine_skipped": f"misfit {misfit:.3g}× the noise > REFINE_MAX_MISFIT={REFINE_MAX_MISFIT:g}: "
+                                          "the model, not the poles' precision, limits the fit"}
     elif do_refine:
         Tr = min(Yv.shape[1], max(REFINE_MIN_SAMPLES, int(REFINE_MAX_WORK / (2 * len(poles)) ** 2)))
-        poles, rdiag = refine_poles(Yv[:, :Tr], t[:Tr], poles, lines, f_range=f_range)
-        poles, sdiag = split_poles(Yv[:, :Tr], t[:Tr], poles, lambda f: noise_psd(f) * fs / 2, lines, f_range=f_range)
-        rdiag["refine_samples"] = int(Tr)
+        it = int(np.clip(REFINE_TOTAL_WORK / (Tr * (2 * len(poles)) ** 2), REFINE_MIN_ITER, 30))
+        poles, rdiag = refine_poles(Yv[:, :Tr], t[:Tr], poles, lines, f_range=f_range, max_iter=it)
+        poles, sdiag = split_poles(Yv[:, :Tr], t[:Tr], poles, lambda f: noise_psd(f) * fs / 2, lines, f_range=f_range,
+                                   max_iter=it, max_candidates=SPLIT_MAX_CANDIDATES)
+        rdiag.update(refine_samples=int(Tr), refine_max_iter=it)
         if sdiag["split_kept_hz"]:
             c, _ = fit_amplitudes(Yv, t, poles, lines)
             snr = modal_snr(c, poles, noise_psd, duration_s=Yv.shape[1] / fs)
@@ -154,6 +172,7 @@ def fit_recordings(Y: np.ndarray, fs: float, *, trigger_index: int = 0, backgrou
         A, phases = amplitudes_to_residues(c, poles, pulse_width_s, impulse_n_s)
     band = np.linspace(f_range[0], f_range[1], 64)
     extra["noise_floor_pa2_per_hz_median"] = float(np.median(noise_psd(band)))
+    extra["misfit_to_noise"] = misfit
     extra["max_candidate_snr_db"] = float(10 * np.log10(max(float(np.max(snr, initial=0.0)), 1e-300)))
     rel = float(np.linalg.norm(resid) / max(np.linalg.norm(Yv), 1e-300))
     diag = {**diag, "method": getattr(method, "__name__", method), "n_modes": int(len(poles)), "relative_residual": rel,

@@ -146,7 +146,8 @@ def refine_poles(Y: np.ndarray, t: np.ndarray, poles: np.ndarray, lines_hz=np.ze
 
 
 def split_poles(Y: np.ndarray, t: np.ndarray, poles: np.ndarray, noise_var, lines_hz=np.zeros(0), *,
-                f_range=(0.0, np.inf), z: float = 20.0, max_iter: int = 30) -> tuple[np.ndarray, dict]:
+                f_range=(0.0, np.inf), z: float = 20.0, max_iter: int = 30,
+                max_candidates: int | None = None) -> tuple[np.ndarray, dict]:
     """Split poles that hide a near-degenerate pair (module docstring).
 
     Each candidate is tested locally, on its own fitted component plus the global residual
@@ -157,6 +158,8 @@ def split_poles(Y: np.ndarray, t: np.ndarray, poles: np.ndarray, noise_var, line
     ----------
     noise_var : callable f (Hz) → per-sample noise variance (Pa²) of the rows of Y
     z : a pole is a candidate when the residual energy along its per-vertex derivative directions exceeds σ²(2K + z·√(4K))
+    max_candidates : test only this many candidates, those farthest above that threshold
+        (None: all; bounds the cost on recordings with hundreds of partials)
 
     Returns
     -------
@@ -176,7 +179,10 @@ def split_poles(Y: np.ndarray, t: np.ndarray, poles: np.ndarray, noise_var, line
     stat = np.array([float(np.sum(P[[n, N + n]] * np.linalg.lstsq(H[np.ix_([n, N + n], [n, N + n])],
                                                                    P[[n, N + n]], rcond=None)[0]))
                      for n in range(N)])
-    cand = np.flatnonzero(stat > var * (2 * K + z * np.sqrt(4 * K)))
+    excess = stat / (var * (2 * K + z * np.sqrt(4 * K)))
+    cand = np.flatnonzero(excess > 1)
+    if max_candidates is not None and len(cand) > max_candidates:
+        cand = np.sort(cand[np.argsort(-excess[cand])[:max_candidates]])
     info["split_candidates_hz"] = [float(x) for x in s.imag[cand] / (2 * np.pi)]
     pairs = {}
     for n in cand:
