@@ -174,6 +174,18 @@ def bundle_validate(bundle: Path = typer.Argument(..., help="scan bundle directo
         raise typer.Exit(code=2)
 
 
+@bundle_app.command("template")
+def bundle_template(modality: str = typer.Option(..., "--modality", help="geometry, deformation, contact_texture or sound"),
+                    out: Path = typer.Option(..., "--out", help="bundle directory (or .zip) to write")):
+    """Write a minimal valid bundle of one modality, with a README.md explaining every file and field."""
+    from .bundle.template import write_template
+    try:
+        path = write_template(modality.replace("-", "_"), out)
+    except (PhyscanError, ValueError, OSError) as err:
+        _fail(err)
+    typer.echo(f"wrote {path} (see its README.md); next: physcan bundle validate {path}")
+
+
 @app.command()
 def validate(model: Path = typer.Argument(..., help="behavior model (.glb)"),
              bundle: Path = typer.Argument(..., help="the scan bundle with held-out measurements"),

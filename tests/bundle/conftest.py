@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 from bundle_scan_fixtures import png_bytes, small_scan_ply
+from physcan.bundle.template import octahedron
 from physcan.bundle import (ContactTextureRecords, DeformationRecords, FlowView,
                             GeometryRecords, PingRecord, ProbeRecord, RubRecord, ScanBundle,
                             SoundRecords)
@@ -15,18 +16,8 @@ RATE_HZ = 8000  # a low audio rate keeps the test WAVs small
 
 
 def octahedron_levels(radius=0.05):
-    v0 = radius * np.array([[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1]],
-                           dtype=np.float64) + [0.0, 0.0, radius]
-    f0 = np.array([[0, 2, 4], [2, 1, 4], [1, 3, 4], [3, 0, 4],
-                   [2, 0, 5], [1, 2, 5], [3, 1, 5], [0, 3, 5]], dtype=np.int64)
-    edges = np.unique(np.sort(np.concatenate([f0[:, [0, 1]], f0[:, [1, 2]], f0[:, [2, 0]]]), 1), axis=0)
-    mid = {tuple(e): 6 + i for i, e in enumerate(edges)}
-    v1 = np.vstack([v0, 0.5 * (v0[edges[:, 0]] + v0[edges[:, 1]])])
-    m = lambda a, b: mid[(min(a, b), max(a, b))]
-    f1 = np.array([t for a, b, c in f0 for t in
-                   ([a, m(a, b), m(c, a)], [m(a, b), b, m(b, c)], [m(c, a), m(b, c), c],
-                    [m(a, b), m(b, c), m(c, a)])], dtype=np.int64)
-    return v1, (f0, f1)
+    v, faces, _ = octahedron(radius)
+    return v, faces
 
 
 def make_manifest():
