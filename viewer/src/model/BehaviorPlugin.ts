@@ -7,7 +7,7 @@ import {
 export const EXTENSION = 'PHYSCAN_behavior';
 
 interface ArrayRef { accessor?: number; shape: number[] }
-type TypedArray = Float32Array | Uint32Array | Uint8Array;
+type TypedArray = Float32Array | Uint32Array | Uint8Array | Int8Array;
 type Ctor<T> = new (n: number) => T;
 type Json = Record<string, any>;
 
@@ -69,10 +69,42 @@ export class BehaviorPlugin implements GLTFLoaderPlugin {
   private async readDeformation(d: Json): Promise<DeformationData> {
     const [freeIds, fixedIds, vertexAreas, U, measured] = await Promise.all([
       this.array(d.free_ids, Uint32Array), this.array(d.fixed_ids, Uint32Array),
-      this.array(d.vertex_areas, Float32Array), this.array(d.U, Float32Array), this.array(d.measured, Uint8Array),
+      this.array(d.vertex_areas, Float32Array), this.greensU(d.U), this.array(d.measured, Uint8Array),
     ]);
     return { level: Number(d.level), freeIds, fixedIds, vertexAreas, U, measured, freeCount: freeIds.length,
       diagnostics: d.diagnostics ?? {} };
+  }
+
+  /**
+   * U (3n × 3n, row-major float32) from a plain reference (format 1.0/1.1) or the compact
+   * 1.2 object: stored block columns only, exact or int8 with a scale per `block_rows` rows
+   * of each column, U[r, c] = q / 127 · block_scale[r / block_rows, c]
+   * (physcan/modelfile/greens.py; docs/format.md).
+   */
+  private async greensU(ref: Json): Promise<Float32Array> {
+    if (ref.encoding === undefined) return this.array(ref as ArrayRef, Float32Array);
+    const [rows, cols] = ref.shape as number[];
+    const columns = await this.array(ref.columns, Uint32Array);
+    const U = new Float32Array(rows * cols);
+    const k3 = 3 * columns.length;
+    if (k3 === 0) return U;
+    if (ref.encoding === 'float32') {
+      const v = await this.array(ref.values, Float32Array);
+      for (let r = 0; r < rows; r++) {
+        for (let s = 0; s < k3; s++) U[r * cols + 3 * columns[(s / 3) | 0] + (s % 3)] = v[r * k3 + s];
+      }
+      return U;
+    }
+    if (ref.encoding !== 'int8-block-scaled') throw new Error(`${EXTENSION}: U encoding ${ref.encoding} unknown`);
+    const [q, scale] = await Promise.all([this.array(ref.values, Int8Array), this.array(ref.block_scale, Float32Array)]);
+    const blockRows = Number(ref.block_rows);
+    for (let r = 0; r < rows; r++) {
+      const srow = ((r / blockRows) | 0) * k3;
+      for (let s = 0; s < k3; s++) {
+        U[r * cols + 3 * columns[(s / 3) | 0] + (s % 3)] = q[r * k3 + s] * (scale[srow + s] / 127);
+      }
+    }
+    return U;
   }
 
   private async readContactTexture(c: Json): Promise<ContactTextureData> {
