@@ -62,8 +62,11 @@ print(json.dumps({"accepted": bool(ok)}))
 """
 
 
-def _run(cmd: list, timeout: float = 1800.0) -> tuple[int, str, float, float]:
-    """(exit status, stdout, wall seconds, peak RSS in GB) of one child process."""
+def _run(cmd: list, timeout: float = 1800.0) -> tuple[int, str, float, float, float]:
+    """(exit status, stdout, wall seconds, peak RSS in GB, CPU seconds) of one child process.
+
+    CPU seconds (user + system) tell what the run cost when the shared machine is loaded
+    (its wall time then grows with the other users' load)."""
     env = {**os.environ, "OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1"}
     t = time.perf_counter()
     with tempfile.TemporaryFile("w+") as out:
@@ -81,7 +84,8 @@ def _run(cmd: list, timeout: float = 1800.0) -> tuple[int, str, float, float]:
         out.seek(0)
         text = out.read()
     code = os.waitstatus_to_exitcode(status)
-    return code, text, time.perf_counter() - t, usage.ru_maxrss / 1e6   # KiB → GB (≈)
+    cpu = usage.ru_utime + usage.ru_stime
+    return code, text, time.perf_counter() - t, usage.ru_maxrss / 1e6, cpu   # KiB → GB (≈)
 
 
 def _options(entry) -> dict:
@@ -101,23 +105,23 @@ def _last_json(text: str):
 
 
 def prepare(entry) -> dict:
-    code, text, wall, gb = _run([PYTHON, "-c", _PREPARE, entry["path"], json.dumps(_options(entry))])
+    code, text, wall, gb, cpu = _run([PYTHON, "-c", _PREPARE, entry["path"], json.dumps(_options(entry))])
     res = _last_json(text) or {"outcome": "crashed", "message": text[-400:]}
-    _, old, _, _ = _run([PYTHON, "-c", _OLD_LOADER, entry["path"]])
+    _, old, _, _, _ = _run([PYTHON, "-c", _OLD_LOADER, entry["path"]])
     try:
         res["old_loader"] = "accepted" if json.loads(old.strip().splitlines()[-1])["accepted"] else "refused"
     except (ValueError, IndexError, KeyError):
         res["old_loader"] = "error"
-    res.update(wall_s=round(wall, 1), peak_rss_gb=round(gb, 2), exit=code)
+    res.update(wall_s=round(wall, 1), cpu_s=round(cpu, 1), peak_rss_gb=round(gb, 2), exit=code)
     return res
 
 
 def scan(entry, out_dir: Path) -> dict:
     from physcan.modelfile.gltf_validator import GltfValidatorMissing, run_gltf_validator
     out = out_dir / entry["name"]
-    code, text, wall, gb = _run([PHYSCAN, "scan", entry["path"], "--out", str(out), "--json",
-                                 *entry["options"]])
-    res = {"exit": code, "wall_s": round(wall, 1), "peak_rss_gb": round(gb, 2)}
+    code, text, wall, gb, cpu = _run([PHYSCAN, "scan", entry["path"], "--out", str(out), "--json",
+                                      *entry["options"]])
+    res = {"exit": code, "wall_s": round(wall, 1), "cpu_s": round(cpu, 1), "peak_rss_gb": round(gb, 2)}
     try:
         js = json.loads(text[text.index("{"):])
         res["status"] = {k: v["status"] for k, v in js.get("fit_status", {}).items() if isinstance(v, dict)}
@@ -144,7 +148,7 @@ def main() -> None:
     chosen = {e["name"] for e in entries} if args.scan == "all" else set(args.scan.split(","))
     rows = []
     print("| mesh | faces | old loader | outcome | repair | Hausdorff in↔rep | truth Hausdorff | "
-          "prepare s | prepare GB | scan exit | modalities | scan s | scan GB | glTF-Validator |")
+          "prepare s (CPU s) | prepare GB | scan exit | modalities | scan s (CPU s) | scan GB | glTF-Validator |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for e in entries:
         p = prepare(e)
@@ -159,11 +163,13 @@ def main() -> None:
         what = (prep.get("repair_summary", "").split(": ", 1)[-1][:70] if p["outcome"] == "prepared"
                 else p.get("message", "")[:90])
         gv = s.get("gltf_validator")
+        scan_time = f"{s['wall_s']} ({s.get('cpu_s', '')})" if s else ""
         gv_text = f"{gv['errors']} errors, {gv['warnings']} warnings" if isinstance(gv, dict) else (gv or "")
         print(f"| {e['name']} | {e['faces']:,} | {p['old_loader']} | {p['outcome']} | {what} | "
               f"{rep.get('hausdorff_m', 0) * 1e3:.2f} mm | {prep.get('truth_hausdorff_m', 0) * 1e3:.2f} mm | "
-              f"{p['wall_s']} | {p['peak_rss_gb']} | {s.get('exit', '')} | "
-              f"{', '.join(f'{k} {v}' for k, v in s.get('status', {}).items())} | {s.get('wall_s', '')} | "
+              f"{p['wall_s']} ({p['cpu_s']}) | {p['peak_rss_gb']} | {s.get('exit', '')} | "
+              f"{', '.join(f'{k} {v}' for k, v in s.get('status', {}).items())} | "
+              f"{scan_time} | "
               f"{s.get('peak_rss_gb', '')} | {gv_text} |", flush=True)
     ok = sum((r["prepare"]["outcome"] == "prepared") == (r["expect"] == "scan") for r in rows)
     big = [r for r in rows if r["name"] == "1M" and "scan" in r]
@@ -171,7 +177,8 @@ def main() -> None:
         "as_expected": f"{ok}/{len(rows)}",
         "old_loader_accepted": sum(r["prepare"]["old_loader"] == "accepted" for r in rows),
         "goal_1M": None if not big else {
-            "wall_s": big[0]["scan"]["wall_s"], "peak_rss_gb": big[0]["scan"]["peak_rss_gb"],
+            "wall_s": big[0]["scan"]["wall_s"], "cpu_s": big[0]["scan"]["cpu_s"],
+            "peak_rss_gb": big[0]["scan"]["peak_rss_gb"],
             "met": big[0]["scan"]["wall_s"] <= GOAL_S and big[0]["scan"]["peak_rss_gb"] <= GOAL_GB},
     }
     print(f"\nas expected (scans where it should, refused where it should): {summary['as_expected']}; "
