@@ -142,3 +142,16 @@ def test_material_lookup_lists_known_names():
     d = clay.rayleigh[0] / 2 + clay.rayleigh[1] * w ** 2 / 2
     assert 0.5 < 6.91 / d < 5
     assert soft.rayleigh[0] / 2 + soft.rayleigh[1] * (2 * np.pi * 100) ** 2 / 2 > 100
+
+
+def test_preparation_reaches_the_bundle_and_the_model_provenance(tmp_path):
+    from physcan.scan import acquire_bundle, fit_bundle
+    s = trimesh.creation.icosphere(2, radius=0.03)
+    s.update_faces(np.arange(len(s.faces)) != 0)
+    path = tmp_path / "ball.ply"
+    s.export(path)
+    o = load_user_object(path, truth_vertices=600)
+    bundle = acquire_bundle(o, modalities=(), levels=1, base_vertices=40)
+    prep = bundle.manifest["object"]["preparation"]
+    assert prep["repair"]["holes_filled"] == 1 and prep["source"] == "ball.ply"
+    assert fit_bundle(bundle).provenance["preparation"] == prep
