@@ -1,4 +1,8 @@
-"""Sensor poses and pinhole geometry shared by the range scanner and the color camera.
+"""Sensor poses and pinhole geometry: the frames a bundle's range scans and images are recorded in.
+
+Shared by the instruments that record (the virtual facility's range scanner and camera,
+or a real rig's) and the estimators that read their records (``physcan.bundle.scan_records``,
+``physcan.geometry``).
 
 Frames: the world frame is the object's (turntable) frame, z up, support plane z = 0.
 A sensor frame is OpenCV's: x right, y down, z forward along the optical axis. A pose

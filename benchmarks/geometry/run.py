@@ -26,7 +26,7 @@ from error_figure import figure_error  # noqa: E402
 from observed import split_distance  # noqa: E402
 
 from physcan.facility.objects.registry import get_object  # noqa: E402
-from physcan.geometry.acquire import acquire_and_reconstruct  # noqa: E402
+from physcan.facility.acquire_geometry import acquire_and_reconstruct  # noqa: E402
 from physcan.geometry.simplify import is_closed_manifold  # noqa: E402
 
 OBJECTS = ("tiger", "pot")

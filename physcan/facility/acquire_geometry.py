@@ -1,5 +1,8 @@
 """The whole geometry stage of a virtual scan (paper §4): scan → reconstruct → multires → texture.
 
+It lives in the facility because it drives the virtual instruments; the estimators it
+calls (``physcan.geometry``) see only their records.
+
 The only use of the truth is the facility's: the instruments measure it. The operator's
 knowledge of the object's rough size and centre (to aim and zoom the sensor) comes from
 its bounding box; everything after the acquisition uses the scans and images alone.

@@ -137,7 +137,7 @@ def _face_texels(mesh) -> np.ndarray:
 
     from PIL import Image
 
-    from physcan.facility.instruments.camera import from_srgb8
+    from physcan.bundle.scan_records import from_srgb8
     atlas = from_srgb8(np.asarray(Image.open(io.BytesIO(mesh.texture_png)).convert("RGB")))
     h, w = atlas.shape[:2]
     c = np.asarray(mesh.corner_uv, dtype=np.float64).mean(axis=1)

@@ -15,8 +15,7 @@ import numpy as np
 from PIL import Image
 
 from physcan.bundle.read_scans import read_images, read_range_scans
-from physcan.facility.instruments.camera import Camera, ColorImage, from_srgb8
-from physcan.facility.instruments.range_scanner import RangeScan
+from physcan.bundle.scan_records import Camera, ColorImage, RangeScan, from_srgb8
 from physcan.geometry.model import MultiresMesh
 from physcan.geometry.multires import build_multires
 from physcan.geometry.reconstruct import reconstruct_surface

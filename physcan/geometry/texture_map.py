@@ -24,7 +24,7 @@ import numpy as np
 import trimesh
 from PIL import Image
 
-from physcan.facility.instruments.camera import from_srgb8, to_srgb8
+from physcan.bundle.scan_records import from_srgb8, to_srgb8
 
 _INSET = 1.5  # px between a triangle and its cell border
 

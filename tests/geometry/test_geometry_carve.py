@@ -3,8 +3,8 @@ import numpy as np
 import pytest
 import trimesh
 
-from physcan.facility.instruments.range_scanner import RangeScan
-from physcan.facility.instruments.sensor_pose import intrinsics_for, look_at_pose, pixel_rays
+from physcan.bundle.scan_records import RangeScan
+from physcan.pinhole import intrinsics_for, look_at_pose, pixel_rays
 from physcan.geometry.carve import carve_free_space, free_depth_image, free_slack
 
 SIDE = 0.04          # m, the cube standing for a Poisson solid

@@ -6,7 +6,8 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from physcan.facility.instruments.camera import ColorImage, cameras_from_plan, capture_images, from_srgb8
+from physcan.bundle.scan_records import ColorImage, from_srgb8
+from physcan.facility.instruments.camera import cameras_from_plan, capture_images
 from physcan.facility.instruments.range_scanner import plan_range_scans
 from physcan.facility.objects.block import make_block
 from physcan.geometry.multires import build_multires

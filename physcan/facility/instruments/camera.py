@@ -8,57 +8,13 @@ as 8-bit sRGB. The support shows as a grey disc.
 """
 from __future__ import annotations
 
-import io
-from dataclasses import dataclass
-
 import numpy as np
 import trimesh
-from PIL import Image
+
+from physcan.bundle.scan_records import Camera, ColorImage, to_srgb8
+from physcan.pinhole import pixel_rays
 
 from ..objects.virtual_object import VirtualObject
-from .sensor_pose import check_intrinsics, check_pose, pixel_rays
-
-
-@dataclass(frozen=True, eq=False)
-class Camera:
-    """id int; intrinsics (3, 3) K; extrinsics (4, 4) camera ← world (OpenCV frame: x right,
-    y down, z forward); width, height px. Matches the bundle's ``instruments.cameras`` entries."""
-
-    id: int
-    intrinsics: np.ndarray
-    extrinsics: np.ndarray
-    width: int
-    height: int
-
-    def project(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """World points (P, 3) m → pixel coordinates (P, 2) (col, row) and depth (P,) m."""
-        E = np.asarray(self.extrinsics, dtype=np.float64)
-        pc = np.asarray(points, dtype=np.float64) @ E[:3, :3].T + E[:3, 3]
-        uvw = pc @ np.asarray(self.intrinsics, dtype=np.float64).T
-        with np.errstate(divide="ignore", invalid="ignore"):
-            return uvw[:, :2] / uvw[:, 2:3], pc[:, 2]
-
-    def center(self) -> np.ndarray:
-        """Optical centre (3,) in the world frame, m."""
-        E = np.asarray(self.extrinsics, dtype=np.float64)
-        return -E[:3, :3].T @ E[:3, 3]
-
-    def validate(self, name: str = "camera") -> None:
-        check_pose(self.extrinsics, f"{name}.extrinsics")
-        check_intrinsics(self.intrinsics, int(self.width), int(self.height), f"{name}.intrinsics")
-
-
-@dataclass(frozen=True, eq=False)
-class ColorImage:
-    """camera int (a Camera id); rgb (H, W, 3) uint8 sRGB."""
-
-    camera: int
-    rgb: np.ndarray
-
-    def encode_png(self) -> bytes:
-        buf = io.BytesIO()
-        Image.fromarray(np.asarray(self.rgb, dtype=np.uint8)).save(buf, format="PNG")
-        return buf.getvalue()
 
 
 def cameras_from_plan(plan: dict, width: int = 320, height: int = 240) -> list:
@@ -100,16 +56,3 @@ def capture_images(obj: VirtualObject, cameras: list, *, seed: int, ambient: flo
         rgb += noise * rng.standard_normal(rgb.shape)
         out.append(ColorImage(int(cam.id), to_srgb8(rgb).reshape(cam.height, cam.width, 3)))
     return out
-
-
-def to_srgb8(linear: np.ndarray) -> np.ndarray:
-    """Linear RGB in [0, 1] → 8-bit sRGB."""
-    c = np.clip(linear, 0.0, 1.0)
-    s = np.where(c <= 0.0031308, 12.92 * c, 1.055 * c ** (1 / 2.4) - 0.055)
-    return np.round(255.0 * s).astype(np.uint8)
-
-
-def from_srgb8(srgb: np.ndarray) -> np.ndarray:
-    """8-bit sRGB → linear RGB float64 in [0, 1]."""
-    s = np.asarray(srgb, dtype=np.float64) / 255.0
-    return np.where(s <= 0.04045, s / 12.92, ((s + 0.055) / 1.055) ** 2.4)

@@ -13,69 +13,17 @@ the nearest hit becomes a range sample with
 - stray points: isolated returns in background pixels and small 3×3 patches of
   consistent wrong depth floating in front of the object.
 
-Poses are world ← sensor in the object (turntable) frame, see ``sensor_pose``.
+Poses are world ← sensor in the object (turntable) frame, see :mod:`physcan.pinhole`.
 """
 from __future__ import annotations
-
-from dataclasses import dataclass
 
 import numpy as np
 import trimesh
 
+from physcan.bundle.scan_records import RangeScan
+from physcan.pinhole import check_intrinsics, check_pose, intrinsics_for, look_at_pose, pixel_rays
+
 from ..objects.virtual_object import VirtualObject
-from .sensor_pose import check_intrinsics, check_pose, intrinsics_for, look_at_pose, pixel_rays
-
-
-@dataclass(frozen=True, eq=False)
-class RangeScan:
-    """One range image as a point list.
-
-    Attributes
-    ----------
-    points : (N, 3) float64, m, in the sensor frame (x right, y down, z forward)
-    confidence : (N,) float64 in [0, 1], the scanner's match score
-    pose : (4, 4) float64, world ← sensor rigid transform
-    intrinsics : (3, 3) float64, pinhole K of the range image
-    image_shape : (height, width) px
-    pixels : (N, 2) int32, (row, col) of each point in the range image
-    noise_m : float, m, the scanner's stated depth σ at ``reference_distance_m``
-    reference_distance_m : float, m
-    """
-
-    points: np.ndarray
-    confidence: np.ndarray
-    pose: np.ndarray
-    intrinsics: np.ndarray
-    image_shape: tuple
-    pixels: np.ndarray
-    noise_m: float = 0.0025
-    reference_distance_m: float = 0.8
-
-    def world_points(self) -> np.ndarray:
-        """Points (N, 3) float64 m in the world frame."""
-        return self.points @ self.pose[:3, :3].T + self.pose[:3, 3]
-
-    def validate(self, name: str = "scan") -> None:
-        """Raise ValueError naming ``name`` on an empty scan, a non-rigid pose, bad shapes,
-        or pixels outside the image."""
-        p = np.asarray(self.points)
-        if p.ndim != 2 or p.shape[1] != 3:
-            raise ValueError(f"{name}.points must have shape (N, 3); got {p.shape}")
-        if len(p) == 0:
-            raise ValueError(f"{name} has no points; a range scan needs at least one sample")
-        if not np.all(np.isfinite(p)):
-            raise ValueError(f"{name}.points has non-finite values")
-        check_pose(self.pose, f"{name}.pose")
-        h, w = (int(s) for s in self.image_shape)
-        check_intrinsics(self.intrinsics, w, h, f"{name}.intrinsics")
-        for field, shape in (("confidence", (len(p),)), ("pixels", (len(p), 2))):
-            if np.shape(getattr(self, field)) != shape:
-                raise ValueError(f"{name}.{field} must have shape {shape}; got {np.shape(getattr(self, field))}")
-        px = np.asarray(self.pixels)
-        if px.min() < 0 or px[:, 0].max() >= h or px[:, 1].max() >= w:
-            raise ValueError(f"{name}.pixels must lie in the {h}×{w} image (row, col)")
-        if not self.noise_m > 0 or not self.reference_distance_m > 0:
-            raise ValueError(f"{name}.noise_m and reference_distance_m must be > 0 m")
 
 
 def plan_range_scans(
