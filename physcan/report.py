@@ -18,6 +18,20 @@ def _figure_makers():
             "sound": figure_sound}
 
 
+def _true_poke(model: BehaviorModel, bundle: ScanBundle | None):
+    """For a virtual scan, the FEM truth's answer to a 1 N poke at a level vertex (grading only):
+    callable(vertex, direction) → (V_level, 3) m; None without a bundle naming its truth."""
+    if bundle is None or model.deformation is None:
+        return None
+    from .facility.objects.registry import truth_from_manifest
+    from .facility.truth.elasticity import true_poke_displacement
+    truth = truth_from_manifest(bundle.manifest)
+    if truth is None:
+        return None
+    level = model.deformation.level
+    return lambda vertex, direction: true_poke_displacement(truth, model.mesh, level, vertex, direction)
+
+
 def write_report(model: BehaviorModel, bundle: ScanBundle | None, out_dir, *, progress=None) -> Path:
     """Write ``out_dir/index.html`` and its PNG figures; returns the HTML path.
 
@@ -44,13 +58,10 @@ def write_report(model: BehaviorModel, bundle: ScanBundle | None, out_dir, *, pr
     sections.append(("Geometry (paper Fig. 3)", "geometry.png", summary["geometry_source"]))
     makers = _figure_makers()
     steps = [n for n in makers if getattr(model, n) is not None]
-    truth = None
-    if bundle is not None and model.deformation is not None:
-        from .facility.objects.registry import truth_from_manifest
-        truth = truth_from_manifest(bundle.manifest)
+    true_poke = _true_poke(model, bundle)
     for i, name in enumerate(steps):
         png = f"{name}.png"
-        extra = {"truth": truth} if name == "deformation" and truth is not None else {}
+        extra = {"true_poke": true_poke} if name == "deformation" and true_poke is not None else {}
         makers[name](model, bundle, out_dir / png, **extra)
         sections.append((name.replace("_", " ").capitalize(), png, ""))
         if progress:

@@ -46,7 +46,8 @@ from physcan.contact_texture.ar import ar_spectrum, fit_ar_covariance, reflectio
 from physcan.contact_texture.ar_noise import fit_ar_noisy  # noqa: E402
 from physcan.contact_texture.explore import explore_contact_texture  # noqa: E402
 from physcan.contact_texture.fit import analyze_rub, fit_contact_texture, roughness_segments  # noqa: E402
-from physcan.facility.instruments.rubber import acquire_rubs, plan_rubs_at  # noqa: E402
+from physcan.facility.instruments.rubber import VirtualRubbingProbe, acquire_rubs  # noqa: E402
+from physcan.plan.rubs import plan_rubs_at  # noqa: E402
 from physcan.facility.objects.registry import get_object  # noqa: E402
 from physcan.facility.truth.texture import true_contact_texture, true_surface_frame  # noqa: E402
 from physcan.scan import build_geometric_model  # noqa: E402
@@ -270,7 +271,7 @@ def main(argv=None):
         ts = time.perf_counter()
         errs, usable = [], []
         for sd in seeds:
-            recs = explore_contact_texture(obj, mesh, seed=sd, budget=int(bud))
+            recs = explore_contact_texture(mesh, VirtualRubbingProbe(obj, mesh, seed=sd), seed=sd, budget=int(bud))
             errs.append(map_error(obj, mesh, fit_of(recs, man, mesh), truth))
             usable.append(len(recs.rubs))
         res["active"].append({"budget": int(bud), "seeds": list(seeds), "rubs_usable": min(usable),

@@ -13,7 +13,8 @@ times their distance to the nearest measured point (so new rubs fill the unresol
 across a change), rubbed at least ``separation`` path lengths apart, each along the
 direction across the change (toward the most different stretch), so one rub sees both
 sides and locates the boundary. It stops at ``budget`` rubs or when nothing differs
-significantly. Only measurements are used: the instrument is a callable.
+significantly. Only measurements are used: the rubs come from a rig (``physcan.rig.RubbingProbe``:
+the virtual facility's rubber, a real robot, or ``ReplayRubbingProbe`` over a recorded bundle).
 """
 from __future__ import annotations
 
@@ -25,6 +26,7 @@ from scipy.spatial import cKDTree
 from physcan.bundle.records import ContactTextureRecords
 from physcan.contact_texture.ar import ar_spectrum, fit_ar_covariance, select_order
 from physcan.contact_texture.fit import DEFAULT_STEP_M, analyze_rub
+from physcan.plan.rubs import plan_rubs_at
 
 NEIGHBOURS = 4
 PROFILE_NEIGHBOURS = 48
@@ -106,7 +108,7 @@ def explored_plan(records: ContactTextureRecords, *, seed: int = 0, holdout_frac
     return plan
 
 
-def explore_contact_texture(obj, mesh, *, seed: int, budget: int, progress=None, instrument=None,
+def explore_contact_texture(mesh, rig, *, seed: int, budget: int, progress=None,
                             initial_level: int = 0, min_step: float = 0.02, z_crit: float = 3.0,
                             tau_lsd_db: float = 6.0, separation: float = 1.6, reach: float = 2.5,
                             step: float = DEFAULT_STEP_M, plan_options: dict | None = None,
@@ -115,11 +117,10 @@ def explore_contact_texture(obj, mesh, *, seed: int, budget: int, progress=None,
 
     Parameters
     ----------
-    obj : VirtualObject, handed only to the default instrument (``acquire_rubs``); never read here
     mesh : MultiresMesh
-    seed : int; budget : int ≥ 1, maximum number of rubs
-    instrument : callable(plan) → (ContactTextureRecords, instruments dict), default the
-        virtual rubber on ``obj``
+    rig : physcan.rig.RubbingProbe, executes each round's plan → (ContactTextureRecords,
+        instruments dict)
+    seed : int, seeds the plans' stroke directions; budget : int ≥ 1, maximum number of rubs
     initial_level : mesh level rubbed in round 0
     min_step, z_crit : a friction change between rub stretches is significant when |Δμ| >
         ``min_step`` and > ``z_crit`` standard errors (``profile_scores``)
@@ -133,15 +134,10 @@ def explore_contact_texture(obj, mesh, *, seed: int, budget: int, progress=None,
     ContactTextureRecords with every usable rub, renumbered 0 … n−1 (a rub whose strokes
     cannot be analysed, e.g. across an edge, counts against the budget but is dropped).
     """
-    from physcan.facility.instruments.rubber import acquire_rubs, plan_rubs_at
-
     budget = int(budget)
     if budget < 1:
         raise ValueError(f"budget={budget!r}; must be ≥ 1 rub")
     opts = dict(plan_options or {})
-    if instrument is None:
-        def instrument(plan):
-            return acquire_rubs(obj, mesh, plan, seed=seed)
     V = len(mesh.vertices)
     X = np.asarray(mesh.vertices, dtype=np.float64)
     normals = mesh.vertex_normals(-1)
@@ -166,8 +162,13 @@ def explore_contact_texture(obj, mesh, *, seed: int, budget: int, progress=None,
     def run(vertices, rnd, directions=None):
         plan = plan_rubs_at(mesh, vertices, seed=seed + 7919 * rnd, first_rub_id=made(),
                             directions=directions, **opts)
-        recs, inst = instrument(plan)
+        recs, inst = rig.acquire(plan)
         manifest["instruments"] = inst
+        returned = {int(r.vertex) for r in recs.rubs}
+        for v in plan["vertices"]:   # a planned rub the rig did not deliver (unreachable, not in
+            if int(v) not in returned:   # a replayed recording) costs budget and is not planned again
+                done[int(v)] = True
+                failed.append(int(v))
         for r in recs.rubs:
             done[int(r.vertex)] = True
             try:
@@ -213,30 +214,3 @@ def explore_contact_texture(obj, mesh, *, seed: int, budget: int, progress=None,
     if progress is not None:
         progress(1.0, f"active exploration: {len(rubs)} rubs in {rnd + 1} rounds")
     return ContactTextureRecords(rubs=tuple(rubs))
-
-
-def plan_and_acquire_explored(obj, mesh, *, seed: int, budget: int | None = None, progress=None,
-                              holdout_fraction: float = 0.1, **options):
-    """Active exploration as a drop-in for the scan pipeline's plan + acquire of rubs.
-
-    Parameters
-    ----------
-    obj : VirtualObject (read only by the virtual rubber); mesh : MultiresMesh
-    seed : int; budget : int, maximum number of rubs (default: the vertex count of mesh
-        level 0, the same number of rubs as the default ``plan_rubs``)
-    progress : callable(fraction, message) or None
-    holdout_fraction : share of the rubs the plan holds out for ``validate_contact_texture``
-    options : further keyword arguments of ``explore_contact_texture``
-
-    Returns
-    -------
-    (ContactTextureRecords, plan dict (JSON-serialisable, ``mode = "active"``, with
-    ``holdout``), instruments dict (the manifest entries of the rubbing probe))
-    """
-    from physcan.facility.instruments.rubber import rubber_instruments
-
-    budget = int(mesh.level_vertex_counts[0]) if budget is None else int(budget)
-    recs = explore_contact_texture(obj, mesh, seed=seed, budget=budget, progress=progress, **options)
-    plan = explored_plan(recs, seed=seed, holdout_fraction=holdout_fraction)
-    plan["budget"] = budget
-    return recs, plan, rubber_instruments()

@@ -44,9 +44,11 @@ def poke_vertex(v: np.ndarray, free: np.ndarray) -> int:
     return int(cand[np.argmax(v[cand, 2])])
 
 
-def figure_deformation(model, bundle, path, *, truth=None) -> Path:
-    """Write the PNG to ``path``; returns it. ``truth`` (a VirtualObject, optional) adds the
-    FEM truth of the poke panel (grading only).
+def figure_deformation(model, bundle, path, *, true_poke=None) -> Path:
+    """Write the PNG to ``path``; returns it. ``true_poke`` (optional, grading only) adds the
+    ground truth of the poke panel: a callable ``(vertex, direction (3,)) → displacement
+    (V_level, 3) m`` of the level's vertices under a 1 N point force (for a virtual scan,
+    the facility's FEM; this module never reads a truth itself).
 
     Raises
     ------
@@ -78,7 +80,7 @@ def figure_deformation(model, bundle, path, *, truth=None) -> Path:
     if unobs.any():   # look at the unobserved side (seen by no camera)
         d = v[unobs].mean(0) - v.mean(0)
         azim = float(np.degrees(np.arctan2(d[1], d[0])))
-    panels = 4 if truth is None else 5
+    panels = 4 if true_poke is None else 5
     fig = plt.figure(figsize=(4 * panels, 4.8))
     ax = fig.add_subplot(1, panels, 1, projection="3d")
     _surface(ax, v, f, mag, "jet", 0, mag.max(), black=unobs, azim=azim)
@@ -105,9 +107,8 @@ def figure_deformation(model, bundle, path, *, truth=None) -> Path:
     vf = vf.astype(np.float64)
     mag_f = np.linalg.norm(ufine, axis=1) * 1e3
     top = mag_f.max()
-    if truth is not None:
-        from ..facility.truth.elasticity import true_poke_displacement
-        ut = true_poke_displacement(truth, mesh, gf.level, back, -normals[back])
+    if true_poke is not None:
+        ut = true_poke(back, -normals[back])
         utf = displacement_at_level(gf, mesh, ut, -1)
         mag_t = np.linalg.norm(utf, axis=1) * 1e3
         top = max(top, mag_t.max())
@@ -115,11 +116,11 @@ def figure_deformation(model, bundle, path, *, truth=None) -> Path:
     _surface(ax, vf + ufine, ff, mag_f, "viridis", 0, top)
     ax.scatter(*v[back], s=40, c="red")
     ax.set_title(f"model: poke the back, 1 N at v{back}\n|u| max {mag_f.max():.2f} mm")
-    if truth is not None:
+    if true_poke is not None:
         ax = fig.add_subplot(1, panels, 5, projection="3d")
         _surface(ax, vf + utf, ff, mag_t, "viridis", 0, top)
         ax.scatter(*v[back], s=40, c="red")
-        ax.set_title(f"FEM truth, same push: |u| max {mag_t.max():.2f} mm\n"
+        ax.set_title(f"truth, same push: |u| max {mag_t.max():.2f} mm\n"
                      f"model vs truth: {100 * err:.0f} % (relative L2)")
     fig.subplots_adjust(left=0.01, right=0.99, top=0.86, bottom=0.02, wspace=0.02)
     path.parent.mkdir(parents=True, exist_ok=True)

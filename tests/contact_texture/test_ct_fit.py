@@ -11,7 +11,8 @@ from physcan.contact_texture.explore import explore_contact_texture
 from physcan.contact_texture.figure import figure_contact_texture
 from physcan.contact_texture.fit import analyze_rub, fit_contact_texture, roughness_segments
 from physcan.contact_texture.validate import validate_contact_texture
-from physcan.facility.instruments.rubber import acquire_rubs, plan_rubs_at
+from physcan.facility.instruments.rubber import VirtualRubbingProbe, acquire_rubs
+from physcan.plan.rubs import plan_rubs_at
 from physcan.facility.truth.texture import true_contact_texture
 from physcan.geometry.model import MultiresMesh
 from physcan.modelfile.behavior import BehaviorModel
@@ -120,12 +121,13 @@ def test_active_exploration_refines_at_the_boundary(block):
     mesh = top_face_mesh(block)
     calls = []
 
-    def instrument(plan):
-        calls.append(plan["vertices"])
-        return acquire_rubs(block, mesh, plan, seed=9)
+    class CountingRubber(VirtualRubbingProbe):
+        def acquire(self, plan):
+            calls.append(plan["vertices"])
+            return super().acquire(plan)
 
     budget = 40
-    recs = explore_contact_texture(None, mesh, seed=0, budget=budget, instrument=instrument,
+    recs = explore_contact_texture(mesh, CountingRubber(block, mesh, seed=9), seed=0, budget=budget,
                                    plan_options={"path_length": 0.006})
     assert len(recs.rubs) <= budget and len(calls) >= 2
     assert [r.rub_id for r in recs.rubs] == list(range(len(recs.rubs)))
@@ -148,7 +150,7 @@ def test_fit_skips_a_spoiled_rub_and_records_why(scan):
 def test_plan_and_acquire_explored_gives_a_pipeline_plan(block):
     import json
 
-    from physcan.contact_texture.explore import plan_and_acquire_explored
+    from physcan.facility.instruments.rubber import plan_and_acquire_explored
     mesh = top_face_mesh(block)
     recs, plan, inst = plan_and_acquire_explored(block, mesh, seed=2, budget=20,
                                                  plan_options={"path_length": 0.006})

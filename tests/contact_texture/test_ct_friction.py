@@ -6,7 +6,8 @@ from physcan.bundle.records import ScanBundle
 from physcan.contact_texture.fit import analyze_rub, fit_contact_texture
 from physcan.contact_texture.friction import estimate_mu, estimate_mu_naive, mu_from_angle
 from physcan.contact_texture.normal import eval_normal_model, fit_normal_model
-from physcan.facility.instruments.rubber import acquire_rubs, plan_rubs_at
+from physcan.facility.instruments.rubber import acquire_rubs
+from physcan.plan.rubs import plan_rubs_at
 
 MU_TOL = 0.005          # the μ accuracy with the mesh normal 10° off
 NORMAL_TOL_DEG = 1.0

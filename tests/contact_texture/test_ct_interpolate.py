@@ -3,7 +3,7 @@ import numpy as np
 import scipy.sparse as sp
 
 from physcan.contact_texture.interpolate import profile_fill, region_aware_fill
-from physcan.facility.instruments.rubber import plan_rubs_at
+from physcan.plan.rubs import plan_rubs_at
 from physcan.facility.objects.block import make_block, make_block_mesh
 from physcan.facility.truth.texture import true_surface_frame
 

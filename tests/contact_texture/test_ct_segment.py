@@ -9,7 +9,8 @@ from physcan.bundle.records import ContactTextureRecords, ScanBundle
 from physcan.contact_texture.fit import analyze_rub, fit_contact_texture, fit_vertex
 from physcan.meshops import edge_lengths, geodesic_fill
 from physcan.contact_texture.segment import find_changes, spike_mask
-from physcan.facility.instruments.rubber import acquire_rubs, plan_rubs_at
+from physcan.facility.instruments.rubber import acquire_rubs
+from physcan.plan.rubs import plan_rubs_at
 from physcan.geometry.model import MultiresMesh
 
 SIGMA_INFLATION_MAX = 2.0    # σ of a boundary-crossing rub vs the truth of its vertex's region

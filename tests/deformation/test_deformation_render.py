@@ -57,5 +57,9 @@ def test_figure_shows_the_fem_truth_of_the_poke_when_given(fitted, scan, mesh, b
     import matplotlib.image as mpimg
     model = BehaviorModel(name="block", mesh=mesh, deformation=fitted)
     plain = mpimg.imread(figure_deformation(model, scan[3], tmp_path / "a.png"))
-    graded = mpimg.imread(figure_deformation(model, scan[3], tmp_path / "b.png", truth=block))
+    from physcan.facility.truth.elasticity import true_poke_displacement
+
+    def true_poke(vertex, direction):
+        return true_poke_displacement(block, mesh, fitted.level, vertex, direction)
+    graded = mpimg.imread(figure_deformation(model, scan[3], tmp_path / "b.png", true_poke=true_poke))
     assert graded.shape[1] > 1.2 * plain.shape[1]           # a fifth panel

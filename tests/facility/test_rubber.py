@@ -5,7 +5,8 @@ import numpy as np
 import pytest
 
 from physcan.bundle.calibration import calibrate_force
-from physcan.facility.instruments.rubber import acquire_rubs, plan_rubs, plan_rubs_at
+from physcan.facility.instruments.rubber import acquire_rubs
+from physcan.plan.rubs import plan_rubs, plan_rubs_at
 from physcan.facility.objects.block import make_block
 from physcan.geometry.model import MultiresMesh
 

@@ -1,7 +1,7 @@
 """The rubbing probe: short forward-then-reverse strokes under force control (paper §6, Fig. 8).
 
 The robot plans a straight path of ``path_length`` m through a mesh vertex in the mesh's
-tangent plane. Executing it, the probe tip follows the TRUE surface (closest points to the
+tangent plane (``physcan.plan.rubs``, which reads only the mesh). Executing it, the probe tip follows the TRUE surface (closest points to the
 planned path, shifted by a per-rub registration error) at constant ``speed`` with the normal
 force held near ``normal_force`` (a slow ripple of the force controller). The wrench on the
 probe tip is, per sample,
@@ -20,71 +20,12 @@ import numpy as np
 from physcan.bundle.records import ContactTextureRecords, RubRecord
 from physcan.facility.instruments.force_sensor import ForceSensor
 from physcan.facility.truth.texture import true_mu_e, true_surface_frame
+from physcan.plan.rubs import PLAN_POINTS as _PLAN_POINTS
+from physcan.plan.rubs import plan_rubs, plan_rubs_at  # noqa: F401  (the planners this rig executes)
 
 REGISTRATION_STD_M = 3e-4      # per-rub contact-location error, tangential, m
 POSITION_NOISE_M = 1e-5        # encoder noise of the recorded tip position, m
 FORCE_RIPPLE = 0.03            # relative ripple of the normal-force controller
-_PLAN_POINTS = 21
-
-
-def _tangent_directions(normals: np.ndarray, rng: np.random.Generator) -> np.ndarray:
-    ref = np.where(np.abs(normals[:, 2:3]) < 0.9, [[0.0, 0.0, 1.0]], [[1.0, 0.0, 0.0]])
-    t1 = np.cross(normals, ref)
-    t1 /= np.linalg.norm(t1, axis=1, keepdims=True)
-    t2 = np.cross(normals, t1)
-    ang = rng.uniform(0, np.pi, len(normals))
-    return np.cos(ang)[:, None] * t1 + np.sin(ang)[:, None] * t2
-
-
-def plan_rubs_at(mesh, vertices, *, seed: int = 0, first_rub_id: int = 0, path_length=0.01,
-                 speed=0.01, normal_force=0.5, holdout=(), directions=None) -> dict:
-    """A rub plan for an arbitrary list of vertex ids (finest-level numbering; repeats allowed).
-
-    ``directions`` (R, 3), optional: the wanted path direction per rub (e.g. across a
-    suspected region boundary), projected onto the mesh tangent plane; rows of zeros (or a
-    direction along the normal) keep the default random tangent direction.
-
-    Returns the JSON-serialisable plan: ``rub_ids``, ``vertices``, ``paths`` (R, 21, 3) m
-    (straight, centred on the vertex, in the mesh tangent plane), ``speed`` m/s,
-    ``normal_force`` N, ``path_length`` m, ``holdout`` (rub ids).
-    """
-    verts = np.asarray(vertices, dtype=np.int64).ravel()
-    nv = len(mesh.vertices)
-    if len(verts) and (verts.min() < 0 or verts.max() >= nv):
-        raise ValueError(f"vertices contain ids outside 0…{nv - 1}")
-    for name, val in (("path_length", path_length), ("speed", speed), ("normal_force", normal_force)):
-        if not (np.isfinite(val) and val > 0):
-            raise ValueError(f"{name}={val!r}; must be a finite number > 0 (SI units)")
-    normals = mesh.vertex_normals(-1)[verts]
-    dirs = _tangent_directions(normals, np.random.default_rng([seed, first_rub_id]))
-    if directions is not None:
-        want = np.asarray(directions, dtype=np.float64).reshape(len(verts), 3)
-        want = want - np.sum(want * normals, axis=1, keepdims=True) * normals
-        size = np.linalg.norm(want, axis=1, keepdims=True)
-        dirs = np.where(size > 1e-9, want / np.maximum(size, 1e-30), dirs)
-    c = np.asarray(mesh.vertices, dtype=np.float64)[verts]
-    u = np.linspace(-0.5, 0.5, _PLAN_POINTS) * path_length
-    paths = c[:, None, :] + u[None, :, None] * dirs[:, None, :]
-    return {"rub_ids": list(range(first_rub_id, first_rub_id + len(verts))),
-            "vertices": [int(v) for v in verts], "paths": paths.tolist(),
-            "speed": float(speed), "normal_force": float(normal_force),
-            "path_length": float(path_length), "holdout": [int(h) for h in holdout]}
-
-
-def plan_rubs(mesh, *, seed=0, level=0, path_length=0.01, speed=0.01, normal_force=0.5,
-              holdout_fraction=0.1) -> dict:
-    """One rub at every vertex of mesh level ``level``; a random ``holdout_fraction`` of the
-    rubs is held out for validation. See ``plan_rubs_at`` for the plan fields."""
-    if not 0 <= holdout_fraction < 1:
-        raise ValueError(f"holdout_fraction={holdout_fraction!r}; allowed: [0, 1)")
-    nv = mesh.level_vertex_counts[level]
-    rng = np.random.default_rng(seed)
-    n_hold = int(round(holdout_fraction * nv))
-    hold = np.sort(rng.choice(nv, n_hold, replace=False)) if n_hold else []
-    plan = plan_rubs_at(mesh, np.arange(nv), seed=seed, path_length=path_length, speed=speed,
-                        normal_force=normal_force, holdout=hold)
-    plan["level"] = int(level)
-    return plan
 
 
 def rubber_instruments(sensor: ForceSensor | None = None) -> dict:
@@ -153,3 +94,42 @@ def acquire_rubs(obj, mesh, plan: dict, *, seed: int, progress=None,
         if progress is not None and (i % 10 == 0 or i == n_rubs - 1):
             progress((i + 1) / max(n_rubs, 1), f"rub {i + 1}/{n_rubs}")
     return ContactTextureRecords(rubs=tuple(rubs)), rubber_instruments(sensor)
+
+
+class VirtualRubbingProbe:
+    """The facility's rubbing probe on ``obj`` as a :class:`physcan.rig.RubbingProbe`:
+    ``acquire(plan)`` runs :func:`acquire_rubs` with this probe's ``seed`` and ``sensor``."""
+
+    def __init__(self, obj, mesh, *, seed: int, sensor: ForceSensor | None = None):
+        self.obj, self.mesh, self.seed, self.sensor = obj, mesh, int(seed), sensor
+
+    def acquire(self, plan: dict) -> tuple[ContactTextureRecords, dict]:
+        return acquire_rubs(self.obj, self.mesh, plan, seed=self.seed, sensor=self.sensor)
+
+
+def plan_and_acquire_explored(obj, mesh, *, seed: int, budget: int | None = None, progress=None,
+                              holdout_fraction: float = 0.1, **options):
+    """Active exploration as a drop-in for the scan pipeline's plan + acquire of rubs.
+
+    Parameters
+    ----------
+    obj : VirtualObject (read only by the virtual rubber); mesh : MultiresMesh
+    seed : int; budget : int, maximum number of rubs (default: the vertex count of mesh
+        level 0, the same number of rubs as the default ``plan_rubs``)
+    progress : callable(fraction, message) or None
+    holdout_fraction : share of the rubs the plan holds out for ``validate_contact_texture``
+    options : further keyword arguments of ``explore_contact_texture``
+
+    Returns
+    -------
+    (ContactTextureRecords, plan dict (JSON-serialisable, ``mode = "active"``, with
+    ``holdout``), instruments dict (the manifest entries of the rubbing probe))
+    """
+    from physcan.contact_texture.explore import explore_contact_texture, explored_plan
+
+    budget = int(mesh.level_vertex_counts[0]) if budget is None else int(budget)
+    rig = VirtualRubbingProbe(obj, mesh, seed=seed)
+    recs = explore_contact_texture(mesh, rig, seed=seed, budget=budget, progress=progress, **options)
+    plan = explored_plan(recs, seed=seed, holdout_fraction=holdout_fraction)
+    plan["budget"] = budget
+    return recs, plan, rubber_instruments()
