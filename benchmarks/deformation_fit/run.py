@@ -7,7 +7,8 @@ of inferred odd-vertex columns (self, one-ring and far-field blocks apart, shift
 plain interpolation), prediction error for held-out probes and combined loads; then the
 robust estimator against an oracle told which probes are spoiled, with (M − 4)/2 spoiled
 per vertex, and plain least squares. Prints tables; JSON to
-benchmarks/results/deformation_fit.json.
+benchmarks/results/deformation_fit.json. ``--sweep``: issue 11's foam-pad sweep (``sweep.py``:
+local response, partial probing, oracle and "exact near field, zero beyond" floor).
 
 Not measured: the model's limits at large displacement — the FEM truth here is linear, so
 the linear model has no such error against it (a nonlinear truth would be needed).
@@ -26,6 +27,7 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from physcan.bundle.records import ScanBundle  # noqa: E402
 from physcan.deformation.fit import fit_deformation  # noqa: E402
@@ -163,10 +165,35 @@ def run_breakdown(obj, mesh, T, extra, rings, seed=0):
     return out
 
 
+def machine_record() -> dict:
+    import os
+    import subprocess
+    commit = subprocess.run(["git", "rev-parse", "HEAD"], cwd=ROOT, capture_output=True, text=True).stdout.strip()
+    dirty = bool(subprocess.run(["git", "status", "--porcelain", "--", "physcan/deformation"], cwd=ROOT,
+                                capture_output=True, text=True).stdout.strip())
+    return {"git_commit": commit, "deformation_dirty": dirty, "platform": platform.platform(),
+            "python": platform.python_version(), "cpus": os.cpu_count(),
+            "load_avg_1min": os.getloadavg()[0], "blas_threads": os.environ.get("OPENBLAS_NUM_THREADS")}
+
+
+def write_sweep(reduced: bool) -> dict:
+    from sweep import run_sweep
+    result = {**run_sweep(reduced), "machine": machine_record()}
+    out = ROOT / "benchmarks" / "results" / "deformation_fit_sweep.json"
+    tmp = out.with_suffix(".tmp")
+    tmp.write_text(json.dumps(result, indent=1))
+    tmp.replace(out)
+    return result
+
+
 def main(argv=None) -> dict:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="the small block instead of the tiger")
+    ap.add_argument("--sweep", choices=("reduced", "full"), help="issue 11's foam-pad sweep "
+                    "(sweep.py) instead; writes benchmarks/results/deformation_fit_sweep.json")
     args = ap.parse_args(argv)
+    if args.sweep:
+        return write_sweep(args.sweep == "reduced")
     obj, mesh, extra = load(args.quick)
     t0 = time.perf_counter()
     T = true_greens_function(obj, mesh, 1)

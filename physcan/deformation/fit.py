@@ -13,12 +13,14 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..bundle.findings import raise_first_error, warnings_of
 from ..geometry.model import MultiresMesh
 from .column import fit_column
 from .laplace import laplace_fill
 from .measurements import read_probes
 from .model import GreensFunction
 from .multires import infer_odd_columns
+from .preconditions import check_deformation
 from .unprobed import infer_unprobed_columns
 
 
@@ -88,8 +90,11 @@ def fit_deformation(bundle, mesh: MultiresMesh, *, progress=None, symmetrize: bo
     Raises
     ------
     ValueError
-        If the bundle has no deformation records, a probe targets a fixed vertex, a force has
-        NaN, or the level is not in ``mesh``.
+        If the bundle has no deformation records or the level is not in ``mesh``.
+    BundleError
+        The first error of ``preconditions.check_deformation`` (a probe on a fixed vertex, a
+        force log without rest/push/hold, NaN samples, flow in mm, start points off the
+        surface, …); its warnings go to ``diagnostics["warnings"]``.
     """
     report = progress or (lambda f, msg: None)
     rec = bundle.deformation
@@ -106,10 +111,8 @@ def fit_deformation(bundle, mesh: MultiresMesh, *, progress=None, symmetrize: bo
     pos = np.full(nv, -1, dtype=np.int64)
     pos[free] = np.arange(len(free))
     areas = mesh.vertex_areas(level)
-    bad = [p.vertex for p in rec.probes if p.vertex in set(fixed.tolist()) or not 0 <= p.vertex < nv]
-    if bad:
-        raise ValueError(f"probe vertices {sorted(set(bad))[:5]} are fixed or not vertices of level "
-                         f"{level}; allowed: free vertex ids in [0, {nv})")
+    findings = check_deformation(bundle, mesh)
+    raise_first_error(findings)
     report(0.0, "deformation: reading probes and range-flow")
     samples = read_probes(bundle, v.astype(np.float64), f, skip=plan.get("holdout", ()))
     n = len(free)
@@ -133,7 +136,7 @@ def fit_deformation(bundle, mesh: MultiresMesh, *, progress=None, symmetrize: bo
         have[pos[j]] = True
         if k % 10 == 0:
             report(0.1 + 0.7 * k / max(len(by_vertex), 1), f"deformation: column {k}/{len(by_vertex)}")
-    diag = {"probes_used": len(samples), "probes_trimmed": n_spoiled, "trimmed_ids": sorted(trimmed),
+    diag = {"warnings": [w.message() for w in warnings_of(findings)], "probes_used": len(samples), "probes_trimmed": n_spoiled, "trimmed_ids": sorted(trimmed),
             "entries_rejected": n_rejected,
             "rank_deficient": deficient}
     cols = np.flatnonzero(have)

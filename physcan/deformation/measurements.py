@@ -1,6 +1,7 @@
 """Probe records → (traction, displacement) pairs, calibrated (paper §5, "Measurement").
 
-The steady force is the mean of the calibrated wrench over the hold; the contacted vertex's
+Rest and hold are found from each probe's force series (``windows.py``). The steady force
+is the mean of the calibrated wrench over the hold; the contacted vertex's
 displacement is the tip position over the hold minus at rest; every other vertex's
 displacement comes from the range-flow vectors (``flow.py``). Traction p = force / A_j.
 """
@@ -13,6 +14,7 @@ import numpy as np
 
 from ..bundle.calibration import calibrate_force
 from .flow import FlowMap, build_flow_map, flow_to_vertices
+from .windows import probe_windows
 
 
 @dataclass(frozen=True, eq=False)
@@ -31,12 +33,6 @@ class ProbeSample:
     tip_noise: float = 0.0
 
 
-def _timing(manifest: dict) -> tuple[float, float]:
-    p = manifest.get("instruments", {}).get("probe", {})
-    rest = float(p.get("rest_s", 0.1))
-    return rest, rest + float(p.get("ramp_s", 0.2))
-
-
 def read_probes(bundle, vertices: np.ndarray, faces: np.ndarray, *, skip=(), only=None) -> list:
     """ProbeSamples of every probe not in ``skip`` (ids) and, if given, in ``only`` (ids).
 
@@ -45,7 +41,6 @@ def read_probes(bundle, vertices: np.ndarray, faces: np.ndarray, *, skip=(), onl
     ValueError
         If a probe's force or position has NaN/inf, or its series has no rest or hold part.
     """
-    rest_end, hold_start = _timing(bundle.manifest)
     skip = set(int(s) for s in skip)
     only = None if only is None else set(int(s) for s in only)
     maps: dict[str, FlowMap] = {}
@@ -58,6 +53,10 @@ def read_probes(bundle, vertices: np.ndarray, faces: np.ndarray, *, skip=(), onl
             raise ValueError(f"probe {pr.probe_id} (vertex {pr.vertex}): force or position has "
                              "NaN/inf; allowed: finite samples (drop the probe from the bundle)")
         ft, pt = np.asarray(pr.force_t), np.asarray(pr.position_t)
+        try:
+            rest_end, hold_start = probe_windows(ft, F)
+        except ValueError as err:
+            raise ValueError(f"probe {pr.probe_id} (vertex {pr.vertex}): {err}") from None
         hold, rest = ft >= hold_start, ft < rest_end
         phold, prest = pt >= hold_start, pt < rest_end
         if hold.sum() < 1 or rest.sum() < 2 or phold.sum() < 1 or prest.sum() < 1:

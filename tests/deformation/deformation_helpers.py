@@ -146,3 +146,22 @@ def poke_force(gf, mesh, cols, radius=0.008, depth=0.002) -> np.ndarray:
         st = init_contact(gf, mesh, radius=radius, backend="numpy")
         out.append(np.linalg.norm(step_contact(st, x[c] + (radius - depth) * nrm[c], displacement=False)))
     return np.array(out)
+
+
+def graded_local(bundle, mesh, fitted, truth, spoiled) -> dict:
+    """The fit against the oracle on the probed columns: ``fit`` and ``oracle`` error dicts
+    (``local_errors``; near field over the oracle's observed entries), ``cols`` (probed
+    free positions), ``E``, ``O`` and ``T`` (3n, 3n) and ``xyz`` (n, 3) m."""
+    T = truth.U.astype(np.float64)
+    xyz = mesh.vertices[truth.free_ids.astype(np.int64)].astype(np.float64)
+    clean = [p.probe_id for p in bundle.deformation.probes if p.probe_id not in set(spoiled)]
+    orc = oracle_columns(bundle, mesh, int(truth.level), clean)
+    cols = sorted(orc)
+    O = np.zeros_like(T)
+    for c, X in orc.items():
+        O[:, 3 * c:3 * c + 3] = np.nan_to_num(X)
+    seen = {c: np.isfinite(X[:, 0]) for c, X in orc.items()}
+    E = fitted.U.astype(np.float64)
+    return {"fit": local_errors(E, T, cols, xyz, observed=seen),
+            "oracle": local_errors(O, T, cols, xyz, observed=seen), "cols": cols, "E": E, "O": O,
+            "T": T, "xyz": xyz}

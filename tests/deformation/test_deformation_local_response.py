@@ -3,26 +3,12 @@ camera, flow outlier patches): fit against the FEM truth and the clean-record or
 import numpy as np
 import pytest
 
-from deformation_helpers import TOL, local_errors, oracle_columns, poke_force
+from deformation_helpers import TOL, graded_local, poke_force
 
 
 @pytest.fixture(scope="module")
 def graded(foam, foam_scan, foam_fit, foam_truth):
-    obj, mesh = foam
-    plan, rec, ins, bundle, spoiled = foam_scan
-    T = foam_truth.U.astype(np.float64)
-    xyz = mesh.vertices[foam_truth.free_ids.astype(np.int64)].astype(np.float64)
-    clean = [p.probe_id for p in rec.probes if p.probe_id not in set(spoiled)]
-    orc = oracle_columns(bundle, mesh, 0, clean)
-    cols = sorted(orc)
-    O = np.zeros_like(T)
-    for c, X in orc.items():
-        O[:, 3 * c:3 * c + 3] = np.nan_to_num(X)
-    seen = {c: np.isfinite(X[:, 0]) for c, X in orc.items()}
-    E = foam_fit.U.astype(np.float64)
-    return {"fit": local_errors(E, T, cols, xyz, observed=seen),
-            "oracle": local_errors(O, T, cols, xyz, observed=seen), "cols": cols, "E": E, "T": T,
-            "xyz": xyz}
+    return graded_local(foam_scan[3], foam[1], foam_fit, foam_truth, foam_scan[4])
 
 
 def test_self_and_near_field_within_oracle_factor(graded):

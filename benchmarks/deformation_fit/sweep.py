@@ -1,0 +1,112 @@
+"""Issue 11's sweep on the foam pad (local response; ``facility/objects/foam_block.py``).
+
+Base condition: 15 % of the free vertices probed 8 times, 2 of every 8 probes spoiled, one
+camera, one flow outlier patch per probe, flow noise 0.2 mm. Each row changes one factor:
+fraction probed, flow noise (×0.5 … ×4), spoiled share (0 … 3/8 = 37.5 %). Side by side:
+the **oracle** (plain least squares at full rank per output, on only the clean probes) and
+the **floor** "exact near field (≤ 1.5 cm), zero beyond" on whole columns. Errors are
+medians of ‖est − true‖/‖true‖ over probed block columns; near-field errors count only the
+entries the oracle observed. Pokes: a 2 mm push of an 8 mm sphere on the top face through
+the contact solver, fitted model against the FEM truth's Green's function.
+"""
+from __future__ import annotations
+
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "tests" / "deformation"))
+
+from deformation_helpers import graded_local, local_errors, local_scan, poke_force  # noqa: E402
+from physcan.deformation.fit import fit_deformation  # noqa: E402
+from physcan.facility.objects.foam_block import make_foam_block, make_foam_block_mesh  # noqa: E402
+from physcan.facility.truth.elasticity import true_greens_function  # noqa: E402
+
+BASE = {"probe_fraction": 0.15, "flow_noise": 2e-4, "spoiled_per_vertex": 2}
+FULL = [("base", {}), ("probed 50 %", {"probe_fraction": 0.5}), ("probed 100 %", {"probe_fraction": 1.0}),
+        ("noise ×0.5", {"flow_noise": 1e-4}), ("noise ×4", {"flow_noise": 8e-4}),
+        ("spoiled 0", {"spoiled_per_vertex": 0}), ("spoiled 37 %", {"spoiled_per_vertex": 3})]
+REDUCED = [FULL[i] for i in (0, 1, 3, 4, 5, 6)]
+
+
+def _trim_rates(g, rec, plan, spoiled):
+    trimmed, bad = set(g.diagnostics["trimmed_ids"]), set(spoiled)
+    good = {p.probe_id for p in rec.probes} - set(plan["holdout"]) - bad
+    return (len(trimmed & bad) / len(bad) if bad else None), len(trimmed & good) / max(len(good), 1)
+
+
+def _pokes(g, T, mesh, xyz, cols):
+    top = [c for c in cols if xyz[c, 2] > 0.0199]
+    if not top:
+        return None
+    ratio = poke_force(g, mesh, top) / poke_force(T, mesh, top)
+    return {"n": len(top), "median_ratio": float(np.median(ratio)),
+            "within_10": float(np.mean(np.abs(ratio - 1) <= 0.1)),
+            "within_50": float(np.mean(np.abs(ratio - 1) <= 0.5)), "worst": float(ratio[np.argmax(np.abs(ratio - 1))])}
+
+
+def run_condition(obj, mesh, T, name, change, seed=0):
+    cfg = {**BASE, **change}
+    t0 = time.perf_counter()
+    plan, rec, ins, b, spoiled = local_scan(obj, mesh, seed=seed, **cfg)
+    t_scan = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    g = fit_deformation(b, mesh)
+    t_fit = time.perf_counter() - t0
+    gr = graded_local(b, mesh, g, T, spoiled)
+    TU, xyz, cols, E = gr["T"], gr["xyz"], gr["cols"], gr["E"]
+    fit_e, orc_e = gr["fit"], gr["oracle"]
+    inferred = np.flatnonzero(g.measured == 1)
+    recall, good_trim = _trim_rates(g, rec, plan, spoiled)
+    row = {"condition": name, **cfg, "probes": len(rec.probes), "scan_s": t_scan, "fit_s": t_fit,
+           "fit": fit_e, "oracle": orc_e, "self_over_oracle": fit_e["self"] / orc_e["self"],
+           "near_over_oracle": fit_e["near"] / orc_e["near"], "recall": recall, "good_trimmed": good_trim,
+           "inferred": local_errors(E, TU, inferred, xyz) if len(inferred) else None,
+           "poke_probed": _pokes(g, T, mesh, xyz, cols), "poke_inferred": _pokes(g, T, mesh, xyz, inferred)}
+    if not spoiled:
+        plain = fit_deformation(b, mesh, robust=False).U.astype(np.float64)
+        row["plain_column"] = local_errors(plain, TU, cols, xyz)["column"]
+        row["robust_over_plain"] = fit_e["column"] / row["plain_column"]
+    return row
+
+
+def print_table(rows) -> None:
+    f = lambda x: "  -  " if x is None else f"{x:5.3f}"
+    print("\nfoam pad, local response: median relative errors of probed columns (fit / oracle), "
+          "floor = exact near field, zero beyond")
+    print("| condition | self fit/oracle | near fit/oracle | column fit / floor / oracle | recall | good trimmed "
+          "| inferred self / col | poke probed ≤10 % | poke inferred ≤50 % (median) | fit s |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    for r in rows:
+        fi, o, inf = r["fit"], r["oracle"], r["inferred"] or {}
+        pp, pi = r["poke_probed"] or {}, r["poke_inferred"] or {}
+        print(f"| {r['condition']} | {f(fi['self'])}/{f(o['self'])} ({r['self_over_oracle']:.2f}×) "
+              f"| {f(fi['near'])}/{f(o['near'])} ({r['near_over_oracle']:.2f}×) "
+              f"| {f(fi['column'])} / {f(fi['floor'])} / {f(o['column'])} | {f(r['recall'])} "
+              f"| {f(r['good_trimmed'])} | {f(inf.get('self'))} / {f(inf.get('column'))} "
+              f"| {f(pp.get('within_10'))} | {f(pi.get('within_50'))} ({f(pi.get('median_ratio'))}) "
+              f"| {r['fit_s']:.0f} |")
+    for r in rows:
+        if "robust_over_plain" in r:
+            print(f"clean data ({r['condition']}): robust column {r['fit']['column']:.3f} vs plain LS "
+                  f"{r['plain_column']:.3f} = {r['robust_over_plain']:.3f}× (goal ≤ 1.05)")
+
+
+def run_sweep(reduced: bool = True) -> dict:
+    obj = make_foam_block()
+    mesh = make_foam_block_mesh(obj)
+    t0 = time.perf_counter()
+    T = true_greens_function(obj, mesh, 0)
+    t_truth = time.perf_counter() - t0
+    rows = []
+    for name, change in (REDUCED if reduced else FULL):
+        rows.append(run_condition(obj, mesh, T, name, change))
+        print(f"  {name}: fit {rows[-1]['fit_s']:.0f} s", flush=True)
+    print_table(rows)
+    return {"object": "foam_block", "free_vertices": int(len(T.free_ids)), "truth_s": t_truth,
+            "reduced": bool(reduced), "base": BASE, "rows": rows,
+            "not_swept": "response locality (one pad thickness, 2 cm); the soft block / tiger "
+                         "runs of run.py are the global-response end"}

@@ -1,0 +1,88 @@
+"""One test per silent failure of issue 11: each exact mistake becomes a finding."""
+import dataclasses
+
+import numpy as np
+import pytest
+
+from deformation_helpers import make_bundle
+from physcan.bundle.records import DeformationRecords, FlowView
+from physcan.deformation.preconditions import check_deformation
+from physcan.errors import BundleError
+
+
+def _with(scan, probes=None, fixed=None, level=None):
+    plan, rec, ins, _ = scan
+    rec = DeformationRecords(rec.level if level is None else level, rec.probe_level,
+                             rec.fixed_vertices if fixed is None else fixed,
+                             rec.probes if probes is None else probes)
+    return make_bundle(plan, rec, ins)
+
+
+def _codes(bundle, mesh):
+    return {f.code: f.level for f in check_deformation(bundle, mesh)}
+
+
+def _edit(scan, k, **changes):
+    probes = list(scan[1].probes)
+    probes[k] = dataclasses.replace(probes[k], **changes)
+    return tuple(probes)
+
+
+def test_clean_scan_has_no_errors(scan, mesh):
+    assert "error" not in _codes(scan[3], mesh).values()
+
+
+def test_probe_on_fixed_vertex(scan, mesh):
+    b = _with(scan, _edit(scan, 0, vertex=int(scan[1].fixed_vertices[0])))
+    assert _codes(b, mesh)["deformation.probe_on_fixed_vertex"] == "error"
+
+
+def test_flow_in_millimetres(scan, mesh):
+    p = scan[1].probes[5]
+    flows = tuple(FlowView(f.view, f.start, f.displacement * 1000) for f in p.flows)
+    assert _codes(_with(scan, _edit(scan, 5, flows=flows)), mesh)["deformation.flow_units"] == "error"
+
+
+def test_start_points_five_cm_off_the_surface(scan, mesh):
+    p = scan[1].probes[0]
+    flows = tuple(FlowView(f.view, f.start + np.float32(0.05), f.displacement) for f in p.flows)
+    codes = _codes(_with(scan, _edit(scan, 0, flows=flows)), mesh)
+    assert codes["deformation.flow_start_off_surface"] == "error"
+
+
+def test_sparse_flow_leaves_vertices_unobserved(scan, mesh):
+    thin = tuple(dataclasses.replace(p, flows=tuple(FlowView(f.view, f.start[::40], f.displacement[::40])
+                                                     for f in p.flows)) for p in scan[1].probes)
+    assert _codes(_with(scan, thin), mesh)["deformation.flow_density"] == "warning"
+
+
+def test_hold_only_force_log(scan, mesh):
+    p = scan[1].probes[2]
+    keep = p.force_t >= 0.35                                  # the logger started at the hold
+    b = _with(scan, _edit(scan, 2, force_t=p.force_t[keep] - p.force_t[keep][0],
+                          force_raw=p.force_raw[keep]))
+    assert _codes(b, mesh)["deformation.probe_log_windows"] == "error"
+
+
+def test_support_vertices_of_the_model_level_not_listed(scan, mesh):
+    fixed = scan[1].fixed_vertices
+    coarse = fixed[fixed < mesh.level_vertex_counts[0]]       # only the probe level's listed
+    probes = tuple(p for p in scan[1].probes if p.vertex not in set(fixed.tolist()))
+    assert _codes(_with(scan, probes, fixed=coarse), mesh)["deformation.fixed_vertices_levels"] == "warning"
+
+
+def test_too_few_probes_at_a_vertex(scan, mesh):
+    j = scan[1].probes[0].vertex
+    probes = tuple(p for p in scan[1].probes if p.vertex != j) + scan[1].probes[:2]
+    assert _codes(_with(scan, probes), mesh)["deformation.too_few_probes"] == "error"
+
+
+def test_level_out_of_range(scan, mesh):
+    assert _codes(_with(scan, level=5), mesh)["deformation.level_range"] == "error"
+
+
+def test_fit_raises_the_first_error(scan, mesh):
+    from physcan.deformation.fit import fit_deformation
+    b = _with(scan, _edit(scan, 0, vertex=int(scan[1].fixed_vertices[0])))
+    with pytest.raises(BundleError, match="fixed"):
+        fit_deformation(b, mesh)
