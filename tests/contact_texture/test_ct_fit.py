@@ -66,11 +66,22 @@ def test_validation_predicts_held_out_rubs(scan):
     assert rep["n_holdout"] > 0 and rep["mu_abs_err_mean"] < 0.02 and rep["lsd_db_median"] < 8
 
 
-def test_figure_written(scan, tmp_path):
+def test_figure_draws_the_measured_rub_the_simulation_and_the_friction_map(scan, tmp_path):
+    """Fig. 7 left plots a measured μ_e curve from the bundle (absent without one), Fig. 7 right
+    the simulated one, Fig. 8 the friction map: every panel has ink, and the bundle adds a curve."""
+    import matplotlib.image as mpimg
     mesh, bundle, model, _ = scan
-    p = figure_contact_texture(BehaviorModel(name="block", mesh=mesh, contact_texture=model), bundle,
-                               tmp_path / "ct.png")
-    assert p.exists() and p.stat().st_size > 10000
+    m = BehaviorModel(name="block", mesh=mesh, contact_texture=model)
+    img = mpimg.imread(figure_contact_texture(m, bundle, tmp_path / "ct.png"))[..., :3]
+    bare = mpimg.imread(figure_contact_texture(m, None, tmp_path / "bare.png"))[..., :3]
+    assert img.shape == bare.shape and img.shape[1] > 2.5 * img.shape[0]    # 15 × 5.2 in, three panels
+
+    def ink(im, lo, hi):   # share of non-white pixels in a horizontal slice of the figure
+        w = im.shape[1]
+        return float(np.mean(im[:, int(lo * w):int(hi * w)].min(axis=2) < 0.9))
+    # panel boundaries from the 1 : 1 : 1.5 width ratios
+    assert ink(img, 0.04, 0.27) > ink(bare, 0.04, 0.27) + 0.005      # the measured curve
+    assert ink(img, 0.33, 0.55) > 0.01 and ink(img, 0.62, 0.98) > 0.05
 
 
 def _one_rub(scan, **changes):

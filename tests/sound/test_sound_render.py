@@ -107,8 +107,27 @@ def test_point_on_pinged_vertex_sounds_as_vertex(tmp_path):
 
 
 def test_unpinged_vertex_uses_nearest_pinged(tmp_path):
-    y = render_impact_wav(_model(), 1, tmp_path / "a.wav", duration_s=0.1)
+    """An impact at an unpinged vertex sounds exactly as one at the pinged vertex fewest mesh
+    edges away (hop distances computed here independently, by scipy's graph search)."""
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import shortest_path
+    m = _model()
+    v, f = m.mesh.level(-1)
+    e = np.concatenate([f[:, [0, 1]], f[:, [1, 2]], f[:, [2, 0]]]).astype(np.int64)
+    graph = coo_matrix((np.ones(len(e)), (e[:, 0], e[:, 1])), shape=(len(v), len(v)))
+    pinged = m.sound.vertex_ids.astype(np.int64)
+    all_hops = shortest_path(graph, directed=False, unweighted=True)[:, pinged]
+    unique = [i for i in range(len(v)) if i not in set(pinged.tolist())
+              and np.sum(all_hops[i] == all_hops[i].min()) == 1]   # no tie for the nearest
+    unpinged = unique[0]
+    hops = all_hops[unpinged]
+    nearest = int(pinged[np.argmin(hops)])
+    y = render_impact_wav(m, unpinged, tmp_path / "a.wav", duration_s=0.1)
+    y_near = render_impact_wav(m, nearest, tmp_path / "b.wav", duration_s=0.1)
     assert np.abs(y).max() > 0
+    np.testing.assert_array_equal(y, y_near)
+    y_other = render_impact_wav(m, int(pinged[np.argmax(hops)]), tmp_path / "c.wav", duration_s=0.1)
+    assert not np.allclose(y, y_other)      # the gain columns differ: the choice is visible
 
 
 @pytest.mark.parametrize("where, match", [(10 ** 6, "out of range"), ((1.0, 1.0, 1.0), "from the mesh"),

@@ -38,10 +38,17 @@ def test_decay_follows_rayleigh_law_and_gains_are_deterministic():
     assert np.array_equal(m1.gains, m2.gains)
 
 
-def test_fixtured_modes_are_higher_than_free():
+def test_fixturing_never_lowers_an_eigenvalue():
+    """Rayleigh's theorem of constraint: the k-th eigenvalue of the fixtured body is at least the
+    k-th of the free body, whose list starts with its 6 rigid modes at 0 Hz: f_fix[k + 6] ≥
+    f_free[k]. (The fundamental itself may fall: a block clamped on its base rings lower than
+    the free block's first elastic mode, as a cantilever rings below a free–free beam.)"""
     obj = make_block(material="clay")
-    f_fix, _ = modal_analysis(obj, boundary="fixtured")
-    assert len(f_fix) >= 1 and f_fix[0] > 1000
+    f_fix, _ = modal_analysis(obj, boundary="fixtured", max_modes=20, f_max=1e6)
+    f_free, _ = modal_analysis(obj, boundary="free", max_modes=20, f_max=1e6)
+    n = min(len(f_fix) - 6, len(f_free))
+    assert n >= 10 and f_fix[0] > 1000
+    assert np.all(f_fix[6:6 + n] >= f_free[:n]), (f_fix[6:6 + n], f_free[:n])
 
 
 def test_bad_boundary_is_an_error():
