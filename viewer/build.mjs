@@ -5,7 +5,8 @@ import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
 const here = dirname(fileURLToPath(import.meta.url));
-const out = join(here, '..', 'physcan', 'viewer', 'static');
+// PHYSCAN_VIEWER_OUT builds elsewhere (tests/viewer/test_viewer_build.py compares that build with the committed one)
+const out = process.env.PHYSCAN_VIEWER_OUT || join(here, '..', 'physcan', 'viewer', 'static');
 mkdirSync(out, { recursive: true });
 
 const common = { bundle: true, format: 'esm', target: 'es2022', minify: true, sourcemap: false,
