@@ -4,11 +4,12 @@ VENV    := .venv
 VPY     := $(VENV)/bin/python
 STAMP   := $(VENV)/.installed
 NODEDIR := tools/gltf-validator
+GLTFT   := tools/gltf-transform-physcan
 VIEWER  := viewer
 CHROMIUM := /usr/bin/chromium
 SEED    ?= 1
 
-.PHONY: all install demo test bench clean node viewer browser sound-bench-deps
+.PHONY: all install demo test bench clean node viewer browser gltf-transform sound-bench-deps
 
 all: demo
 
@@ -25,6 +26,13 @@ $(NODEDIR)/node_modules/.installed: $(NODEDIR)/package.json $(NODEDIR)/package-l
 	touch $@
 
 node: $(NODEDIR)/node_modules/.installed
+
+# The glTF-Transform extension for PHYSCAN_behavior and the gltf-transform CLI (npm), built
+# to $(GLTFT)/dist; tests/modelfile/test_modelfile_gltf_transform.py runs pipelines with it.
+$(GLTFT)/dist/index.js: $(GLTFT)/package.json $(GLTFT)/package-lock.json $(GLTFT)/src/index.ts
+	cd $(GLTFT) && npm ci --no-audit --no-fund --loglevel=error && npm run build
+
+gltf-transform: $(GLTFT)/dist/index.js
 
 $(VIEWER)/node_modules/.installed: $(VIEWER)/package.json $(VIEWER)/package-lock.json
 	cd $(VIEWER) && npm ci --no-audit --no-fund --loglevel=error
@@ -46,7 +54,7 @@ browser: $(CHROMIUM)
 sound-bench-deps:
 	apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq harminv libharminv3 hydrogen-drumkits
 
-install: $(STAMP) node viewer
+install: $(STAMP) node viewer gltf-transform
 
 demo: install
 	$(VENV)/bin/physcan scan tiger --out models --seed $(SEED)
@@ -68,4 +76,4 @@ bench: install sound-bench-deps
 	@for b in benchmarks/*/run.py; do echo "== $$b"; $(VPY) $$b || exit 1; done
 
 clean:
-	rm -rf $(VENV) $(NODEDIR)/node_modules $(VIEWER)/node_modules models build *.egg-info
+	rm -rf $(VENV) $(NODEDIR)/node_modules $(VIEWER)/node_modules $(GLTFT)/node_modules $(GLTFT)/dist models build *.egg-info
