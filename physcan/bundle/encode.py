@@ -15,10 +15,10 @@ import numpy as np
 
 from physcan.errors import BundleError
 from physcan.bundle import layout
-from physcan.bundle.compact import (FLOW_STEP_M, FORCE_LOG, RUB_SAMPLES, encode_compact,
-                                    encode_compact_scan)
+from physcan.bundle.compact import (FLOW_STEP_M, FORCE_LOG, RUB_SAMPLES, decode_compact_scan,
+                                    encode_compact, encode_compact_scan)
 from physcan.bundle.manifest import check_manifest, encode_manifest, manifest_to_plain
-from physcan.bundle.ply import decode_scan_ply, encode_ply
+from physcan.bundle.ply import decode_scan_ply, encode_ply, encode_scan_ply
 from physcan.bundle.records import ScanBundle
 from physcan.bundle.tables import encode_csv, encode_npy
 from physcan.bundle.wav import encode_wav
@@ -45,8 +45,9 @@ def _audio(file: str, samples: np.ndarray, rate: float) -> bytes:
     return encode_wav(x, rate)
 
 
-def build_manifest(bundle: ScanBundle) -> dict:
-    """The bundle.json that ``bundle`` is written with (checked against the schema)."""
+def build_manifest(bundle: ScanBundle, check: bool = True) -> dict:
+    """The bundle.json that ``bundle`` is written with (checked against the schema unless
+    ``check`` is False)."""
     m = manifest_to_plain(bundle.manifest)
     m.setdefault("schema", layout.SCHEMA_NAME)
     m.setdefault("schema_version", layout.SCHEMA_VERSION)
@@ -64,16 +65,18 @@ def build_manifest(bundle: ScanBundle) -> dict:
     if bundle.sound is not None:
         m["sound"] = {"sample_rate_hz": float(bundle.sound.sample_rate), "pings": layout.PINGS,
                       "background": layout.BACKGROUND}
-    check_manifest(m)
+    if check:
+        check_manifest(m)
     return m
 
 
 def encode_bundle(bundle: ScanBundle) -> dict[str, bytes]:
     """All files of ``bundle``; BundleError for a manifest the schema rejects or a record
     that cannot be written (see docs/bundle.md)."""
-    manifest = build_manifest(bundle)
-    compact = manifest["schema_version"] in layout.COMPACT_VERSIONS
-    extra = _compact_scans(manifest, bundle.extra) if compact else bundle.extra
+    manifest = build_manifest(bundle, check=False)
+    compact = manifest.get("schema_version") in layout.COMPACT_VERSIONS
+    extra = _convert_scans(manifest, bundle.extra, compact)
+    check_manifest(manifest)
     files = {layout.MANIFEST: encode_manifest(manifest)}
     geo = bundle.geometry
     vertices = np.asarray(geo.level_vertices, dtype=np.float64)
@@ -110,16 +113,23 @@ def encode_bundle(bundle: ScanBundle) -> dict[str, bytes]:
     return files
 
 
-def _compact_scans(manifest: dict, extra: dict) -> dict:
-    """Format 1.1: each range-scan PLY of ``extra`` listed in ``manifest`` (edited in place)
-    re-encoded as a compact ``.pcz`` (``compact.encode_compact_scan``); the new extra dict."""
+def _convert_scans(manifest: dict, extra: dict, compact: bool) -> dict:
+    """The range scans of ``extra`` listed in ``manifest`` (edited in place) in the format
+    written: PLY → compact ``.pcz`` for 1.1 (``compact.encode_compact_scan``), ``.pcz`` →
+    PLY for 1.0 (a bundle read as 1.1 written as 1.0); the new extra dict."""
     extra = dict(extra)
     for entry in manifest.get("geometry", {}).get("range_scans", []):
         name = entry["file"]
-        if name.endswith(".ply") and isinstance(extra.get(name), bytes):
+        if not isinstance(extra.get(name), bytes) or name.endswith(".pcz") == compact:
+            continue
+        if compact:
             scan = decode_scan_ply(extra.pop(name), name)
             entry["file"] = layout.compact_name(name)
             extra[entry["file"]] = encode_compact_scan(scan["points"], scan["confidence"], scan["pixels"])
+        elif name.endswith(".pcz"):
+            scan = decode_compact_scan(extra.pop(name), name)
+            entry["file"] = name[:-4] + ".ply"
+            extra[entry["file"]] = encode_scan_ply(scan["points"], scan["confidence"], scan["pixels"])
     return extra
 
 

@@ -117,3 +117,12 @@ def test_starts_repeated_across_probes_are_stored_once(bundle, tmp_path):
     with pytest.raises(BundleError) as info:
         read_bundle(path)
     assert info.value.file == "deformation/probe_0000_flow_view1.pcz"
+
+
+def test_a_1_1_bundle_rewritten_as_1_0_gets_its_ply_scans_back(v11_dir, tmp_path):
+    back = read_bundle(v11_dir)
+    m = copy.deepcopy(back.manifest)
+    m["schema_version"] = "1.0"
+    old = write_bundle(replace(back, manifest=m), tmp_path / "as10")
+    assert (old / "geometry" / "scan_0.ply").exists() and not list(old.rglob("*.pcz"))
+    assert read_bundle(old).manifest["geometry"]["range_scans"][0]["file"] == "geometry/scan_0.ply"
