@@ -10,7 +10,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from conftest import assert_clean_exit_2, run_physcan
+from faults_helpers import assert_clean_exit_2, run_physcan
 
 from physcan.bundle import write_bundle
 from physcan.limits import MAGNITUDES

@@ -9,7 +9,7 @@ import sys
 from pathlib import Path
 
 import pytest
-from conftest import assert_clean_exit_2, listing, run_physcan, run_physcan_readonly
+from faults_helpers import assert_clean_exit_2, listing, run_physcan, run_physcan_readonly
 
 from physcan.outdir import OutputError, claim_output
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 import io
 import struct
 
-from conftest import assert_clean_exit_2, listing, run_physcan
+from faults_helpers import assert_clean_exit_2, listing, run_physcan
 
 DEEP = b"[" * 100_000 + b"]" * 100_000
 

@@ -1,7 +1,7 @@
 """physcan view refuses what is not a behavior model, before serving anything."""
 from __future__ import annotations
 
-from conftest import assert_clean_exit_2, run_physcan
+from faults_helpers import assert_clean_exit_2, run_physcan
 
 
 def test_view_of_a_text_file_exits_2_and_serves_nothing(tmp_path):

@@ -9,7 +9,7 @@ import sys
 import zipfile
 
 import pytest
-from conftest import REPO, assert_clean_exit_2, run_physcan
+from faults_helpers import REPO, assert_clean_exit_2, run_physcan
 
 from physcan.bundle.source import BundleSource
 from physcan.errors import BundleError
