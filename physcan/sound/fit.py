@@ -41,17 +41,19 @@ REFINE_MAX_MODES = 160
 #: ... and its cost is bounded to about this many T·(2N)² flops by refining on the first
 #: T = REFINE_MAX_WORK / (2N)² samples only (≥ REFINE_MIN_SAMPLES): the early, loud part of
 #: a ring-out fixes the poles; the gains are then fitted on every sample
-REFINE_MAX_WORK = 4e8
+REFINE_MAX_WORK = 1e8
 REFINE_MIN_SAMPLES = 4096
 #: ... and its iterations to REFINE_TOTAL_WORK / (T·(2N)²) within [REFINE_MIN_ITER, 30], and the
 #: pair-splitting test to the SPLIT_MAX_CANDIDATES strongest candidates: a few seconds at most
-REFINE_TOTAL_WORK = 4e9
+REFINE_TOTAL_WORK = 1e9
 REFINE_MIN_ITER = 5
 SPLIT_MAX_CANDIDATES = 10
 #: Refinement polishes poles to the noise; when the modes to be refined leave a residual this
 #: many times the expected noise energy (a real recording: partials beyond the budget,
 #: nonlinear onsets), polishing cannot help and is skipped
 REFINE_MAX_MISFIT = 100.0
+#: ... and stops once a step gains less than this fraction of one sample's noise variance
+REFINE_COST_TOL = 0.01
 
 
 def _noise_psd_fn(background, fs, repeats, floor):
@@ -121,10 +123,10 @@ def fit_recordings(Y: np.ndarray, fs: float, *, trigger_index: int = 0, backgrou
     if lines.size and poles.size:
         near = np.min(np.abs(poles.imag[:, None] / (2 * np.pi) - lines[None, :]), axis=1) < max(2.0, line_res)
         poles = poles[~near]
-    c, resid0 = fit_amplitudes(Yv, t, poles, lines)
+    c, _ = fit_amplitudes(Yv, t, poles, lines)
     # misfit of the modes to be refined, in units of the noise energy expected in Yv
     noise_energy = max(Yv.size * float(np.mean(noise_psd(np.linspace(0, fs / 2, 257)))) * fs / 2, 1e-300)
-    misfit = float(np.sum(resid0 ** 2)) / noise_energy
+    misfit = 0.0
     snr = modal_snr(c, poles, noise_psd, duration_s=Yv.shape[1] / fs)
     keep = np.max(snr, axis=0, initial=0.0) >= 10 ** (snr_min_db / 10) if poles.size else np.zeros(0, bool)
     poles = poles[keep]
@@ -132,6 +134,8 @@ def fit_recordings(Y: np.ndarray, fs: float, *, trigger_index: int = 0, backgrou
         diag = {**diag, "budget": {"max_modes": int(max_modes), "candidates": int(len(poles))}}
         sel, resid_energy = select_modes(Yv, t, poles, max_modes, with_residual=True)
         poles, misfit = poles[sel], resid_energy / noise_energy
+    elif poles.size:                                           # the kept modes' misfit, cheaply
+        misfit = select_modes(Yv, t, poles, len(poles), with_residual=True)[1] / noise_energy
     do_refine = (method == "pencil" if refine is None else refine) and poles.size
     if do_refine and len(poles) > REFINE_MAX_MODES:
         diag = {**diag, "refine_skipped": f"{len(poles)} modes > REFINE_MAX_MODES={REFINE_MAX_MODES}"}
@@ -141,9 +145,11 @@ def fit_recordings(Y: np.ndarray, fs: float, *, trigger_index: int = 0, backgrou
     elif do_refine:
         Tr = min(Yv.shape[1], max(REFINE_MIN_SAMPLES, int(REFINE_MAX_WORK / (2 * len(poles)) ** 2)))
         it = int(np.clip(REFINE_TOTAL_WORK / (Tr * (2 * len(poles)) ** 2), REFINE_MIN_ITER, 30))
-        poles, rdiag = refine_poles(Yv[:, :Tr], t[:Tr], poles, lines, f_range=f_range, max_iter=it)
+        # a noise floor that is only 1e-10 of the signal (no background: clean data) sets no tolerance
+        tol = REFINE_COST_TOL * noise_energy / Yv.size if background is not None else 0.0
+        poles, rdiag = refine_poles(Yv[:, :Tr], t[:Tr], poles, lines, f_range=f_range, max_iter=it, cost_tol=tol)
         poles, sdiag = split_poles(Yv[:, :Tr], t[:Tr], poles, lambda f: noise_psd(f) * fs / 2, lines, f_range=f_range,
-                                   max_iter=it, max_candidates=SPLIT_MAX_CANDIDATES)
+                                   max_iter=it, max_candidates=SPLIT_MAX_CANDIDATES, cost_tol=tol)
         rdiag.update(refine_samples=int(Tr), refine_max_iter=it)
         if sdiag["split_kept_hz"]:
             c, _ = fit_amplitudes(Yv, t, poles, lines)

@@ -8,7 +8,9 @@ full-SVD pencil is too slow). Per band of width W:
 2. compress the K recordings to the r strongest principal components (they span the same
    damped exponentials — shared poles);
 3. stack their Hankel matrices, SVD, and keep the singular values above the noise edge
-   κσ(√rows + √cols) — the model order comes from the data;
+   κσ(√rows + √cols) — the model order comes from the data; a band whose recordings' largest
+   singular value is not above the edge of pure noise, σ(√M + √K), is skipped before this
+   (the costly) step;
 4. the poles are the eigenvalues of the shift-invariance pencil of the right singular
    vectors; keep those whose frequency lies in the band's centre.
 """
@@ -44,6 +46,9 @@ def pencil_poles(Y: np.ndarray, fs: float, noise_psd, *, f_range=(20.0, 20000.0)
         sigma = np.sqrt(np.mean(noise_psd(fc + np.linspace(-width / 2, width / 2, 9))) * fs / 2
                         * np.sum(h ** 2))
         U, S, Vh = np.linalg.svd(Z, full_matrices=False)
+        if S[0] <= sigma * (np.sqrt(M) + np.sqrt(Z.shape[0])):
+            orders.append(0)                   # the band's loudest direction is at the pure-noise
+            continue                           # edge (Marchenko–Pastur): skip the Hankel stage
         r = int(min(max_rows, max(1, np.sum(S > 3 * sigma * (np.sqrt(M) + np.sqrt(Z.shape[0]))))))
         X = S[:r, None] * Vh[:r]
         L = int(min(pencil, M // 3))           # L ≈ M/3 is near-efficient (Hua & Sarkar)

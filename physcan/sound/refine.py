@@ -71,7 +71,7 @@ def _normal_equations(t, E, Q, X, res, N):
     return JTJ, g, H, P, U, V
 
 
-def _levenberg_marquardt(Yt, t, s, lines_hz, max_iter, rtol):
+def _levenberg_marquardt(Yt, t, s, lines_hz, max_iter, rtol, cost_tol=0.0):
     N = len(s)
     E, Q, X, res, cost = _project(t, s, lines_hz, Yt)
     floor = 1e-28 * float(np.sum(Yt * Yt))                         # rounding level of the misfit
@@ -88,7 +88,7 @@ def _levenberg_marquardt(Yt, t, s, lines_hz, max_iter, rtol):
             delta = y / D
             step = np.max(np.abs(delta[:N] + 1j * delta[N:]) / np.maximum(-s.real, 1e-12))
             pred = float(2 * y @ gs - y @ Js @ y)                  # Gauss–Newton predicted decrease
-            if pred <= 1e-13 * cost or step < rtol:
+            if pred <= max(1e-13 * cost, cost_tol) or step < rtol:
                 done = True                                        # converged to rounding
                 break
             s_new = s + delta[:N] + 1j * delta[N:]
@@ -98,7 +98,7 @@ def _levenberg_marquardt(Yt, t, s, lines_hz, max_iter, rtol):
             E2, Q2, X2, res2, cost2 = _project(t, s_new, lines_hz, Yt)
             if cost2 < cost:
                 s, E, Q, X, res = s_new, E2, Q2, X2, res2
-                done = cost - cost2 <= 1e-12 * cost
+                done = cost - cost2 <= max(1e-12 * cost, cost_tol)
                 cost = cost2
                 lam = max(lam / 10, 1e-12)
                 accepted += 1
@@ -112,7 +112,8 @@ def _levenberg_marquardt(Yt, t, s, lines_hz, max_iter, rtol):
 
 
 def refine_poles(Y: np.ndarray, t: np.ndarray, poles: np.ndarray, lines_hz=np.zeros(0), *,
-                 f_range=(0.0, np.inf), max_iter: int = 30, rtol: float = 1e-12) -> tuple[np.ndarray, dict]:
+                 f_range=(0.0, np.inf), max_iter: int = 30, rtol: float = 1e-12,
+                 cost_tol: float = 0.0) -> tuple[np.ndarray, dict]:
     """Refine shared poles by variable projection (module docstring).
 
     Parameters
@@ -121,6 +122,9 @@ def refine_poles(Y: np.ndarray, t: np.ndarray, poles: np.ndarray, lines_hz=np.ze
     poles : (N,) complex 1/s, starting poles −d + 2πi f (e.g. from ``pencil_poles``)
     lines_hz : (Lh,) Hz undamped nuisance lines (hum), fitted but not moved
     f_range : (lo, hi) Hz; a refined pole outside it is reverted
+    cost_tol : Pa², stop once a step lowers the misfit by less than this (e.g. a hundredth of
+        one sample's noise variance: a smaller decrease moves the poles far below their
+        Cramér–Rao bound); 0: iterate to rounding
 
     Returns
     -------
@@ -132,7 +136,7 @@ def refine_poles(Y: np.ndarray, t: np.ndarray, poles: np.ndarray, lines_hz=np.ze
     if s0.size == 0:
         return s0, {"refine_iterations": 0, "refine_reverted": 0}
     _, _, _, _, c0 = _project(t, s0, lines_hz, Yt)
-    s, c1, it, acc, _ = _levenberg_marquardt(Yt, t, s0, lines_hz, max_iter, rtol)
+    s, c1, it, acc, _ = _levenberg_marquardt(Yt, t, s0, lines_hz, max_iter, rtol, cost_tol)
     d0 = -s0.real
     bad = ((np.abs(s.imag - s0.imag) > 0.25 * d0) | (np.abs(s.real - s0.real) > 0.5 * d0) | (s.real >= 0)
            | (s.imag / (2 * np.pi) < f_range[0]) | (s.imag / (2 * np.pi) > f_range[1]))
@@ -147,7 +151,7 @@ def refine_poles(Y: np.ndarray, t: np.ndarray, poles: np.ndarray, lines_hz=np.ze
 
 def split_poles(Y: np.ndarray, t: np.ndarray, poles: np.ndarray, noise_var, lines_hz=np.zeros(0), *,
                 f_range=(0.0, np.inf), z: float = 20.0, max_iter: int = 30,
-                max_candidates: int | None = None) -> tuple[np.ndarray, dict]:
+                max_candidates: int | None = None, cost_tol: float = 0.0) -> tuple[np.ndarray, dict]:
     """Split poles that hide a near-degenerate pair (module docstring).
 
     Each candidate is tested locally, on its own fitted component plus the global residual
@@ -193,7 +197,7 @@ def split_poles(Y: np.ndarray, t: np.ndarray, poles: np.ndarray, noise_var, line
         t_loc = t[:n_loc]
         cost1 = _project(t_loc, s[n:n + 1], (), y_loc)[4]
         trial = s[n] + np.array([-0.15j, 0.15j]) * d
-        pair, cost2, *_ = _levenberg_marquardt(y_loc, t_loc, trial, (), min(max_iter, 20), 1e-9)
+        pair, cost2, *_ = _levenberg_marquardt(y_loc, t_loc, trial, (), min(max_iter, 20), 1e-9, cost_tol)
         ok = (np.all(pair.real < 0) and abs(pair[0] - pair[1]) > 1e-3 * d and np.all(np.abs(pair - s[n]) < d)
               and np.all((pair.imag / (2 * np.pi) >= f_range[0]) & (pair.imag / (2 * np.pi) <= f_range[1])))
         # MDL: 2 pole parameters + 2K amplitudes, each worth ½·log T nats of a σ²-scaled misfit
@@ -202,7 +206,7 @@ def split_poles(Y: np.ndarray, t: np.ndarray, poles: np.ndarray, noise_var, line
     if not pairs:
         return s, info
     trial = np.concatenate([np.delete(s, list(pairs))] + list(pairs.values()))
-    new, rdiag = refine_poles(Y, t, trial, lines_hz, f_range=f_range, max_iter=max_iter)
+    new, rdiag = refine_poles(Y, t, trial, lines_hz, f_range=f_range, max_iter=max_iter, cost_tol=cost_tol)
     info["split_kept_hz"] = [[float(x) for x in p.imag / (2 * np.pi)] for p in pairs.values()]
     info["split_refine_reverted"] = rdiag["refine_reverted"]
     return new, info
