@@ -314,7 +314,9 @@ def bundle_import_sound(mesh: Path = typer.Argument(..., help="the object's mesh
             if not sep or not wav:
                 raise PhyscanError(f"--tap {t!r}: expected WAV=VERTEX or WAV=x,y,z")
             taps.append((Path(wav), _parse_where(where)))
-        path = import_sound(mesh, taps, background, out, impulse_n_s=impulse, gain_pa_per_full_scale=mic_gain, t0=t0)
+        from .outdir import claim_output
+        with claim_output(out, whole=True):    # writable and ours before reading (physcan.outdir)
+            path = import_sound(mesh, taps, background, out, impulse_n_s=impulse, gain_pa_per_full_scale=mic_gain, t0=t0)
     except (PhyscanError, ValueError, OSError) as err:
         _fail(err)
     typer.echo(f"wrote {path}; next: physcan fit {path} --out MODEL.glb")

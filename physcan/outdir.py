@@ -167,7 +167,7 @@ def remove_leftovers(directory, names) -> list:
 
 
 @contextmanager
-def claim_output(target, *, is_dir: bool = False, names=None) -> Iterator[OutputClaim]:
+def claim_output(target, *, is_dir: bool = False, names=None, whole: bool = False) -> Iterator[OutputClaim]:
     """Check, lock and clean the output ``target`` for the duration of the block.
 
     Parameters
@@ -177,6 +177,9 @@ def claim_output(target, *, is_dir: bool = False, names=None) -> Iterator[Output
     is_dir : bool, whether ``target`` is a directory
     names : iterable of str, for a directory the names of the entries the command writes
         in it (their leftovers are removed); for a file, its own name (the default)
+    whole : bool, ``target`` is written whole and renamed into place (a scan bundle folder
+        or its .zip, ``write_bundle``): it may be an existing directory, locked and
+        cleaned like a file
 
     Yields
     ------
@@ -196,7 +199,7 @@ def claim_output(target, *, is_dir: bool = False, names=None) -> Iterator[Output
         directory, lock_path = target, target / DIR_LOCK
         names = list(names or ())
     else:
-        if target.is_dir():
+        if target.is_dir() and not whole:
             raise OutputError(target, "is a directory", "a file path (its directory is created if missing)")
         directory = target.parent if str(target.parent) else Path(".")
         lock_path = directory / f".{target.name}.lock"

@@ -125,3 +125,23 @@ def test_an_os_error_in_a_command_exits_2_with_the_file_named(tmp_path, monkeypa
     result = CliRunner().invoke(app, ["info", str(tmp_path / "x.glb")])
     assert result.exit_code == 2
     assert f"{tmp_path / 'x.glb'}: File exists" in result.output
+
+
+def test_import_sound_into_a_read_only_out_exits_2_before_reading_anything(tmp_path):
+    ro = tmp_path / "ro"
+    ro.mkdir()
+    command = ["bundle", "import-sound", "no-such-mesh.ply", "--tap", "no-such.wav=0",
+               "--background", "no-such-room.wav", "--out", ro / "taps.bundle"]
+    [run] = run_physcan_readonly(ro, [command])
+    assert_clean_exit_2(run, f"output {ro / 'taps.bundle'}", "allowed: a path in a directory you can write")
+    assert listing(ro) == []
+
+
+def test_a_second_import_into_the_same_bundle_is_told_the_pid(tmp_path):
+    out = tmp_path / "taps.bundle"
+    out.mkdir()                                           # an existing bundle folder is a whole target
+    with claim_output(out, whole=True):
+        run = run_physcan("bundle", "import-sound", "m.ply", "--tap", "a.wav=0", "--background", "b.wav",
+                          "--out", out)
+        assert_clean_exit_2(run, f"in use by PID {os.getpid()}")
+    assert listing(tmp_path) == ["taps.bundle"]
