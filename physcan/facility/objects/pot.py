@@ -46,14 +46,7 @@ def pot_region(points: np.ndarray) -> np.ndarray:
     return np.where(inner, 0, reg).astype(np.int64)
 
 
-POT_MAPS = SurfaceMaps(
-    mu=lambda p: _MU[pot_region(p)],
-    roughness=lambda p: _ROUGH[pot_region(p)],
-    albedo=lambda p: _ALBEDO[pot_region(p)],
-    region=pot_region,
-    region_names=REGION_NAMES,
-    roughness_step=1e-4,
-)
+POT_MAPS = SurfaceMaps.by_region(pot_region, REGION_NAMES, _MU, _ROUGH, _ALBEDO, roughness_step=1e-4)
 
 
 def make_pot(resolution: float = 0.004) -> VirtualObject:

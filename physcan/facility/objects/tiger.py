@@ -68,14 +68,7 @@ _MU = np.array([0.55, 0.55, 0.6])
 _ROUGH = np.array([[0.6, 0.1, 0.02, 0.0], [0.6, 0.1, 0.02, 0.0], [0.5, 0.1, 0.015, 0.0]])
 _ALBEDO = np.array([[0.85, 0.40, 0.06], [0.03, 0.03, 0.03], [0.92, 0.90, 0.85]])
 
-TIGER_MAPS = SurfaceMaps(
-    mu=lambda p: _MU[tiger_region(p)],
-    roughness=lambda p: _ROUGH[tiger_region(p)],
-    albedo=lambda p: _ALBEDO[tiger_region(p)],
-    region=tiger_region,
-    region_names=REGION_NAMES,
-    roughness_step=1e-4,
-)
+TIGER_MAPS = SurfaceMaps.by_region(tiger_region, REGION_NAMES, _MU, _ROUGH, _ALBEDO, roughness_step=1e-4)
 
 
 def make_tiger(resolution: int = 3000) -> VirtualObject:

@@ -31,6 +31,16 @@ class SurfaceMaps:
     region_names: tuple
     roughness_step: float = 1e-4
 
+    @classmethod
+    def by_region(cls, region, region_names: tuple, mu, roughness, albedo,
+                  roughness_step: float = 1e-4) -> "SurfaceMaps":
+        """Piecewise-constant maps from a ``region`` labeller and one table row per region:
+        ``mu`` (R,), ``roughness`` (R, 4) rows (a1, a2, sigma, period_m), ``albedo`` (R, 3)."""
+        mu, roughness, albedo = (np.asarray(t, dtype=np.float64) for t in (mu, roughness, albedo))
+        return cls(mu=lambda p: mu[region(p)], roughness=lambda p: roughness[region(p)],
+                   albedo=lambda p: albedo[region(p)], region=region, region_names=region_names,
+                   roughness_step=roughness_step)
+
 
 @dataclass(frozen=True, eq=False)
 class VirtualObject:
