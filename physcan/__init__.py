@@ -7,6 +7,8 @@ Objects (the virtual facility's ground truth)
     get_object, make_tiger, make_pot, make_block, load_user_object, get_material, VirtualObject
 Measurement (plan → acquire → scan bundle)
     acquire_bundle, ScanBundle, read_bundle, write_bundle, validate_bundle, bundle_hash
+    rigs (physcan.rig): RangeScanner, ColorCamera, ContactProbe, RubbingProbe, Pinger,
+    ReplayRubbingProbe; planners: plan_rubs, plan_rubs_at; explore_contact_texture
 Estimation (bundle → behavior model; never reads the truth)
     fit_bundle, fit_geometry, build_multires, fit_deformation, fit_contact_texture, fit_sound
 Model (one .glb file)
@@ -34,6 +36,9 @@ _API = {
     "acquire_bundle": "scan", "fit_bundle": "scan", "scan_object": "scan",
     "ScanBundle": "bundle.records", "read_bundle": "bundle", "write_bundle": "bundle",
     "validate_bundle": "bundle", "bundle_hash": "bundle",
+    "RangeScanner": "rig", "ColorCamera": "rig", "ContactProbe": "rig", "RubbingProbe": "rig",
+    "Pinger": "rig", "ReplayRubbingProbe": "rig", "plan_rubs": "plan.rubs", "plan_rubs_at": "plan.rubs",
+    "explore_contact_texture": "contact_texture.explore",
     "fit_geometry": "geometry.fit", "build_multires": "geometry.multires",
     "fit_deformation": "deformation.fit", "fit_contact_texture": "contact_texture.fit",
     "fit_sound": "sound.fit",

@@ -33,30 +33,40 @@ from physcan.bundle.records import ContactTextureRecords
 
 @runtime_checkable
 class RangeScanner(Protocol):
+    """A range scanner (paper §4): poses and intrinsics in, range images as point lists out."""
+
     def acquire(self, plan: dict) -> tuple[list, dict]:
         """Execute a range-scan plan → (list of RangeScan, ``{"range_scanner": …}``)."""
 
 
 @runtime_checkable
 class ColorCamera(Protocol):
+    """A calibrated colour camera (paper §4, texture): cameras in, 8-bit sRGB images out."""
+
     def acquire(self, cameras: list) -> list:
         """Photograph from each ``Camera`` → list of ``ColorImage`` (8-bit sRGB)."""
 
 
 @runtime_checkable
 class ContactProbe(Protocol):
+    """A contact probe with a force sensor (paper §5): probe actions in, force logs and range-flow out."""
+
     def acquire(self, plan: dict) -> tuple[object, dict]:
         """Execute a probe plan → (DeformationRecords, instruments dict)."""
 
 
 @runtime_checkable
 class RubbingProbe(Protocol):
+    """A rubbing probe under force control (paper §6): rub paths in, positions and wrenches out."""
+
     def acquire(self, plan: dict) -> tuple[ContactTextureRecords, dict]:
         """Execute a rub plan (``physcan.plan.rubs``) → (ContactTextureRecords, instruments dict)."""
 
 
 @runtime_checkable
 class Pinger(Protocol):
+    """A pinging solenoid and microphone (paper §7): ping vertices in, recordings out."""
+
     def acquire(self, plan: dict) -> tuple[object, dict]:
         """Execute a ping plan → (SoundRecords, instruments dict)."""
 
