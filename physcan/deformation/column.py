@@ -26,8 +26,11 @@ information about that step and nothing else:
    energy in its own noise units and d = 3k (James & Stein 1961; Efron & Morris 1973). A
    self block a hundred noise units strong keeps factor ≈ 1, whatever the far field does;
    far-field outputs at the noise level go to (near) zero instead of adding noise.
-   ``shrink="hard"`` (keep or zero at the χ²_d 99 % point) and ``"none"`` are kept for the
-   benchmark; James–Stein measured best on whole columns (``benchmarks/deformation_fit``).
+   ``shrink="hard"`` (keep or zero at the χ²_d 99 % point) and ``"none"`` are kept for
+   comparison; James–Stein measured best on whole columns: on the foam pad's base scan
+   (15 % probed, 2/8 spoiled, one view), median error of the observed entries of probed
+   columns 0.424 against 0.440 (hard) and 0.444 (none). A spatial (surface) prior was not
+   tried.
 """
 from __future__ import annotations
 

@@ -7,6 +7,10 @@ traction noise, σ_p (√m + √3) (the largest singular value of an m × 3 nois
 discrepancy principle (Morozov) then keeps the fewest directions whose residual stays within
 ``discrepancy`` × the noise level estimated from the full-rank residual. Dropped directions
 give X no component along them (zero, not noise): "not identifiable".
+
+The fit (``column.py``) passes ``rank`` from the tractions alone: the discrepancy test pools
+every output, and on an object with a local response (most outputs far-field noise) it
+truncated well-measured self blocks (issue 11); it is kept for direct calls.
 """
 from __future__ import annotations
 
