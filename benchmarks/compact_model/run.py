@@ -79,17 +79,19 @@ def main() -> None:
         "files": rows,
         "point_load_rel_error": {"median": float(np.median(errs)), "p95": float(np.quantile(errs, 0.95)),
                                  "max": float(errs.max()), "loads": int(len(errs))},
-        "poke_force_rel_error": {"median": float(np.median(poke_errs)), "max": float(poke_errs.max()),
+        "poke_force_rel_error": {"median": float(np.median(poke_errs)), "p95": float(np.quantile(poke_errs, 0.95)),
+                                 "max": float(poke_errs.max()), "over_1_percent": int((poke_errs > 0.01).sum()),
                                  "pokes": int(len(poke_errs)), "depth_m": 0.002},
         "goal": {"file_bytes_max": 5_000_000, "poke_rel_error_max": 0.01},
     }
-    print("| U storage | file | point load error (median / p95 / max) | poke force error (median / max) |")
+    print("| U storage | file | point load error (median / p95 / max) | poke force error (median / p95 / max) |")
     print("|---|---|---|---|")
     print(f"| float32 (exact) | {rows['float32']['file_bytes'] / 1e6:.2f} MB | 0 | 0 |")
     pe, pk = result["point_load_rel_error"], result["poke_force_rel_error"]
     print(f"| int8, scale per 24 rows | {rows['int8-block-scaled']['file_bytes'] / 1e6:.2f} MB | "
           f"{100 * pe['median']:.2f} / {100 * pe['p95']:.2f} / {100 * pe['max']:.2f} % | "
-          f"{100 * pk['median']:.2f} / {100 * pk['max']:.2f} % ({pk['pokes']} pokes) |")
+          f"{100 * pk['median']:.2f} / {100 * pk['p95']:.2f} / {100 * pk['max']:.2f} % "
+          f"({pk['over_1_percent']} of {pk['pokes']} pokes over 1 %) |")
     print(f"\nwrote {write_result('compact_model', result)}")
 
 
