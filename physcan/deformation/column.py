@@ -14,9 +14,15 @@ information about that step and nothing else:
 2. **Robust probe selection on the outputs that carry signal.** Outputs are whitened by
    their own noise; only those whose RMS over the probes exceeds ``SIGNAL_SNR`` noise units
    take part (the tip and the near field when the response is local, most outputs when it
-   is global). FAST-LTS (``lts.py``) runs on them, and its reweighting calls a probe spoiled
-   when the SNR-weighted share of its outlying outputs exceeds one quarter, so a flow patch
-   over a few weak outputs does not, and a wrong tip or near field does.
+   is global). FAST-LTS (``lts.py``) runs on them, each output weighted by its information,
+   SNR² (with SNR weights 3.4 % of the spoiled probes survived and 0.6 % of good ones were
+   trimmed, with SNR² 0.9 % and 0 %), and its reweighting calls a probe spoiled when the
+   SNR²-weighted share of its outlying outputs (each against its own robust scale) exceeds
+   one quarter, so a flow patch over a few weak outputs does not, and a wrong tip or near
+   field does. The LTS subset is h = M − ⌈3M/8⌉ (5 of 8), below the textbook ⌊(M + 4)/2⌋
+   (6 of 8), so that 3 of 8 spoiled probes are survived: on the foam pad that took the
+   recall from 48 % to 99 % with no good probe trimmed (the high-SNR tip output keeps the
+   smaller subset well determined).
 3. **Single bad entries** (flow outlier patches) are dropped by their whitened deleted
    residual (beyond ``ENTRY_REJECT`` σ), at most ``ENTRY_PASSES`` per output.
 4. **Per-output noise and shrinkage.** Each output's noise σ_o is its own residual
@@ -93,7 +99,9 @@ def select_probes(P, Y, sigma, *, seed=0):
     snr = np.sqrt(np.median(Z * Z, axis=0))
     order = np.argsort(-snr)
     sel = order[: max(3, min(MAX_SIGNAL, int(np.sum(snr > SIGNAL_SNR))))]
-    return lts_subset(P, Z[:, sel], seed=seed, weights=snr[sel] ** 2, scale=1.0)
+    M = len(P)
+    h = max(4, M - (3 * M + 7) // 8)                # 5 of 8: survives 3 spoiled (see step 2)
+    return lts_subset(P, Z[:, sel], h=h, seed=seed, weights=snr[sel] ** 2, scale=1.0)
 
 
 def _reject_entries(P, Y, X, sigma, rank, sigma_p):

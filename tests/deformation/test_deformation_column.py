@@ -69,6 +69,15 @@ def test_probe_selection_finds_spoiled_probes_when_the_response_is_local(seed):
     assert not col["keep"][list(spoiled)].any()
 
 
+@pytest.mark.parametrize("seed", range(4))
+def test_probe_selection_survives_three_of_eight_spoiled(seed):
+    rng = np.random.default_rng(50 + seed)
+    spoiled = list(rng.choice(8, 3, replace=False))
+    P, Y, X, sig = _local(rng, spoiled=spoiled)
+    keep = fit_column(P, Y, 0.01, sig, seed=seed)["keep"]
+    assert not keep[spoiled].any() and keep.sum() == 5
+
+
 def test_unweighted_lts_does_not_find_them():
     """The regression the weighting fixes: all outputs counted alike, the far-field noise
     decides, and over four seeds at least two spoiled probes are kept."""
