@@ -179,8 +179,10 @@ def bundle_template(modality: str = typer.Option(..., "--modality", help="geomet
                     out: Path = typer.Option(..., "--out", help="bundle directory (or .zip) to write")):
     """Write a minimal valid bundle of one modality, with a README.md explaining every file and field."""
     from .bundle.template import write_template
+    from .outdir import claim_output
     try:
-        path = write_template(modality.replace("-", "_"), out)
+        with claim_output(out, whole=True):    # writable and ours first (physcan.outdir)
+            path = write_template(modality.replace("-", "_"), out)
     except (PhyscanError, ValueError, OSError) as err:
         _fail(err)
     typer.echo(f"wrote {path} (see its README.md); next: physcan bundle validate {path}")

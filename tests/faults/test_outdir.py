@@ -145,3 +145,14 @@ def test_a_second_import_into_the_same_bundle_is_told_the_pid(tmp_path):
                           "--out", out)
         assert_clean_exit_2(run, f"in use by PID {os.getpid()}")
     assert listing(tmp_path) == ["taps.bundle"]
+
+
+def test_bundle_template_into_a_bundle_in_use_exits_2(tmp_path):
+    out = tmp_path / "kit.bundle"
+    with claim_output(out, whole=True):
+        run = run_physcan("bundle", "template", "--modality", "sound", "--out", out)
+        assert_clean_exit_2(run, f"in use by PID {os.getpid()}")
+    assert listing(tmp_path) == []
+    run = run_physcan("bundle", "template", "--modality", "sound", "--out", out)
+    assert run.returncode == 0, run.output
+    assert (out / "bundle.json").is_file() and not any(p.name.endswith((".lock", ".tmp")) for p in tmp_path.iterdir())
