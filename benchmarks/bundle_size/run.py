@@ -78,7 +78,7 @@ def compare_models(a_path: Path, b_path: Path) -> dict:
     return out
 
 
-def refit_and_compare(old: Path, new: Path, out_dir: Path, lenient: bool) -> dict:
+def refit_and_compare(old: Path, new: Path, out_dir: Path, lenient: bool, parts=None) -> dict:
     """Fit both bundles with this code and compare the models (``compare_models``).
     ``lenient``: the deformation fit's precondition errors are kept as warnings (only to
     compare the formats on a bundle those checks reject in both formats)."""
@@ -91,7 +91,11 @@ def refit_and_compare(old: Path, new: Path, out_dir: Path, lenient: bool) -> dic
     paths = []
     for tag, path in (("1.0", old), ("1.1", new)):
         t = time.perf_counter()
-        model = fit_bundle(read_bundle(path))
+        b = read_bundle(path)
+        if parts:   # fit only these modalities
+            b = dataclasses.replace(b, **{m: None for m in ("deformation", "contact_texture", "sound")
+                                          if m not in parts})
+        model = fit_bundle(b)
         paths.append(write_model(model, out_dir / f"fit_{tag}.glb"))
         print(f"fitted {tag} in {time.perf_counter() - t:.0f} s", flush=True)
     return compare_models(*paths)
@@ -104,6 +108,7 @@ def main() -> None:
     ap.add_argument("--model-1.0", dest="model10", action="append", default=[],
                     help="NAME=PATH.glb, a model fitted from a 1.0 bundle of the same scan")
     ap.add_argument("--refit", action="store_true", help="fit the 1.0 and 1.1 bundles with this code and compare")
+    ap.add_argument("--refit-parts", default="", help="with --refit: comma-separated modalities to fit (default all)")
     ap.add_argument("--lenient-deformation", action="store_true",
                     help="with --refit: deformation precondition errors kept as warnings (see refit_and_compare)")
     args = ap.parse_args()
@@ -120,7 +125,8 @@ def main() -> None:
             old = write_bundle(dataclasses.replace(b, manifest=m), Path(tmp) / f"{name}.bundle")
             s10, s11 = sizes(old), sizes(bundle_dir)
             r10, r11 = read_seconds(old, args.repeats), read_seconds(bundle_dir, args.repeats)
-            refit = (refit_and_compare(old, bundle_dir, scan, args.lenient_deformation)
+            parts = [p for p in args.refit_parts.split(",") if p]
+            refit = (refit_and_compare(old, bundle_dir, scan, args.lenient_deformation, parts)
                      if args.refit else None)
         rec = {"format_1.0": {"bytes": s10, "read_s": round(r10, 2)},
                "format_1.1": {"bytes": s11, "read_s": round(r11, 2)},
@@ -130,6 +136,7 @@ def main() -> None:
         if refit is not None:
             rec["model_vs_1.0"] = refit
             rec["lenient_deformation"] = bool(args.lenient_deformation)
+            rec["refit_parts"] = parts or "all"
         result["objects"][name] = rec
         rows.append(f"| {name} | {s10['total'] / 1e6:.1f} | {s11['total'] / 1e6:.1f} | "
                     f"{GOALS_MB.get(name, float('nan')):g} | {r10:.1f} | {r11:.1f} |")

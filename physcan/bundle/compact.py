@@ -95,8 +95,10 @@ def encode_compact(array: np.ndarray, step, delta, base: np.ndarray | None = Non
     return MAGIC + len(text).to_bytes(4, "little") + text + zlib.compress(b"".join(body), 6)
 
 
-def _ints(data: bytes, name: str, n_columns: int) -> dict:
-    """Header and integer columns (cumsum applied) of a compact file."""
+def _ints(data: bytes, name: str, n_columns: int, all_ints: bool = False) -> dict:
+    """A compact file's header fields, its values ``out`` (N, C) float64 (based columns
+    still without their base) and the integers (cumsum applied) of its based columns —
+    of every quantized column with ``all_ints`` (a base file)."""
     allowed = f"a compact array file (docs/bundle.md, format 1.1) with {n_columns} columns"
     try:
         if data[:8] != MAGIC:
@@ -115,21 +117,21 @@ def _ints(data: bytes, name: str, n_columns: int) -> dict:
             raise ValueError(f"steps {step.tolist()} must be finite and ≥ 0")
         if len(body) != n * sum(w.itemsize for w in widths):
             raise ValueError(f"{len(body)} bytes of data for {n} rows")
-        q, exact, at = np.zeros((n, n_columns), np.int64), {}, 0
-        for k, (w, c) in enumerate(zip(widths, cols)):
-            x = np.frombuffer(body, dtype=w, count=n, offset=at)
-            at += n * w.itemsize
-            if c["step"]:
-                x = x.astype(np.int64)
-                q[:, k] = np.cumsum(x) if c.get("delta") else x
-            else:
-                exact[k] = x.astype(np.float64)
         based = [int(c) for c in header.get("based", [])]
         if any(not 0 <= c < n_columns for c in based):
             raise ValueError(f"based columns {based}")
+        out, ints, at = np.empty((n, n_columns)), {}, 0
+        for k, (w, c) in enumerate(zip(widths, cols)):
+            x = np.frombuffer(body, dtype=w, count=n, offset=at)
+            at += n * w.itemsize
+            if c["step"] and c.get("delta"):
+                x = np.cumsum(x, dtype=np.int64)
+            if c["step"] and (all_ints or k in based):
+                ints[k] = x.astype(np.int64)
+            np.multiply(x, step[k], out=out[:, k]) if c["step"] else out.__setitem__((slice(None), k), x)
     except (ValueError, KeyError, TypeError, IndexError, zlib.error) as exc:
         raise BundleError(name, "(format)", f"{type(exc).__name__}: {exc}", allowed) from None
-    return {"n": n, "step": step, "q": q, "exact": exact, "base": header.get("base"), "based": based}
+    return {"n": n, "step": step, "out": out, "ints": ints, "base": header.get("base"), "based": based}
 
 
 def decode_compact(data: bytes, name: str, n_columns: int, read=None, cache: dict | None = None) -> np.ndarray:
@@ -138,25 +140,23 @@ def decode_compact(data: bytes, name: str, n_columns: int, read=None, cache: dic
     ``read(path) -> bytes`` opens the base file a file names (another compact file of the
     same bundle); ``cache`` (a dict) keeps decoded base files across calls."""
     m = _ints(data, name, n_columns)
-    q, step = m["q"], m["step"]
+    out, step = m["out"], m["step"]
     if m["base"] is not None:
         base = m["base"]
         if read is None:
             raise BundleError(name, "base", base, "a compact file of this bundle (read with the bundle)")
         b = cache.get(base) if cache is not None else None
         if b is None:
-            b = _ints(read(base), base, n_columns)
+            b = _ints(read(base), base, n_columns, all_ints=True)
             if cache is not None:
                 cache[base] = b
         cols = m["based"]
-        if b["base"] is not None or b["n"] != m["n"] or not np.array_equal(b["step"][cols], step[cols]):
+        if (b["base"] is not None or b["n"] != m["n"] or not np.array_equal(b["step"][cols], step[cols])
+                or any(c not in b["ints"] for c in cols)):
             raise BundleError(name, "base", base, f"a compact file with {m['n']} rows, the same steps "
                               "and no base of its own")
-        q = q.copy()
-        q[:, cols] += b["q"][:, cols]
-    out = q * step
-    for c, x in m["exact"].items():
-        out[:, c] = x
+        for c in cols:
+            out[:, c] = (m["ints"][c] + b["ints"][c]) * step[c]
     return out
 
 
