@@ -49,8 +49,10 @@ def default_geometry(obj) -> str:
 
 
 def default_modalities(obj) -> tuple:
-    """The modalities scanned for ``obj`` when the caller does not choose."""
-    return OBJECT_MODALITIES.get(obj.name, MODALITIES)
+    """The modalities scanned for ``obj`` when the caller does not choose (a user mesh: those
+    its material and size make measurable, ``user_mesh.measurable_modalities``)."""
+    prep = getattr(obj, "preparation", None) or {}
+    return OBJECT_MODALITIES.get(obj.name, tuple(prep.get("modalities", MODALITIES)))
 
 
 def stage_seed(seed: int, stage: str) -> int:

@@ -89,8 +89,9 @@ def load_user_object(path, material="plastic", *, units: str | None = None, size
     progress : callable ``(fraction, message)``, one call per step
     overrides : ``young`` (Pa), ``poisson``, ``density`` (kg/m³) replacing the material's
 
-    The mesh is moved so its lowest point is at z = 0; nodes with z ≤ 1 mm are fixed;
-    surface maps are uniform from the material. ``preparation`` records what was done.
+    The mesh is moved so its lowest point is at z = 0 (z is up); nodes up to
+    ``fixture_height`` above it are fixed; surface maps are uniform from the material.
+    ``preparation`` records what was done.
 
     Raises
     ------
@@ -118,7 +119,8 @@ def load_user_object(path, material="plastic", *, units: str | None = None, size
     h = fem_spacing(tv, tf, fem_nodes)
     tv = tv.copy()
     tv[:, 2] -= tv[:, 2].min()
-    obj, q = assemble_object(p.stem, tv, tf, mat, make_uniform_maps(mat), max_edge=h)
+    tol = fixture_height(tv)
+    obj, q = assemble_object(p.stem, tv, tf, mat, make_uniform_maps(mat), max_edge=h, support_tol=tol)
     progress(1.0, f"FEM truth {len(obj.tet_nodes):,} nodes, {len(obj.tets):,} tets "
                   f"(lattice {h * 1e3:.3g} mm, boundary match {100 * q.boundary_match:.1f} %)")
     extent = np.ptp(tv, axis=0)
@@ -126,7 +128,12 @@ def load_user_object(path, material="plastic", *, units: str | None = None, size
                    "repair": report.as_dict(), "repair_summary": report.summary(),
                    "truth_vertices": int(len(tv)), "truth_hausdorff_m": float(decimation),
                    "fem_nodes": int(len(obj.tet_nodes)), "fem_tets": int(len(obj.tets)),
-                   "fem_lattice_m": float(h)}
+                   "fem_lattice_m": float(h), "fixture_height_m": float(tol),
+                   "fixed_nodes": int(obj.fixed_nodes.sum()),
+                   "modalities": list(measurable_modalities(mat, float(extent.max())))}
+    if "deformation" not in preparation["modalities"]:
+        progress(1.0, f"deformation left out by default: {mat.name} (E = {mat.young:.3g} Pa) moves "
+                      "less than the probe's 50 µm noise under 20 N (--only to force it)")
     return dataclasses.replace(obj, preparation=preparation)
 
 
@@ -166,6 +173,41 @@ def _remeshed(v, f, vertices, check):
     if check(rv, rf) and enclosed_volume(rv, rf) > 0:
         return rv, rf
     return (np.asarray(sv), np.asarray(sf, dtype=np.int64)) if check(sv, sf) else (v, f)
+
+
+def measurable_modalities(mat, size: float) -> tuple:
+    """The modalities a virtual scan of an object of ``mat`` and longest side ``size`` (m)
+    can measure, for the scan's default: deformation only where the probe's largest push
+    moves the surface more than the arm's position noise. The displacement under force F
+    is of the order F / (E · size) (a linear-elastic body of that size); the probe pushes at
+    most 20 N against 50 µm of noise, so plastic, wood, clay and steel objects (E ≥ 1 GPa)
+    give a Green's function below the noise — the paper, too, probed only the soft tiger."""
+    from physcan.facility.instruments.probe import POSITION_NOISE_M
+    displacement = 20.0 / (mat.young * size)
+    keep = ("deformation",) if displacement >= POSITION_NOISE_M else ()
+    return keep + ("contact_texture", "sound")
+
+
+def fixture_height(v: np.ndarray, min_share: float = 0.05) -> float:
+    """Height (m) of the band above z = 0 whose vertices the fixture holds: 1 mm, raised (up
+    to a fifth of the object's height) until those vertices span at least ``min_share`` of
+    the object's footprint (x–y bounding box). A mesh resting on a rounded side touches the
+    support at one or two vertices; held there alone it would turn almost freely, and the
+    probe would measure a compliance of the fixture, not of the object."""
+    from scipy.spatial import ConvexHull, QhullError
+    z = v[:, 2] - v[:, 2].min()
+    foot = float(np.prod(np.maximum(np.ptp(v[:, :2], axis=0), 1e-12)))
+    tol = 1e-3
+    while tol < 0.2 * z.max():
+        base = v[z <= tol, :2]
+        if len(base) >= 3:
+            try:
+                if ConvexHull(base).volume >= min_share * foot:     # 2-D hull: volume = area
+                    return tol
+            except QhullError:
+                pass
+        tol *= 1.25
+    return min(tol, 0.2 * float(z.max()))
 
 
 def fem_spacing(v: np.ndarray, f: np.ndarray, nodes: int) -> float:

@@ -155,3 +155,22 @@ def test_preparation_reaches_the_bundle_and_the_model_provenance(tmp_path):
     prep = bundle.manifest["object"]["preparation"]
     assert prep["repair"]["holes_filled"] == 1 and prep["source"] == "ball.ply"
     assert fit_bundle(bundle).provenance["preparation"] == prep
+
+
+def test_a_mesh_on_a_rounded_side_is_held_by_a_patch_not_a_point(tmp_path):
+    from physcan.facility.objects.user_mesh import fixture_height
+    from scipy.spatial import ConvexHull
+    s = trimesh.creation.icosphere(3, radius=0.05)           # a ball touches at a small cap
+    v = np.asarray(s.vertices) - (0, 0, np.asarray(s.vertices)[:, 2].min())
+    h = fixture_height(v)
+    assert 1e-3 < h <= 0.02
+    assert ConvexHull(v[v[:, 2] <= h, :2]).volume >= 0.05 * 0.1 * 0.1
+    box = trimesh.creation.box((0.1, 0.1, 0.05))              # a flat base: 1 mm suffices
+    assert fixture_height(np.asarray(box.vertices) + 0.025) == 1e-3
+
+
+def test_stiff_materials_leave_deformation_out_by_default():
+    from physcan.facility.objects.user_mesh import measurable_modalities
+    assert "deformation" not in measurable_modalities(get_material("plastic"), 0.15)
+    assert "deformation" not in measurable_modalities(get_material("clay"), 1.0)
+    assert measurable_modalities(get_material("soft-toy"), 0.15)[0] == "deformation"
