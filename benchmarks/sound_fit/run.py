@@ -167,7 +167,12 @@ def main(argv=None):
     args = ap.parse_args(argv)
     backend = ensure_harminv()
     draws = 4 if args.quick else max(30, args.draws)
-    res = {"harminv_backend": backend, "draws": draws, "methods": list(METHODS)}
+    import platform
+    import subprocess
+    commit = subprocess.run(["git", "-C", str(OUT.parents[2]), "rev-parse", "HEAD"], capture_output=True,
+                            text=True).stdout.strip()
+    res = {"harminv_backend": backend, "draws": draws, "methods": list(METHODS), "git_commit": commit,
+           "machine": {"cpus": os.cpu_count(), "platform": platform.platform(), "python": platform.python_version()}}
     Y = clean_job()[3]
     for m in METHODS.values():   # warm-up: imports, filter design and library loading are not timed
         fit_recordings(Y, FS, method=m)

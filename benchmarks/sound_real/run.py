@@ -1,12 +1,15 @@
 """Real recordings of struck objects → import_sound → fit → resynthesis error (issue 3, "Real recordings").
 
-Run: ``.venv/bin/python benchmarks/sound_real/run.py [--quick]``. Prints a markdown table and
-writes benchmarks/results/sound_real.json.
+Run: ``.venv/bin/python benchmarks/sound_real/run.py [--quick] [--cases clave,agogo,...]``
+(``make sound-bench-deps`` installs the recordings and harminv). Prints a markdown table and
+writes benchmarks/results/sound_real.json (after every case, so a long run keeps what it has).
 
 Recordings: Debian ``hydrogen-drumkits`` (installed here with apt-get if missing): a cowbell
 (``Gimme A Hand 1.0/Cowbell-*.wav``, mono 16-bit 44.1 kHz, 1.13 s, two strike strengths
-imported as two taps at one vertex) and an agogo bell (``ForzeeStereo/AgogoHigh-0.wav``,
-stereo 24-bit 48 kHz → mono). These are struck metal bells recorded by their authors.
+imported as two taps at one vertex), two agogo bells (``ForzeeStereo/AgogoHigh-0.wav``,
+``AgogoLow-0.wav``, stereo 24-bit 48 kHz → mono), a clave (``Gimme A Hand 1.0/Clave-Hard``),
+a Paiste bell (``The Black Pearl 1.0/PaisteBell-Hard``) and a dunun bell (``circAfrique
+v4/Sangban1 Bell Hit``). These are struck metal and wood objects recorded by their authors.
 
 What is synthetic, stated: there is no mesh of these objects, so the taps are placed on a
 stand-in icosphere (r = 5 cm; the geometry plays no role in a one-vertex fit), and the
@@ -14,9 +17,13 @@ samples carry no room recording, so the background is white Gaussian noise at
 ``BACKGROUND_DBFS`` rms (seed 0) — a quiet room on a phone. The impulse is unknown, so the
 gains are relative (docs in physcan/bundle/import_sound.py).
 
-Methods: the bundle is fitted by ``fit_sound`` (the default matrix pencil, i.e. what
-``physcan fit`` runs) and, on the same calibrated data through the same ``fit_recordings``
-(noise floor, mode acceptance, gains), by banded harminv (benchmarks/sound_fit/harminv.py).
+Methods: the bundle is fitted by ``fit_sound`` with its defaults (matrix pencil, mode budget
+100, complex gains: what ``physcan fit`` runs) — row ``pencil``; ``pencil_real`` is that
+model with its phases dropped (the paper's zero-phase Eq. 3, no refit); on the same
+calibrated data through the same ``fit_recordings`` (noise floor, mode acceptance, complex
+gains) by banded harminv (benchmarks/sound_fit/harminv.py) — ``harminv`` with every mode it
+kept, ``harminv100`` its 100 most energetic (Σ_k a²/2d). Fit times are wall and process-CPU
+seconds of the fit alone; the machine is shared, so CPU seconds are the fairer comparison.
 Each model is resynthesised with ``render_impact`` (ideal impulse of the recorded 1 N·s at
 the trigger) and compared with the recording from the trigger on:
 - log-spectral distance (LSD, dB): STFT (Hann 2048, hop 512), per frame
@@ -35,6 +42,7 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 import argparse  # noqa: E402
+import dataclasses  # noqa: E402
 import json  # noqa: E402
 import subprocess  # noqa: E402
 import sys  # noqa: E402
@@ -61,9 +69,15 @@ KITS = Path("/usr/share/hydrogen/data/drumkits")
 CASES = {
     "cowbell": [KITS / "Gimme A Hand 1.0" / "Cowbell-Hard.wav", KITS / "Gimme A Hand 1.0" / "Cowbell-Med.wav"],
     "agogo": [KITS / "ForzeeStereo" / "AgogoHigh-0.wav"],
+    "agogo_low": [KITS / "ForzeeStereo" / "AgogoLow-0.wav"],
+    "clave": [KITS / "Gimme A Hand 1.0" / "Clave-Hard.wav"],
+    "paiste_bell": [KITS / "The Black Pearl 1.0" / "PaisteBell-Hard.wav"],
+    "sangban_bell": [KITS / "circAfrique v4" / "Sangban1 Bell Hit.wav"],
 }
 BACKGROUND_DBFS = -66.0
 DURATION_S = 0.8
+#: harminv's model cut to its strongest modes, for the same budget as fit_sound's default
+HARMINV_BUDGET = 100
 
 
 def ensure_recordings() -> None:
@@ -83,8 +97,8 @@ def _write_background(path: Path, fs: int, seconds: float = 1.0) -> None:
 
 
 def _rate(path: Path) -> int:
-    with wave.open(str(path), "rb") as w:
-        return w.getframerate()
+    import soundfile
+    return int(soundfile.info(str(path)).samplerate)
 
 
 def lsd_db(x: np.ndarray, y: np.ndarray, fs: float) -> float:
@@ -128,13 +142,22 @@ def _harminv_model(bundle) -> tuple[ModalModel, float]:
     fs = float(bundle.sound.sample_rate)
     pinger = bundle.manifest["instruments"]["pinger"]
     bg = calibrate_audio(bundle.sound.background, bundle.manifest)
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     res = fit_recordings(Y, fs, trigger_index=int(pinger["trigger_sample"]), background=bg,
                          repeats=int(np.min(reps)), pulse_width_s=None, impulse_n_s=float(pinger["impulse_n_s"]),
                          method=harminv_poles)
-    dt = time.perf_counter() - t0
+    dt = (time.perf_counter() - t0, time.process_time() - c0)
     return ModalModel(res["frequencies"].astype(np.float32), res["decay_rates"].astype(np.float32),
-                      res["gains"].astype(np.float32), ids.astype(np.uint32), fs, res["diagnostics"]), dt
+                      res["gains"].astype(np.float32), ids.astype(np.uint32), fs, res["diagnostics"],
+                      phases=res["phases"].astype(np.float32)), dt
+
+
+def strongest(model: ModalModel, n: int) -> ModalModel:
+    """The n modes of ``model`` with the most energy a²/(2d), summed over its vertices."""
+    e = np.sum(model.gains.astype(np.float64) ** 2, axis=1) / (2 * model.decay_rates.astype(np.float64))
+    k = np.sort(np.argsort(-e)[:n])
+    return ModalModel(model.frequencies[k], model.decay_rates[k], model.gains[k], model.vertex_ids,
+                      model.sample_rate, model.diagnostics, None if model.phases is None else model.phases[k])
 
 
 def run_case(name: str, wavs: list, work: Path, duration_s: float) -> dict:
@@ -150,18 +173,20 @@ def run_case(name: str, wavs: list, work: Path, duration_s: float) -> dict:
     ids, Y, _ = ping_matrix(bundle)
     trig = int(bundle.manifest["instruments"]["pinger"]["trigger_sample"])
     rec = Y[0, trig:]
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     ours = fit_sound(bundle, None)
-    t_ours = time.perf_counter() - t0
+    t_ours = (time.perf_counter() - t0, time.process_time() - c0)
     theirs, t_theirs = _harminv_model(bundle)
     row = {"files": [str(w) for w in wavs], "sample_rate_hz": fs, "seconds": len(rec) / fs,
-           "import_s": t_import}
-    for label, model, secs in (("pencil", ours, t_ours), ("harminv", theirs, t_theirs)):
+           "import_s": t_import, "pencil_budget": ours.diagnostics.get("budget")}
+    runs = (("pencil", ours, t_ours), ("pencil_real", dataclasses.replace(ours, phases=None), t_ours),
+            ("harminv", theirs, t_theirs), ("harminv100", strongest(theirs, HARMINV_BUDGET), t_theirs))
+    for label, model, secs in runs:
         if len(model.frequencies) == 0:
-            row[label] = {"n_modes": 0, "fit_s": secs}
+            row[label] = {"n_modes": 0, "fit_s": secs[0], "fit_cpu_s": secs[1]}
             continue
         y = render_impact(model, int(ids[0]), impulse_n_s=1.0, duration_s=len(rec) / fs, fs=fs).astype(np.float64)
-        row[label] = {"n_modes": int(len(model.frequencies)), "fit_s": secs,
+        row[label] = {"n_modes": int(len(model.frequencies)), "fit_s": secs[0], "fit_cpu_s": secs[1],
                       "lsd_db": lsd_db(rec, y, fs), "edc_rms_db": edc_error_db(rec, y),
                       "edc_octave_rms_db": octave_edc_error_db(rec, y, fs),
                       "relative_residual": float(np.linalg.norm(rec - y) / np.linalg.norm(rec)),
@@ -173,27 +198,41 @@ def run_case(name: str, wavs: list, work: Path, duration_s: float) -> dict:
 def main(argv=None) -> dict:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="0.3 s of each recording")
+    ap.add_argument("--cases", default=",".join(CASES), help="comma-separated subset of " + ", ".join(CASES))
     args = ap.parse_args(argv)
     ensure_recordings()
-    results = {"background_dbfs": BACKGROUND_DBFS, "mesh": "stand-in icosphere r=0.05 m", "cases": {}}
+    import platform
+    commit = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "HEAD"], capture_output=True, text=True).stdout.strip()
+    results = {"background_dbfs": BACKGROUND_DBFS, "mesh": "stand-in icosphere r=0.05 m", "cases": {},
+               "git_commit": commit, "machine": {"cpus": os.cpu_count(), "platform": platform.platform(),
+                                                 "python": platform.python_version(), "shared_by": "5 engineers"},
+               "fit": "fit_sound defaults (pencil, max_modes=100, complex gains); pencil_real: the same "
+                      "model with its phases dropped (the paper's Eq. 3); harminv: the same fit_recordings "
+                      "with harminv's poles (complex gains too); harminv100: its 100 most energetic modes",
+               "timing": "wall and process CPU seconds of the fit alone; the machine is shared (load ~8 on 2 cores)"}
     with tempfile.TemporaryDirectory() as tmp:
-        for name, wavs in CASES.items():
+        for name in args.cases.split(","):
+            wavs = CASES[name]
             results["cases"][name] = run_case(name, wavs, Path(tmp), 0.3 if args.quick else DURATION_S)
-    print("| recording | method | modes | fit s | LSD dB | EDC err dB | octave EDC err dB | rel. residual |")
-    print("|---|---|---|---|---|---|---|---|")
+            _save(results, args.quick)                  # after every case: a long run keeps what it has
+    print("| recording | method | modes | fit s (wall) | fit s (CPU) | LSD dB | EDC err dB | octave EDC err dB | rel. residual |")
+    print("|---|---|---|---|---|---|---|---|---|")
     for name, row in results["cases"].items():
-        for m in ("pencil", "harminv"):
+        for m in ("pencil", "pencil_real", "harminv", "harminv100"):
             r = row[m]
             if r["n_modes"] == 0:
-                print(f"| {name} | {m} | 0 | {r['fit_s']:.1f} | – | – | – | – |")
+                print(f"| {name} | {m} | 0 | {r['fit_s']:.1f} | {r['fit_cpu_s']:.1f} | – | – | – | – |")
                 continue
             print(f"| {name} ({row['sample_rate_hz']} Hz, {row['seconds']:.2f} s) | {m} | {r['n_modes']} | "
-                  f"{r['fit_s']:.1f} | {r['lsd_db']:.2f} | {r['edc_rms_db']:.2f} | {r['edc_octave_rms_db']:.2f} | "
+                  f"{r['fit_s']:.1f} | {r['fit_cpu_s']:.1f} | {r['lsd_db']:.2f} | {r['edc_rms_db']:.2f} | {r['edc_octave_rms_db']:.2f} | "
                   f"{r['relative_residual']:.3f} |")
-    name = "sound_real_quick.json" if args.quick else "sound_real.json"
+    return results
+
+
+def _save(results: dict, quick: bool) -> None:
+    name = "sound_real_quick.json" if quick else "sound_real.json"
     (ROOT / "benchmarks" / "results").mkdir(exist_ok=True)
     (ROOT / "benchmarks" / "results" / name).write_text(json.dumps(results, indent=1, sort_keys=True) + "\n")
-    return results
 
 
 if __name__ == "__main__":
