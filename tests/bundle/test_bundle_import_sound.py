@@ -221,3 +221,23 @@ def test_impulse_responses_from_t0_start_keep_gains_and_signs(session):
     assert len(order) == len(F)
     A = m.gains[order].astype(float) / 0.4                      # Eq. 3 gains in the file's units
     assert np.allclose(A, GAINS, rtol=GAIN_REL_TOL)             # signs included
+
+
+def test_cli_import_without_background_fit_with_a_mode_budget(session):
+    import json
+
+    from typer.testing import CliRunner
+
+    from physcan.cli import app
+    tmp, _, _ = session
+    rng = np.random.default_rng(5)
+    _write_wav(tmp / "ir.wav", 1.7 * _tap(0, 0.0, rng))
+    runner = CliRunner()
+    r = runner.invoke(app, ["bundle", "import-sound", str(tmp / "obj.ply"), "--tap", f"{tmp / 'ir.wav'}=3",
+                            "--t0", "start", "--out", str(tmp / "ir.bundle")])
+    assert r.exit_code == 0, r.output
+    r = runner.invoke(app, ["fit", str(tmp / "ir.bundle"), "--out", str(tmp / "ir.glb"), "--max-modes", "2", "--json"])
+    assert r.exit_code == 0, r.output
+    info = json.loads(runner.invoke(app, ["info", str(tmp / "ir.glb"), "--json"]).output)["sound"]
+    assert info["modes"] == 2 and info["gains"].startswith("complex")
+    assert sorted(round(m["f_hz"]) for m in info["mode_list"]) == [612, 1587]      # the two loudest
