@@ -24,7 +24,11 @@ information about that step and nothing else:
    recall from 48 % to 99 % with no good probe trimmed (the high-SNR tip output keeps the
    smaller subset well determined).
 3. **Single bad entries** (flow outlier patches) are dropped by their whitened deleted
-   residual (beyond ``ENTRY_REJECT`` σ), at most ``ENTRY_PASSES`` per output.
+   residual (beyond ``ENTRY_REJECT`` σ), at most ``ENTRY_PASSES`` per output. An output
+   seen by fewer than rank + ``MIN_EXTRA_ROWS`` kept probes is left unestimated (NaN, then
+   filled): an exact fit through 3 probes passes its noise and any outlier patch straight
+   into the column (foam pad, 3 of 8 spoiled: whole-column error 1.64 with 0 extra rows,
+   0.25 with 2).
 4. **Per-output noise and shrinkage.** Each output's noise σ_o is its own residual
    variance (m − k degrees of freedom) pooled with the vertex's robust flow-noise level
    (``PRIOR_DOF`` pseudo-observations). Each output vertex's 3 × k coefficients are then
@@ -52,6 +56,7 @@ ENTRY_REJECT = 5.0      # whitened deleted residual beyond which one entry is dr
 ENTRY_PASSES = 2        # at most this many entries dropped per output
 PRIOR_DOF = 10.0        # pseudo-observations of the pooled flow noise in each output's σ
 NOISE_FLOOR = 1e-6      # relative to the column's largest displacement: float32 resolution
+MIN_EXTRA_ROWS = 2      # probes beyond the rank an output needs to be estimated (else NaN, filled)
 
 
 def traction_rank(P: np.ndarray, sigma_p: float, tau: float = 3.0) -> int:
@@ -61,7 +66,8 @@ def traction_rank(P: np.ndarray, sigma_p: float, tau: float = 3.0) -> int:
 
 
 def _solve(P, Y, sigma_p, rank):
-    """X (3, N) per observation pattern at ``rank``; NaN for outputs seen in < 3 probes."""
+    """X (3, N) per observation pattern at ``rank``; NaN for outputs seen in fewer than
+    max(3, rank + ``MIN_EXTRA_ROWS``) probes."""
     X = np.full((3, Y.shape[1]), np.nan)
     obs = np.isfinite(Y)
     keys = np.packbits(obs, axis=0).T
@@ -70,7 +76,7 @@ def _solve(P, Y, sigma_p, rank):
     for g in np.unique(grp):
         cols = np.flatnonzero(grp == g)
         rows = np.flatnonzero(obs[:, cols[0]])
-        if len(rows) >= 3:
+        if len(rows) >= max(3, rank + MIN_EXTRA_ROWS):
             X[:, cols] = tsvd_solve(P[rows], Y[np.ix_(rows, cols)], sigma_p, rank=rank)[0]
     return X
 
