@@ -54,7 +54,9 @@ class Microphone:
         return x
 
     def record(self, pressure_pa: np.ndarray) -> np.ndarray:
-        """Raw samples (T,) float64 in [−1, 1], clipped and quantised to ``bits`` bits."""
-        q = float(2 ** (self.bits - 1) - 1)
-        x = np.clip(np.asarray(pressure_pa, dtype=np.float64) / self.gain_pa_per_full_scale, -1.0, 1.0)
-        return np.round(x * q) / q
+        """Raw samples (T,) float64 in [−1, 1), clipped and quantised to ``bits`` bits as a PCM
+        WAV stores them: sample = k / 2^(bits−1), k in [−2^(bits−1), 2^(bits−1) − 1] (so the
+        bundle writes them losslessly as 16-bit PCM, not as 64-bit float)."""
+        q = float(2 ** (self.bits - 1))
+        x = np.asarray(pressure_pa, dtype=np.float64) / self.gain_pa_per_full_scale
+        return np.clip(np.round(x * q), -q, q - 1) / q

@@ -34,9 +34,12 @@ def test_acquire_is_seeded_quantised_and_calibrated(fs):
     assert r1.sample_rate == fs and len(r1.pings) == 2 * len(mesh.vertices)
     assert all(np.array_equal(a.audio, b.audio) for a, b in zip(r1.pings, r2.pings))
     a = r1.pings[0].audio
-    assert np.abs(a).max() <= 1.0 and np.allclose(a * 32767, np.round(a * 32767))
+    assert np.abs(a).max() <= 1.0 and np.array_equal(a * 32768, np.round(a * 32768))   # k / 2^15: a 16-bit PCM WAV
     assert ins["microphone"]["gain_pa_per_full_scale"] > 0 and ins["pinger"]["pulse_width_s"] == 1e-4
     assert not np.array_equal(r1.pings[0].audio, r1.pings[1].audio)   # strikes differ
+    from physcan.bundle.wav import encode_wav, read_audio
+    wav = read_audio(encode_wav(a, fs), "ping.wav")   # what the bundle stores: 2 bytes a sample, lossless
+    assert wav.subtype == "PCM_16" and np.array_equal(wav.samples[:, 0], a)
 
 
 def test_background_has_mains_hum():
