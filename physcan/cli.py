@@ -66,7 +66,7 @@ def scan(obj: str = typer.Argument(..., metavar="OBJECT", help="tiger, pot, bloc
     A mesh file is repaired (holes, stray sheets, duplicates, orientation; the changes and
     the Hausdorff distance are printed and kept in the model's provenance), checked for a
     plausible size (give --units or --size), and decimated to the facility's resolution
-    (≤ 3,000 surface vertices, ~9,000 FEM nodes) whatever its triangle count. Budget: up to
+    (~3,000 surface vertices, ~9,000 FEM nodes) whatever its triangle count. Budget: up to
     1 M triangles in ≤ 5 min and ≤ 4 GB on 2 cores (benchmarks/user_meshes). Without a
     terminal, progress is one line per stage.
 
