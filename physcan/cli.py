@@ -21,6 +21,12 @@ bundle_app = typer.Typer(no_args_is_help=True, help="Work with scan bundles (the
 app.add_typer(bundle_app, name="bundle")
 
 
+#: What a command reports as the user's mistake (exit 2, the message alone, no traceback): bad
+#: input (PhyscanError, ValueError) and files that cannot be read or written (OSError, with
+#: FileExistsError and PermissionError among them). Anything else is a bug and shows its traceback.
+USER_ERRORS = (PhyscanError, ValueError, OSError)
+
+
 def _fail(err: Exception) -> None:
     if isinstance(err, OSError) and err.filename and err.strerror:   # FileExistsError, EACCES, ...
         err = f"{err.filename}: {err.strerror}"
@@ -87,7 +93,7 @@ def scan(obj: str = typer.Argument(..., metavar="OBJECT", help="tiger, pot, bloc
             result = scan_object(target, out, seed=seed, modalities=modalities, levels=levels,
                                  base_vertices=base_vertices, geometry=geometry, texture=texture,
                                  stage=stage)
-    except (PhyscanError, ValueError, OSError) as err:
+    except USER_ERRORS as err:
         _fail(err)
     from .facility.outcome import degenerate_modalities, merge_into_status
     from .fit_status import fit_status, format_status
@@ -135,7 +141,7 @@ def fit(bundle: Path = typer.Argument(..., help="scan bundle directory or .zip")
                                    bundle_id={"name": Path(bundle).name, "sha256": bundle_hash(bundle)},
                                    fit_options={"sound": {"max_modes": max_modes or None}})
             write_model(model, out)
-    except (PhyscanError, ValueError, OSError) as err:
+    except USER_ERRORS as err:
         _fail(err)
     from .fit_status import fit_status, format_status
     summary, status = summarize_model(model), fit_status(model, records)
@@ -153,7 +159,7 @@ def info(model: Path = typer.Argument(..., help="behavior model (.glb)"),
     from .modelfile.summary import format_summary, summarize_model
     try:
         summary = summarize_model(read_model(model))
-    except (PhyscanError, ValueError, OSError) as err:
+    except USER_ERRORS as err:
         _fail(err)
     _print_json(summary) if as_json else typer.echo(format_summary(summary))
 
@@ -167,7 +173,7 @@ def bundle_validate(bundle: Path = typer.Argument(..., help="scan bundle directo
     from .bundle.validate import format_validation, validate_bundle
     try:
         summary = validate_bundle(bundle)
-    except (PhyscanError, ValueError, OSError) as err:
+    except USER_ERRORS as err:
         _fail(err)
     _print_json(summary) if as_json else typer.echo(format_validation(summary))
     if summary["errors"]:
@@ -183,7 +189,7 @@ def bundle_template(modality: str = typer.Option(..., "--modality", help="geomet
     try:
         with claim_output(out, whole=True):    # writable and ours first (physcan.outdir)
             path = write_template(modality.replace("-", "_"), out)
-    except (PhyscanError, ValueError, OSError) as err:
+    except USER_ERRORS as err:
         _fail(err)
     typer.echo(f"wrote {path} (see its README.md); next: physcan bundle validate {path}")
 
@@ -200,7 +206,7 @@ def validate(model: Path = typer.Argument(..., help="behavior model (.glb)"),
     try:
         with rich_progress(enabled=not as_json) as stage:
             result = validate_model(read_model(model), read_bundle(bundle), progress=stage("validate"))
-    except (PhyscanError, ValueError, OSError) as err:
+    except USER_ERRORS as err:
         _fail(err)
     if as_json:
         _print_json(result)
@@ -228,7 +234,7 @@ def report(model: Path = typer.Argument(..., help="behavior model (.glb)"),
         with claim_output(out, is_dir=True, names=pages), rich_progress() as stage:
             page = write_report(read_model(model), read_bundle(bundle) if bundle else None, out,
                                 progress=stage("report"))
-    except (PhyscanError, ValueError, OSError) as err:
+    except USER_ERRORS as err:
         _fail(err)
     typer.echo(f"wrote {page}")
 
@@ -285,7 +291,7 @@ def render(model: Path = typer.Argument(..., help="behavior model (.glb) with so
                 y = render_wavetable_scrape(m, scrape, out, table, normal_force=normal_force, fs=fs)
             else:
                 y = render_scrape_wav(m, scrape, out, normal_force=normal_force, fs=fs)
-    except (PhyscanError, ValueError, OSError) as err:
+    except USER_ERRORS as err:
         _fail(err)
     from .sound.wav import PEAK_DBFS
     peak = float(abs(y).max())
@@ -319,7 +325,7 @@ def bundle_import_sound(mesh: Path = typer.Argument(..., help="the object's mesh
         from .outdir import claim_output
         with claim_output(out, whole=True):    # writable and ours before reading (physcan.outdir)
             path = import_sound(mesh, taps, background, out, impulse_n_s=impulse, gain_pa_per_full_scale=mic_gain, t0=t0)
-    except (PhyscanError, ValueError, OSError) as err:
+    except USER_ERRORS as err:
         _fail(err)
     typer.echo(f"wrote {path}; next: physcan fit {path} --out MODEL.glb")
 
@@ -332,7 +338,7 @@ def view(model: Path = typer.Argument(..., help="behavior model (.glb) to open")
     from .viewer import serve_viewer
     try:
         url, server = serve_viewer(model, port=port, open_browser=not no_browser)
-    except (PhyscanError, ValueError, FileNotFoundError, OSError) as err:
+    except USER_ERRORS as err:
         _fail(err)
     typer.echo("press Ctrl-C to stop")
     try:
