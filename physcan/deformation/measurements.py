@@ -36,10 +36,14 @@ class ProbeSample:
 def read_probes(bundle, vertices: np.ndarray, faces: np.ndarray, *, skip=(), only=None) -> list:
     """ProbeSamples of every probe not in ``skip`` (ids) and, if given, in ``only`` (ids).
 
+    A probe whose force series shows no rest, push and hold (``windows.probe_windows``) is
+    left out; ``preconditions.check_deformation`` names it.
+
     Raises
     ------
     ValueError
-        If a probe's force or position has NaN/inf, or its series has no rest or hold part.
+        If a probe's force or position has NaN/inf, or its position log misses the rest or
+        the hold found in its force log.
     """
     skip = set(int(s) for s in skip)
     only = None if only is None else set(int(s) for s in only)
@@ -55,8 +59,8 @@ def read_probes(bundle, vertices: np.ndarray, faces: np.ndarray, *, skip=(), onl
         ft, pt = np.asarray(pr.force_t), np.asarray(pr.position_t)
         try:
             rest_end, hold_start = probe_windows(ft, F)
-        except ValueError as err:
-            raise ValueError(f"probe {pr.probe_id} (vertex {pr.vertex}): {err}") from None
+        except ValueError:   # left out: check_deformation reported it (a warning, or an error when most are)
+            continue
         hold, rest = ft >= hold_start, ft < rest_end
         phold, prest = pt >= hold_start, pt < rest_end
         if hold.sum() < 1 or rest.sum() < 2 or phold.sum() < 1 or prest.sum() < 1:

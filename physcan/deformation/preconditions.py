@@ -9,7 +9,10 @@ and ``physcan bundle validate`` prints. Rules (docs/bundle.md, "Deformation"):
 - fixed vertex ids are vertices of the level (E); a level vertex on the support plane
   (z ≤ 1 % of the height, as the virtual rig's fixture) that is not listed as fixed is a W
   (it would be modelled as free);
-- each probe's force series has a rest, a push and a hold (``windows.py``; E);
+- each probe's force series has a rest, a push and a hold (``windows.py``): a probe whose
+  log has none is left out of the fit (W; a real rig's missed contact, or a push too weak
+  for the sensor), more than ``UNUSABLE_LOGS_MAX`` of all logs is an E (hold-only or
+  ramp-only logs: a logging mistake, not a bad probe);
 - probed vertices have ≥ ``MIN_PROBES`` probes (E: the 3 × 3 block is not determined) and
   ≥ 4 for the robust probe selection (W);
 - range-flow start points lie on the surface: more than ``OFF_SURFACE_ERROR`` of them
@@ -35,6 +38,7 @@ MIN_PROBES = 3            # probes per vertex for a determined 3 × 3 block
 OFF_SURFACE_ERROR = 0.5   # share of flow start points off the surface that is an error
 OFF_SURFACE_WARN = 0.1    # ... a warning
 FLOW_RATIO_MAX = 20.0     # flow magnitude (99th percentile) / tip displacement: not metres
+UNUSABLE_LOGS_MAX = 0.5   # share of probes whose force log shows no rest/push/hold that is an error
 
 
 def _mesh_of(bundle, mesh):
@@ -55,10 +59,10 @@ def _probe_findings(pr, k, manifest, name) -> list[Finding]:
         return out
     try:
         rest_end, hold_start = probe_windows(pr.force_t, F)
-    except ValueError as err:
-        out.append(Finding("error", name, f"{at}, force_file", str(err).split(";")[0],
-                           "a rest at ~0 N, a push and a steady hold in the force series", str(err),
-                           "deformation.probe_log_windows"))
+    except ValueError as err:   # one bad log: that probe is left out (an error when most are bad)
+        out.append(Finding("warning", name, f"{at}, force_file", str(err).split(";")[0],
+                           "a rest at ~0 N, a push and a steady hold in the force series",
+                           "the probe is left out of the fit", "deformation.probe_log_windows"))
         return out
     pt, pos = np.asarray(pr.position_t), np.asarray(pr.position)
     if not ((pt < rest_end).any() and (pt >= hold_start).any()):
@@ -139,6 +143,7 @@ def check_deformation(bundle, mesh=None) -> list[Finding]:
     fixed = np.unique(np.asarray(rec.fixed_vertices, dtype=np.int64))
     fixed_set = set(fixed.tolist())
     counts: dict[int, int] = {}
+    n_unusable = 0
     holdout = set(int(i) for i in man.get("plan", {}).get("deformation", {}).get("holdout", ()))
     for k, pr in enumerate(rec.probes):
         if int(pr.vertex) in fixed_set:
@@ -146,9 +151,17 @@ def check_deformation(bundle, mesh=None) -> list[Finding]:
                                int(pr.vertex), "a free vertex (not in deformation/fixed_vertices.csv)",
                                "a fixed vertex does not move: drop the probe or fix the fixture list",
                                "deformation.probe_on_fixed_vertex"))
-        if int(pr.probe_id) not in holdout:
+        found = _probe_findings(pr, k, man, name)
+        unusable = any(f.code == "deformation.probe_log_windows" for f in found)
+        n_unusable += unusable
+        if int(pr.probe_id) not in holdout:   # as planned: a vertex short of usable logs is fitted from fewer
             counts[int(pr.vertex)] = counts.get(int(pr.vertex), 0) + 1
-        out += _probe_findings(pr, k, man, name)
+        out += found
+    if rec.probes and n_unusable > UNUSABLE_LOGS_MAX * len(rec.probes):
+        out.append(Finding("error", name, "force_file (every probe)", f"{n_unusable} of {len(rec.probes)} unusable",
+                           f"at most {UNUSABLE_LOGS_MAX:.0%} of the probes' force logs without a rest, a "
+                           "push and a hold", "hold-only or ramp-only logs? each log must start at rest",
+                           "deformation.probe_logs_unusable"))
     for j, c in sorted(counts.items()):
         if c < 4:
             out.append(Finding("error" if c < MIN_PROBES else "warning", name, f"vertex {j}: probes", c,

@@ -56,12 +56,28 @@ def test_sparse_flow_leaves_vertices_unobserved(scan, mesh):
     assert _codes(_with(scan, thin), mesh)["deformation.flow_density"] == "warning"
 
 
-def test_hold_only_force_log(scan, mesh):
-    p = scan[1].probes[2]
+def _hold_only(p):
     keep = p.force_t >= 0.35                                  # the logger started at the hold
-    b = _with(scan, _edit(scan, 2, force_t=p.force_t[keep] - p.force_t[keep][0],
-                          force_raw=p.force_raw[keep]))
-    assert _codes(b, mesh)["deformation.probe_log_windows"] == "error"
+    return dataclasses.replace(p, force_t=p.force_t[keep] - p.force_t[keep][0], force_raw=p.force_raw[keep])
+
+
+def test_one_hold_only_force_log_leaves_that_probe_out(scan, mesh):
+    b = _with(scan, _edit(scan, 2, force_t=_hold_only(scan[1].probes[2]).force_t,
+                          force_raw=_hold_only(scan[1].probes[2]).force_raw))
+    codes = _codes(b, mesh)
+    assert codes["deformation.probe_log_windows"] == "warning"
+    assert "deformation.probe_logs_unusable" not in codes
+    from physcan.deformation.fit import fit_deformation
+    g = fit_deformation(b, mesh)                 # the fit goes on without it and says so
+    hold = set(int(h) for h in scan[0]["holdout"])
+    assert int(scan[1].probes[2].probe_id) not in hold
+    assert g.diagnostics["probes_used"] == len(scan[1].probes) - len(hold) - 1
+    assert any("left out of the fit" in w for w in g.diagnostics["warnings"])
+
+
+def test_every_force_log_hold_only_is_an_error(scan, mesh):
+    b = _with(scan, tuple(_hold_only(p) for p in scan[1].probes))
+    assert _codes(b, mesh)["deformation.probe_logs_unusable"] == "error"
 
 
 def test_support_vertices_of_the_model_level_not_listed(scan, mesh):
