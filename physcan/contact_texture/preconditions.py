@@ -37,7 +37,8 @@ from physcan.contact_texture.strokes import polyline_project
 
 DEFAULT_STEP_M = 1e-4          # the fit's default Δ (``fit.DEFAULT_STEP_M``)
 FORCE_RATIO_MAX = 10.0         # |median normal force| / normal_force_n outside [1/x, x]: not newtons
-PATH_TOL_M = 5e-3              # median tip distance from the planned path (a unit or frame slip, not registration)
+PATH_TOL_M = 0.02              # median tip distance from the planned path: a unit or frame slip, not
+                               # registration (a coarse base mesh lies up to ~6 mm off the true surface)
 VERTEX_TOL_M = 5e-3            # distance of the planned path from the rubbed vertex
 RATE_TOL = 0.05                # relative disagreement of t's step with force_sensor.rate_hz
 SPEED_RATIO_MAX = 2.0          # measured tip speed / speed_m_s outside [1/x, x]

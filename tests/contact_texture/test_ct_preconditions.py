@@ -74,6 +74,14 @@ def test_positions_in_millimetres_are_an_error(good):
     assert "contact_texture.off_path" in codes(mm, mesh, "error")
 
 
+def test_tip_a_few_mm_off_a_coarse_plan_is_not_a_unit_error(good):
+    """Regression: a plan drawn on a 60-vertex base mesh lay 5.6 mm off the surface the tip
+    followed (the demo tiger); that is registration, not millimetres for metres."""
+    mesh, bundle = good
+    off = with_rubs(bundle, lambda r: dataclasses.replace(r, position=r.position + np.array([0.0, 0.0, 0.006])))
+    assert "contact_texture.off_path" not in codes(off, mesh, "error")
+
+
 def test_path_far_from_its_vertex_is_a_warning(good, block):
     mesh, bundle = good
     top = top_vertices(block)
