@@ -4,7 +4,9 @@ A probe log is a push: the force magnitude sits at its unloaded level (rest), ri
 and settles at a plateau (hold). The fit needs the rest (the zero of the tip position and
 the force noise) and the hold (the steady force, tip and flow); it finds them from the
 series itself, so a rig's own timing needs no manifest key. With |F| smoothed over ~2 % of
-the samples, base = median of the first 5 %, top = median of the last 10 %:
+the samples (over ~10 % when the push does not stand out at 2 %: a soft spot pushed to a set
+depth needs little force — 0.01 N against 0.006 N sensor noise on the tiger), base = median of
+the first 5 %, top = median of the last 10 %:
 
 - the step must exceed ``MIN_STEP`` × the sample noise (σ from successive differences),
   else there is no push in the log;
@@ -45,12 +47,14 @@ def probe_windows(t: np.ndarray, force: np.ndarray) -> tuple[float, float]:
     n = len(f)
     if n < 8:
         raise ValueError(f"{n} force samples; allowed: ≥ 8 (a rest, a ramp and a hold)")
-    w = max(1, n // 50)
-    fs = uniform_filter1d(f, w, mode="nearest")
-    base = float(np.median(fs[: max(2, n // 20)]))
-    top = float(np.median(fs[-max(2, n // 10):]))
     sigma = 1.4826 * float(np.median(np.abs(np.diff(f)))) / np.sqrt(2.0)
-    step = top - base
+    for w in (max(1, n // 50), max(1, n // 10)):   # a weak push gets a second look, smoothed 5× more
+        fs = uniform_filter1d(f, w, mode="nearest")
+        base = float(np.median(fs[: max(2, n // 20)]))
+        top = float(np.median(fs[-max(2, n // 10):]))
+        step = top - base
+        if step > MIN_STEP * sigma / np.sqrt(w) and step > 0:
+            break
     if not step > MIN_STEP * sigma / np.sqrt(w) or not step > 0:
         raise ValueError(f"no push in the force series: |F| rises by {step:.3g} N from start to "
                          f"end against noise {sigma:.2g} N (a log loaded throughout, hold only, or "
