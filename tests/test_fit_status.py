@@ -24,7 +24,7 @@ def block_bundle(one_way_rub: bool) -> ScanBundle:
     try:                           # the planner is moving out of the facility
         from physcan.plan.rubs import plan_rubs_at
     except ImportError:
-        from physcan.facility.instruments.rubber import plan_rubs_at
+        from physcan.plan.rubs import plan_rubs_at
     from physcan.facility.objects.block import make_block
     block = dataclasses.replace(make_block(divisions=(16, 10, 4)), maps=two_region_maps())
     mesh = surface_mesh(block)

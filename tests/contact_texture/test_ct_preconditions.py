@@ -17,7 +17,7 @@ from physcan.facility.instruments.rubber import acquire_rubs
 try:                               # the planner is moving out of the facility
     from physcan.plan.rubs import plan_rubs_at
 except ImportError:
-    from physcan.facility.instruments.rubber import plan_rubs_at
+    from physcan.plan.rubs import plan_rubs_at
 
 
 @pytest.fixture(scope="module")

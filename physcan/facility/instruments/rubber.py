@@ -21,7 +21,6 @@ from physcan.bundle.records import ContactTextureRecords, RubRecord
 from physcan.facility.instruments.force_sensor import ForceSensor
 from physcan.facility.truth.texture import true_mu_e, true_surface_frame
 from physcan.plan.rubs import PLAN_POINTS as _PLAN_POINTS
-from physcan.plan.rubs import plan_rubs, plan_rubs_at  # noqa: F401  (the planners this rig executes)
 
 REGISTRATION_STD_M = 3e-4      # per-rub contact-location error, tangential, m
 POSITION_NOISE_M = 1e-5        # encoder noise of the recorded tip position, m
