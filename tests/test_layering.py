@@ -14,9 +14,10 @@ ESTIMATION = ("geometry", "deformation", "contact_texture", "sound", "bundle", "
               "rig.py", "pinhole.py")
 
 
-def imported_modules(path: Path):
-    """(line, absolute module name) of every import in ``path``, relative imports resolved."""
-    pkg = ".".join(("physcan",) + path.relative_to(PKG).parent.parts)
+def imported_modules(path: Path, pkg: str | None = None):
+    """(line, absolute module name) of every import in ``path``, relative imports resolved
+    against ``pkg`` (default: the package ``path`` lies in under physcan/)."""
+    pkg = pkg or ".".join(("physcan",) + path.relative_to(PKG).parent.parts)
     for node in ast.walk(ast.parse(path.read_text(), str(path))):
         if isinstance(node, ast.Import):
             for a in node.names:
@@ -44,13 +45,10 @@ def test_estimators_never_import_the_facility():
     assert not bad, "estimation must not read the truth:\n" + "\n".join(bad)
 
 
-def test_the_layering_check_sees_relative_and_function_level_imports(tmp_path, monkeypatch):
-    """The checker itself can fail: a relative import of the facility inside a function is found."""
-    sub = PKG / "sound"
-    fake = sub / "_layering_probe_tmp.py"
+def test_the_layering_check_sees_relative_and_function_level_imports(tmp_path):
+    """The checker itself can fail: a relative import of the facility inside a function of a
+    module of physcan.sound is found (the module is written to a temporary folder, not the package)."""
+    fake = tmp_path / "probe.py"
     fake.write_text("def f():\n    from ..facility.truth import modal\n    return modal\n")
-    try:
-        mods = [m for _, m in imported_modules(fake)]
-    finally:
-        fake.unlink()
+    mods = [m for _, m in imported_modules(fake, "physcan.sound")]
     assert "physcan.facility.truth" in mods and "physcan.facility.truth.modal" in mods
