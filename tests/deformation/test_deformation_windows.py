@@ -51,3 +51,14 @@ def test_log_that_never_settles_is_refused():
 def test_too_short_log_is_refused():
     with pytest.raises(ValueError, match="≥ 8"):
         probe_windows(np.arange(5.0), np.zeros((5, 6)))
+
+
+def test_weak_push_found_at_the_coarser_smoothing():
+    """Regression: a soft spot pushed to a set depth needs little force (the demo tiger: 0.012 N
+    against 0.006 N per-sample noise); 2 % smoothing did not see it, 10 % does. Its windows are
+    coarse (measured over 20 draws: rest ends 0.14–0.23 s, hold starts 0.22–0.27 s, for a ramp
+    from 0.1 to 0.3 s): the rest overlaps the ramp's start and the hold its end."""
+    for seed in range(20):
+        t, F = _log(f=0.012, noise=0.006 / np.sqrt(3), seed=seed)   # |F| noise ≈ 0.006 N
+        r, h = probe_windows(t, F)
+        assert 0.08 <= r < h and 0.2 <= h <= 0.31, (seed, r, h)
