@@ -17,8 +17,6 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
-import json
-import platform
 import sys
 import time
 from pathlib import Path
@@ -26,6 +24,8 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "benchmarks"))
+from record import write_result  # noqa: E402  (commit, dirty flag, one machine record)
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
@@ -165,24 +165,10 @@ def run_breakdown(obj, mesh, T, extra, rings, seed=0):
     return out
 
 
-def machine_record() -> dict:
-    import os
-    import subprocess
-    commit = subprocess.run(["git", "rev-parse", "HEAD"], cwd=ROOT, capture_output=True, text=True).stdout.strip()
-    dirty = bool(subprocess.run(["git", "status", "--porcelain", "--", "physcan/deformation"], cwd=ROOT,
-                                capture_output=True, text=True).stdout.strip())
-    return {"git_commit": commit, "deformation_dirty": dirty, "platform": platform.platform(),
-            "python": platform.python_version(), "cpus": os.cpu_count(),
-            "load_avg_1min": os.getloadavg()[0], "blas_threads": os.environ.get("OPENBLAS_NUM_THREADS")}
-
-
 def write_sweep(reduced: bool) -> dict:
     from sweep import run_sweep
-    result = {**run_sweep(reduced), "machine": machine_record()}
-    out = ROOT / "benchmarks" / "results" / "deformation_fit_sweep.json"
-    tmp = out.with_suffix(".tmp")
-    tmp.write_text(json.dumps(result, indent=1))
-    tmp.replace(out)
+    result = run_sweep(reduced)
+    write_result("deformation_fit_sweep", result)
     return result
 
 
@@ -218,13 +204,9 @@ def main(argv=None) -> dict:
     for k in ("lts", "oracle", "plain_ls"):
         print(f"  {k:9s} {f(brk[k]['column'])} / {f(brk[k]['self'])}")
     print(f"  LTS / oracle = {brk['lts_over_oracle']:.2f} (goal ≤ 1.2)")
-    result = {"object": obj.name, "machine": platform.platform(), "truth_s": t_truth,
+    result = {"object": obj.name, "truth_s": t_truth,
               "free_vertices": int(len(T.free_ids)), "configs": rows, "breakdown": brk}
-    out = ROOT / "benchmarks" / "results" / ("deformation_fit_quick.json" if args.quick else "deformation_fit.json")
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.with_suffix(".tmp")
-    tmp.write_text(json.dumps(result, indent=1))
-    tmp.replace(out)
+    write_result("deformation_fit_quick" if args.quick else "deformation_fit", result)
     return result
 
 
