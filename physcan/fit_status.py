@@ -10,7 +10,9 @@ as a clean run. What counts, per modality (from the fit's own diagnostics):
 - deformation: every probed vertex whose column is rank-deficient
   (``diagnostics["rank_deficient"]``: the probe directions span fewer than 3 dimensions)
   and every column neither measured nor inferred (``diagnostics["unknown_columns"]``,
-  set to zero); unusable when every probed column is rank-deficient;
+  set to zero); unusable when every probed column is rank-deficient, or when the whole
+  Green's function is zero or non-finite (no displacement rose above the flow noise: an
+  object too stiff for the probe — a real one as much as a virtual one);
 - sound: no mode found (unusable);
 - any modality: items its fit lists in ``diagnostics["degraded"]`` (a list of
   ``{"item": str, "why": str}``) and ``diagnostics["unusable"]`` (bool) — the convention
@@ -20,6 +22,8 @@ The fits' warnings (``diagnostics["warnings"]``, from the bundle preconditions) 
 too, but do not by themselves make a fit degraded.
 """
 from __future__ import annotations
+
+import numpy as np
 
 from physcan.bundle.keys import manifest_key
 
@@ -44,6 +48,16 @@ def _deformation_items(diag: dict, bundle) -> tuple[list, bool]:
     return items, bool(probed) and probed <= deficient
 
 
+def zero_greens_item(gf) -> dict | None:
+    """The item for a Green's function ``gf`` that carries nothing (empty, all zero or not
+    finite), else None."""
+    U = np.asarray(gf.U)
+    if U.size and np.isfinite(U).all() and float(np.abs(U).max()) > 0.0:
+        return None
+    return {"item": "Green's function", "why": "all zeros: no displacement under the probe's force "
+            "rose above the range-flow noise (the object is too stiff, or too large, for the probe)"}
+
+
 def fit_status(model, bundle=None) -> dict:
     """The degraded parts of ``model`` (a BehaviorModel; ``bundle`` its ScanBundle, optional).
 
@@ -66,8 +80,9 @@ def fit_status(model, bundle=None) -> dict:
             items += [{"item": f"rub {rid}", "why": why} for rid, why in diag.get("rejected_rubs", {}).items()]
         elif name == "deformation":
             more, unusable_d = _deformation_items(diag, bundle)
-            items += more
-            unusable |= unusable_d
+            zero = zero_greens_item(part)
+            items += more + ([zero] if zero else [])
+            unusable |= unusable_d or zero is not None
         elif name == "sound" and len(getattr(part, "frequencies", [1])) == 0:
             items.append({"item": "every ping", "why": "no mode found above the noise"})
             unusable = True

@@ -67,8 +67,17 @@ def test_a_whole_fit_exits_0(tmp_path):
     assert res.exit_code == 0 and "contact texture: ok" in res.output, res.output
 
 
-def part(**diag):
-    return SimpleNamespace(diagnostics=diag, frequencies=np.ones(3))
+def part(U=np.eye(3), **diag):
+    return SimpleNamespace(diagnostics=diag, frequencies=np.ones(3), U=U)
+
+
+def test_a_greens_function_of_zeros_is_unusable_on_any_bundle():
+    """Not only a virtual scan: a real stiff object's bundle fitted by ``physcan fit`` gives
+    zeros too, and that is no success."""
+    s = fit_status(SimpleNamespace(deformation=part(U=np.zeros((6, 6), np.float32)), contact_texture=None,
+                                   sound=None))
+    assert s["deformation"]["status"] == "unusable" and s["exit_code"] == EXIT_DEGRADED
+    assert "all zeros" in format_status(s)
 
 
 def test_rank_deficient_columns_make_deformation_partial_or_unusable():

@@ -11,6 +11,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from physcan.fit_status import zero_greens_item
+
 
 def degenerate_modalities(model, obj=None) -> dict:
     """Modalities of ``model`` (a BehaviorModel) whose result is degenerate, with reasons.
@@ -28,29 +30,29 @@ def degenerate_modalities(model, obj=None) -> dict:
     out = {}
     what = _describe(obj)
     d = getattr(model, "deformation", None)
-    if d is not None:
-        U = np.asarray(d.U)
-        if U.size == 0 or not np.isfinite(U).all() or float(np.abs(U).max()) == 0.0:
-            out["deformation"] = [{
-                "item": "Green's function",
-                "why": (f"all zeros: no displacement under the probe's force rose above the "
-                        f"range-flow noise{what}. The object is too stiff (or too large) for "
-                        "the probe: use a softer material (--material, --young) or leave "
-                        "deformation out (--only contact_texture,sound)")}]
+    if d is not None and zero_greens_item(d) is not None:
+        out["deformation"] = [{
+            "item": "Green's function",
+            "why": (f"all zeros: no displacement under the probe's force rose above the "
+                    f"range-flow noise{what}. The object is too stiff (or too large) for "
+                    "the probe: use a softer material (--material, --young) or leave "
+                    "deformation out (--only contact_texture,sound)")}]
     s = getattr(model, "sound", None)
     if s is not None and len(getattr(s, "frequencies", [])) == 0:
-        out["sound"] = [{"item": "modes", "why": f"no vibration mode in band{what}; change the "
+        out["sound"] = [{"item": "every ping", "why": f"no vibration mode in band{what}; change the "
                          "size (--size) or material, or leave sound out (--only)"}]
     return out
 
 
 def merge_into_status(status: dict, degenerate: dict) -> dict:
-    """``status`` (from ``fit_status``) with each degenerate modality marked unusable."""
+    """``status`` (from ``fit_status``) with each degenerate modality marked unusable; an item
+    ``fit_status`` already named (the same ``item``) is replaced by the scan's, which says what to change."""
     from physcan.fit_status import EXIT_DEGRADED
     out = dict(status)
     for name, items in degenerate.items():
         part = dict(out.get(name) or {"status": "ok", "items": [], "warnings": []})
-        part["items"] = list(part["items"]) + items
+        named = {i["item"] for i in items}
+        part["items"] = [i for i in part["items"] if i["item"] not in named] + items
         part["status"] = "unusable"
         out[name] = part
     if degenerate:

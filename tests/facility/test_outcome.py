@@ -30,6 +30,11 @@ def test_no_modes_is_a_failure_of_sound_and_both_merge_into_the_status():
     assert merged["degraded"] and merged["exit_code"] == 3
     assert merged["sound"]["status"] == "unusable" and merged["deformation"]["status"] == "unusable"
     assert merge_into_status(status, {}) == status
+    from physcan.fit_status import fit_status
+    merged = merge_into_status(fit_status(_model(U=np.zeros((3, 3)), frequencies=[])), bad)
+    assert [i["item"] for i in merged["deformation"]["items"]] == ["Green's function"]   # one cause, one item:
+    assert "--only" in merged["deformation"]["items"][0]["why"]                          # the scan's, with its hint
+    assert [i["item"] for i in merged["sound"]["items"]] == ["every ping"]
 
 
 def test_no_modes_message_points_the_right_way():
