@@ -65,10 +65,6 @@ class Finding:
         return BundleError(self.file, self.field, self.value, self.allowed, self.hint)
 
 
-def errors(findings: Iterable[Finding]) -> list[Finding]:
-    return [f for f in findings if f.level == "error"]
-
-
 def warnings_of(findings: Iterable[Finding]) -> list[Finding]:
     return [f for f in findings if f.level == "warning"]
 
