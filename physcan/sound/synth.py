@@ -259,15 +259,15 @@ def contact_gains(model: ModalModel, where, *, columns: dict | None = None) -> n
     """
     ids = np.asarray(model.vertex_ids, dtype=np.int64)
     col = columns if columns is not None else {int(v): i for i, v in enumerate(ids)}
-    G = np.asarray(model.gains, dtype=np.float64) if model.phases is None else model.complex_gains()
-
     def column(v):
         if int(v) not in col:
             raise ValueError(f"vertex {v!r} has no measured gains; sampled vertices: "
                              f"{ids.min() if ids.size else None}…{ids.max() if ids.size else None} "
                              f"({len(ids)} ids, see model.vertex_ids); pass "
                              "columns=gain_columns(model, mesh) to sound any vertex")
-        return G[:, col[int(v)]]
+        c = col[int(v)]   # one column, not the whole (N, K) table: this runs per contact change
+        g = np.asarray(model.gains[:, c], dtype=np.float64)
+        return g if model.phases is None else g * np.exp(1j * np.asarray(model.phases[:, c], np.float64))
 
     if np.ndim(where) == 0:
         return column(where)
