@@ -33,11 +33,17 @@ def test_user_mesh_accepts_explicit_parameters(tmp_path):
     assert o.young[0] == 1e9 and o.density[0] == get_material("steel").density
 
 
-def test_holey_mesh_is_repaired_and_recorded(tmp_path):
+def _holey_sphere(path):
+    """A 3 cm icosphere with one face removed (a 3-edge hole), written to ``path``."""
     s = trimesh.creation.icosphere(2, radius=0.03)
     s.update_faces(np.arange(len(s.faces)) != 0)
-    path = tmp_path / "holey.stl"
     s.export(path)
+    return s
+
+
+def test_holey_mesh_is_repaired_and_recorded(tmp_path):
+    path = tmp_path / "holey.stl"
+    s = _holey_sphere(path)
     o = load_user_object(path, truth_vertices=600)
     rep = o.preparation["repair"]
     assert rep["holes_filled"] == 1 and rep["method"] == "patched"
@@ -146,10 +152,8 @@ def test_material_lookup_lists_known_names():
 
 def test_preparation_reaches_the_bundle_and_the_model_provenance(tmp_path):
     from physcan.scan import acquire_bundle, fit_bundle
-    s = trimesh.creation.icosphere(2, radius=0.03)
-    s.update_faces(np.arange(len(s.faces)) != 0)
     path = tmp_path / "ball.ply"
-    s.export(path)
+    _holey_sphere(path)
     o = load_user_object(path, truth_vertices=600)
     bundle = acquire_bundle(o, modalities=(), levels=1, base_vertices=40)
     prep = bundle.manifest["object"]["preparation"]
