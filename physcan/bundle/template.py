@@ -128,10 +128,12 @@ def template_bundle(modality: str, seed: int = 0) -> ScanBundle:
     elif modality == "deformation":
         inst["probe"] = {"rest_s": 0.1, "ramp_s": 0.2}
         inst["range_flow"] = {"views": [0]}
-        # four pushes in independent directions: the vertex's 3×3 response is identifiable
-        # and the robust fit can drop one
+        # eight pushes in a cone about the inward normal, as a rig would: the vertex's 3×3
+        # response is identifiable, and an output needs rank + 2 = 5 kept pushes after the
+        # robust fit drops up to 3 of 8 (with four, every output was filled and U came out 0)
         side = np.cross(normal, tangent)
-        dirs = [-normal, -normal + 0.5 * tangent, -normal + 0.5 * side, -normal - 0.5 * tangent]
+        phi = 2 * np.pi * np.arange(8) / 8
+        dirs = [-normal + 0.5 * (np.cos(a) * tangent + np.sin(a) * side) for a in phi]
         centroids = v[faces[1]].mean(axis=1)           # flow seen on every triangle
         probes = tuple(_probe(rng, i, top, v[top], d / np.linalg.norm(d), centroids) for i, d in enumerate(dirs))
         parts["deformation"] = DeformationRecords(level=1, probe_level=1, fixed_vertices=np.array([5]),
