@@ -1,0 +1,117 @@
+"""The foundry's HTTP application: authentication, limits, security headers, and routes.
+
+Libraries, and why: **FastAPI** (on Starlette) for the JSON API — the OpenAPI document at
+``/openapi.json`` and the ``/docs`` page come from the route signatures themselves, request
+bodies are checked by pydantic (already a dependency of typer's stack here); **uvicorn** to
+serve it (the reference ASGI server, pure-Python fallback, no C build needed);
+**SQLAlchemy 2** + **Alembic** so one code path serves SQLite and PostgreSQL, with versioned
+migrations; **psycopg 3** for PostgreSQL (binary wheels, the driver SQLAlchemy recommends).
+All four are widely used and actively released.
+
+Authentication: ``Authorization: Bearer TOKEN`` on every API call. The web pages keep the
+token in an HttpOnly, SameSite=Strict cookie, which is accepted for GET/HEAD only, so a
+forged cross-site form cannot change anything. A request for another user's job, upload or
+model answers 404 exactly as for an id that does not exist (ids cannot be probed).
+Rate limit: a token bucket per user (``FoundryConfig.rate_per_s``/``rate_burst``), 429 with
+``Retry-After`` past it. Every answer has ``X-Content-Type-Options: nosniff``, a
+Content-Security-Policy (the API's: nothing may load; the pages': their own scripts and
+styles only), ``Cache-Control: no-store`` and ``Referrer-Policy: no-referrer``.
+"""
+from __future__ import annotations
+
+import threading
+import time
+
+from fastapi import Depends, FastAPI, HTTPException, Request
+from fastapi.responses import JSONResponse
+
+from .. import __version__
+from .blobs import BlobStore
+from .config import FoundryConfig
+from .db import make_engine, read_session
+from .users import user_for_token
+
+COOKIE = "physcan_token"
+API_CSP = "default-src 'none'; frame-ancestors 'none'; base-uri 'none'; form-action 'none'"
+
+
+class RateLimiter:
+    """A token bucket per key: ``rate`` requests per second, bursts of ``burst``."""
+
+    def __init__(self, rate: float, burst: float):
+        self.rate, self.burst = rate, burst
+        self._buckets: dict[str, tuple[float, float]] = {}
+        self._lock = threading.Lock()
+
+    def wait_s(self, key: str) -> float:
+        """0 if a request by ``key`` may go now (and count it), else seconds until it may."""
+        t = time.monotonic()
+        with self._lock:
+            level, last = self._buckets.get(key, (self.burst, t))
+            level = min(self.burst, level + (t - last) * self.rate)
+            if level < 1.0:
+                self._buckets[key] = (level, t)
+                return (1.0 - level) / self.rate
+            self._buckets[key] = (level - 1.0, t)
+            return 0.0
+
+
+def bearer_token(request: Request) -> str | None:
+    """The request's token: the Authorization header, or (GET/HEAD only) the page cookie."""
+    header = request.headers.get("authorization", "")
+    if header.lower().startswith("bearer "):
+        return header[7:].strip()
+    if request.method in ("GET", "HEAD"):
+        return request.cookies.get(COOKIE)
+    return None
+
+
+def current_user(request: Request):
+    """The authenticated user (401 without a valid token, 429 past the rate limit)."""
+    state = request.app.state
+    with read_session(state.engine) as s:
+        user = user_for_token(s, bearer_token(request))
+    if user is None:
+        raise HTTPException(401, "a valid API token is required: Authorization: Bearer TOKEN "
+                                 "(from `physcan foundry user add NAME`)",
+                            headers={"WWW-Authenticate": "Bearer"})
+    wait = state.limiter.wait_s(user.id)
+    if wait > 0:
+        raise HTTPException(429, f"rate limit: {state.cfg.rate_per_s:g} requests/s per user; retry in {wait:.2f} s",
+                            headers={"Retry-After": str(max(1, round(wait)))})
+    return user
+
+
+def not_found(what: str, ident: str) -> HTTPException:
+    return HTTPException(404, f"no {what} {ident!r} (ids are per user)")
+
+
+def create_app(cfg: FoundryConfig, engine=None) -> FastAPI:
+    """The ASGI application of the foundry ``cfg`` (the database must be migrated:
+    ``migrate.upgrade_database``)."""
+    from .pages import add_pages
+    from .routes import router
+    app = FastAPI(title="physcan model foundry", version=__version__, docs_url=None, redoc_url=None,
+                  description="Upload scan bundles and meshes, order virtual scans, and get behavior "
+                              "models back (docs/foundry.md). Every call needs `Authorization: Bearer TOKEN`.")
+    app.state.cfg = cfg
+    app.state.engine = engine or make_engine(cfg.database_url)
+    app.state.store = BlobStore(cfg.blob_dir)
+    app.state.limiter = RateLimiter(cfg.rate_per_s, cfg.rate_burst)
+    app.include_router(router, prefix="/api", dependencies=[Depends(current_user)])
+    add_pages(app)
+
+    @app.middleware("http")
+    async def security_headers(request: Request, call_next):
+        response = await call_next(request)
+        h = response.headers
+        h.setdefault("Content-Security-Policy", API_CSP)
+        h["X-Content-Type-Options"] = "nosniff"
+        h["Referrer-Policy"] = "no-referrer"
+        h.setdefault("Cache-Control", "no-store")
+        return response
+
+    @app.exception_handler(ValueError)
+    async def bad_input(request: Request, err: ValueError):
+        return JSONResponse({"detail": str(err)}, status_code=400)
+    return app

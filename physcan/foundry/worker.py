@@ -1,0 +1,203 @@
+"""A worker process: claims jobs from the queue and runs each in a job process of its own.
+
+``python -m physcan.foundry.worker --data DIR [--database URL]`` (``serve`` starts N of
+them). The worker imports the fitting code once, then for each claimed job forks a job
+process (so it starts warm) that runs ``runner.run_job`` and sends its progress and its
+result back through a pipe. The worker itself never blocks on the job: every ``lease_s / 4``
+it renews the job's lease with the latest progress, and stops the job process at once when
+the job was cancelled or its lease was lost.
+
+Crash semantics (tested in tests/foundry/test_foundry_kill.py):
+
+- worker SIGKILLed: its job process dies with it (``PR_SET_PDEATHSIG``); the lease lapses and
+  another worker re-runs the job (``queue.recover_expired``), from its verified input, in a
+  fresh work directory; the model row is inserted once (``queue.finish_succeeded``);
+- job process crashed (segfault, out of memory): the run counts as an attempt and the job is
+  queued again until ``max_attempts``;
+- bad input (PhyscanError, ValueError, OSError from the fit): failed at once, with the message.
+"""
+from __future__ import annotations
+
+import argparse
+import ctypes
+import multiprocessing
+import os
+import re
+import shutil
+import signal
+import socket
+import time
+import traceback
+from pathlib import Path
+
+from .blobs import BlobError, BlobStore
+from .config import FoundryConfig
+from .db import Job, Upload, loads, make_engine, read_session
+from .queue import claim_job, finish_succeeded, finish_unsuccessful, recover_expired, renew_lease
+
+PR_SET_PDEATHSIG = 1
+
+
+def preload() -> None:
+    """Import the fitting and scanning code, so each forked job process starts warm."""
+    from .. import scan  # noqa: F401
+    from ..bundle import read_bundle  # noqa: F401
+    from ..contact_texture.fit import fit_contact_texture  # noqa: F401
+    from ..deformation.fit import fit_deformation  # noqa: F401
+    from ..facility.objects.registry import get_object  # noqa: F401
+    from ..fit_status import fit_status  # noqa: F401
+    from ..geometry.fit import fit_geometry  # noqa: F401
+    from ..modelfile import write_model  # noqa: F401
+    from ..sound.fit import fit_sound  # noqa: F401
+
+
+def safe_filename(name: str) -> str:
+    """``name``'s last path part with anything but letters, digits, ``.``, ``_``, ``-`` replaced."""
+    base = re.sub(r"[^A-Za-z0-9._-]", "_", Path(name.replace("\\", "/")).name).lstrip(".")
+    return base[:120] or "input"
+
+
+def _job_process(conn, parent_pid: int, kind, options, input_path, input_name, work_dir) -> None:
+    try:
+        ctypes.CDLL(None).prctl(PR_SET_PDEATHSIG, signal.SIGKILL)
+    except (OSError, AttributeError):
+        pass
+    if os.getppid() != parent_pid:       # the worker died before prctl took effect
+        os._exit(1)
+    from ..errors import PhyscanError
+    from .runner import run_job
+    last = [0.0]
+
+    def stage(name: str):
+        def report(fraction: float, message: str = "") -> None:
+            t = time.monotonic()
+            if t - last[0] >= 0.2 or fraction >= 1.0:
+                last[0] = t
+                conn.send(("progress", float(fraction), f"{name}: {message}" if message else name))
+        return report
+    try:
+        path, name, summary = run_job(kind, options, input_path, input_name, Path(work_dir), stage)
+        conn.send(("done", str(path), name, summary))
+    except (PhyscanError, ValueError, OSError) as err:
+        conn.send(("error", f"{type(err).__name__}: {err}", False))
+    except BaseException as err:  # a bug: worth another attempt, with the traceback kept
+        conn.send(("error", f"{type(err).__name__}: {err}\n{traceback.format_exc(limit=8)}", True))
+    conn.close()
+
+
+class Worker:
+    """Claims and runs jobs of the foundry ``cfg`` until ``stop()`` (or a signal)."""
+
+    def __init__(self, cfg: FoundryConfig, name: str | None = None, poll_s: float = 0.25):
+        self.cfg, self.poll_s = cfg, poll_s
+        self.name = name or f"{socket.gethostname()}:{os.getpid()}"
+        self.engine = make_engine(cfg.database_url)
+        self.store = BlobStore(cfg.blob_dir)
+        self._stopping = False
+
+    def stop(self, *_):
+        self._stopping = True
+
+    def run_forever(self) -> None:
+        preload()
+        while not self._stopping:
+            if not self.run_one():
+                time.sleep(self.poll_s)
+
+    def run_one(self) -> bool:
+        """Recover lapsed leases, claim one job and run it; False if none was queued."""
+        recover_expired(self.engine)
+        claim = claim_job(self.engine, self.name, self.cfg.lease_s)
+        if claim is None:
+            return False
+        self._run_claimed(*claim)
+        return True
+
+    def _input(self, job: Job, work: Path):
+        if job.upload_id is None:
+            return None, ""
+        with read_session(self.engine) as s:
+            upload = s.get(Upload, job.upload_id)
+        inputs = work / "in"
+        inputs.mkdir()
+        return self.store.copy_verified(upload.sha256, inputs / safe_filename(upload.filename)), upload.filename
+
+    def _run_claimed(self, job_id: str, token: str) -> None:
+        with read_session(self.engine) as s:
+            job = s.get(Job, job_id)
+        work = self.cfg.work_dir / job_id
+        shutil.rmtree(work, ignore_errors=True)       # a killed run's leftovers
+        work.mkdir(parents=True)
+        try:
+            try:
+                input_path, input_name = self._input(job, work)
+            except BlobError as err:
+                finish_unsuccessful(self.engine, job_id, token, str(err), retry=False)
+                return
+            self._supervise(job, token, input_path, input_name, work)
+        finally:
+            shutil.rmtree(work, ignore_errors=True)
+
+    def _supervise(self, job: Job, token: str, input_path, input_name: str, work: Path) -> None:
+        ctx = multiprocessing.get_context("fork")
+        receiver, sender = ctx.Pipe(duplex=False)
+        proc = ctx.Process(target=_job_process, daemon=True,
+                           args=(sender, os.getpid(), job.kind, loads(job.options), input_path, input_name, work))
+        proc.start()
+        sender.close()
+        beat = self.cfg.lease_s / 4
+        progress, stage, next_beat, outcome = 0.0, "running", time.monotonic(), None
+        try:
+            while outcome is None:
+                if receiver.poll(max(0.0, next_beat - time.monotonic())):
+                    try:
+                        msg = receiver.recv()
+                    except EOFError:
+                        proc.join(5)
+                        outcome = ("error", f"the job process exited with code {proc.exitcode}", True)
+                        continue
+                    if msg[0] == "progress":
+                        progress, stage = msg[1], msg[2]
+                        continue
+                    outcome = msg
+                if time.monotonic() >= next_beat:
+                    next_beat = time.monotonic() + beat
+                    ours, cancel = renew_lease(self.engine, job.id, token, self.cfg.lease_s, progress, stage)
+                    if not ours:
+                        return                       # another run owns the job now
+                    if cancel:
+                        outcome = ("cancel",)
+        finally:
+            if proc.is_alive():
+                proc.kill()
+            proc.join()
+            receiver.close()
+        self._record(job, token, outcome)
+
+    def _record(self, job: Job, token: str, outcome: tuple) -> None:
+        if outcome[0] == "done":
+            _, path, name, summary = outcome
+            sha256, size = self.store.put_file(path)
+            finish_succeeded(self.engine, job.id, token, name=name, sha256=sha256, size=size, summary=summary)
+        elif outcome[0] == "cancel":
+            finish_unsuccessful(self.engine, job.id, token, "cancelled", retry=False, cancelled=True)
+        else:
+            finish_unsuccessful(self.engine, job.id, token, outcome[1], retry=outcome[2])
+
+
+def main(argv=None) -> None:
+    p = argparse.ArgumentParser(prog="python -m physcan.foundry.worker", description=__doc__.split("\n")[0])
+    p.add_argument("--data", required=True, help="the foundry's data directory")
+    p.add_argument("--database", default=os.environ.get("PHYSCAN_FOUNDRY_DATABASE"),
+                   help="database URL (default: $PHYSCAN_FOUNDRY_DATABASE, else SQLite in --data)")
+    p.add_argument("--lease", type=float, default=30.0, help="job lease in seconds")
+    p.add_argument("--name", default=None, help="this worker's name in the jobs table")
+    args = p.parse_args(argv)
+    worker = Worker(FoundryConfig.from_dir(args.data, args.database, lease_s=args.lease), name=args.name)
+    signal.signal(signal.SIGTERM, worker.stop)
+    signal.signal(signal.SIGINT, worker.stop)
+    worker.run_forever()
+
+
+if __name__ == "__main__":
+    main()
