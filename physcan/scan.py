@@ -132,6 +132,10 @@ def acquire_bundle(obj, *, seed: int = 0, modalities=None, levels: int = DEFAULT
         (range scans and colour images → screened Poisson → multiresolution mesh, paper §4;
         the scans and images are stored in the bundle)
     stage : callable ``stage(name) -> Progress`` or None
+
+    A modality whose instrument raises ``facility.outcome.ModalityFailed`` (sound on an
+    object with no mode in the band) is left out of the bundle, its reason kept as
+    ``plan[name]["failed"]`` (see ``failed_modalities``); the others are acquired as usual.
     """
     stage = stage or (lambda name: null_progress)
     modalities = default_modalities(obj) if modalities is None else tuple(modalities)
@@ -159,13 +163,18 @@ def acquire_bundle(obj, *, seed: int = 0, modalities=None, levels: int = DEFAULT
                                     else mesh.vertex_colors.astype(np.float64))
     else:
         raise ValueError(f"geometry={geometry!r}; allowed: {list(GEOMETRY_SOURCES)}")
+    from .facility.outcome import ModalityFailed
     acquirers = _acquirers()
     for name in MODALITIES:
         if name not in modalities:
             continue
-        records[name], plans[name], used = acquirers[name](
-            obj, mesh, stage_seed(seed, f"acquire:{name}"), (plan_options or {}).get(name, {}),
-            stage(f"{name.replace('_', ' ')}: acquire"))
+        try:
+            records[name], plans[name], used = acquirers[name](
+                obj, mesh, stage_seed(seed, f"acquire:{name}"), (plan_options or {}).get(name, {}),
+                stage(f"{name.replace('_', ' ')}: acquire"))
+        except ModalityFailed as err:   # this modality alone (e.g. no mode in band): the others go on
+            plans[name] = {"failed": err.as_items()}
+            continue
         instruments.update(used)
     manifest = {
         "schema": "physcan-bundle",
@@ -227,12 +236,21 @@ def fit_bundle(bundle: ScanBundle, *, stage=None, bundle_id: dict | None = None,
     return BehaviorModel(name=bundle.name, mesh=mesh, provenance=provenance, **parts)
 
 
+def failed_modalities(bundle: ScanBundle) -> dict:
+    """{modality: [{"item", "why"}]} of the modalities the acquisition could not measure
+    (``acquire_bundle``), in the form ``facility.outcome.merge_into_status`` takes."""
+    plan = bundle.manifest.get("plan") or {}
+    return {k: v["failed"] for k, v in plan.items() if isinstance(v, dict) and v.get("failed")}
+
+
 @dataclass(frozen=True)
 class ScanResult:
     model_path: Path
     bundle_path: Path
     model: BehaviorModel
     seconds: dict
+    #: Modalities the acquisition could not measure, with reasons (``failed_modalities``).
+    failed: dict = None
 
 
 def scan_object(obj, out_dir, *, seed: int = 0, modalities=None, levels: int = DEFAULTS["levels"],
@@ -264,4 +282,5 @@ def scan_object(obj, out_dir, *, seed: int = 0, modalities=None, levels: int = D
         t2 = time.perf_counter()
         model_path = write_model(model, out_dir / f"{obj.name}.glb")
     return ScanResult(model_path=Path(model_path), bundle_path=Path(bundle_path), model=model,
-                      seconds={"acquire": round(t1 - t0, 2), "fit": round(t2 - t1, 2)})
+                      seconds={"acquire": round(t1 - t0, 2), "fit": round(t2 - t1, 2)},
+                      failed=failed_modalities(on_disk))

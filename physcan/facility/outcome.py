@@ -6,12 +6,35 @@ Green's function of zeros (every displacement under the range-flow noise), one w
 modes in the audible band gives no sound. Those are reported here per modality with the
 reason and what to change, in the ``fit_status`` item form (``{"item", "why"}``), so the
 scan fails (exit 3) instead of writing a success.
+
+A modality that cannot be acquired at all on this object (no mode in the audible band:
+nothing to ping) raises ``ModalityFailed`` from its instrument; the scan catches it for that
+modality alone, records the reason and still acquires, fits and writes the others.
 """
 from __future__ import annotations
 
 import numpy as np
 
 from physcan.fit_status import zero_greens_item
+
+
+class ModalityFailed(ValueError):
+    """One modality cannot be measured on this object (the others may be): ``modality``,
+    ``item`` (what failed, as in ``fit_status``) and ``why`` (the reason and what to change)."""
+
+    def __init__(self, modality: str, item: str, why: str):
+        super().__init__(why)
+        self.modality, self.item, self.why = modality, item, why
+
+    def as_items(self) -> list:
+        """The failure as ``fit_status`` items: ``[{"item": ..., "why": ...}]``."""
+        return [{"item": self.item, "why": self.why}]
+
+
+def no_modes_error(obj, f_max: float, boundary: str | None = "fixtured") -> ModalityFailed:
+    """The sound modality's failure when ``obj`` has no mode in (20 Hz, ``f_max``], with
+    ``no_modes_message`` as its reason."""
+    return ModalityFailed("sound", "every ping", no_modes_message(obj, f_max, boundary))
 
 
 def degenerate_modalities(model, obj=None) -> dict:
@@ -68,7 +91,7 @@ def _describe(obj) -> str:
             f"{size:.3g} m)")
 
 
-def no_modes_message(obj, f_max: float, boundary: str = "fixtured") -> str:
+def no_modes_message(obj, f_max: float, boundary: str | None = "fixtured") -> str:
     """Why ``obj`` has no vibration mode in the band (20 Hz, ``f_max``] — which way it is out.
 
     Computes the lowest mode alone (one more eigen-solve, only on this failure path): below
@@ -76,6 +99,8 @@ def no_modes_message(obj, f_max: float, boundary: str = "fixtured") -> str:
     small or stiff (make it larger or softer).
     """
     from physcan.facility.truth.modal import modal_analysis
+    if boundary is None:      # as ``true_modal_model`` resolves it (the pinger's default)
+        boundary = "fixtured" if np.any(obj.fixed_nodes) else "free"
     f, _ = modal_analysis(obj, f_max=np.inf, max_modes=1, boundary=boundary)
     what = _describe(obj)
     if len(f) == 0:

@@ -44,3 +44,21 @@ def test_no_modes_message_points_the_right_way():
     small = make_block(size=(0.004, 0.003, 0.002), divisions=(2, 2, 2), material="steel")
     msg = no_modes_message(small, 20000.0)
     assert "too small or too stiff" in msg and "larger" in msg
+
+
+def test_no_modes_fails_sound_alone_and_the_other_modalities_are_still_written(tmp_path):
+    from physcan.fit_status import fit_status
+    from physcan.modelfile import read_model
+    from physcan.scan import scan_object
+    small = make_block(size=(0.02, 0.015, 0.01), divisions=(3, 2, 2), material="steel")   # lowest mode 71 kHz
+    result = scan_object(small, tmp_path, modalities=("contact_texture", "sound"), levels=1, base_vertices=40,
+                         plan_options={"contact_texture": {"mode": "uniform"}})
+    assert list(result.failed) == ["sound"]
+    why = result.failed["sound"][0]["why"]
+    assert "too small or too stiff" in why and "larger" in why and "--only" in why
+    model = read_model(result.model_path)            # written, with what could be measured
+    assert model.contact_texture is not None and model.sound is None
+    status = merge_into_status(fit_status(result.model), {**degenerate_modalities(result.model, small),
+                                                          **result.failed})
+    assert status["sound"]["status"] == "unusable" and status["exit_code"] == 3
+    assert status["sound"]["items"] == result.failed["sound"]

@@ -93,7 +93,8 @@ def acquire_pings(obj: VirtualObject, mesh: MultiresMesh, plan: dict, *, seed: i
     Raises
     ------
     ValueError
-        If the object has no modes below ``f_max`` or the plan names unknown vertices.
+        If the plan names unknown vertices; ``outcome.ModalityFailed`` (a ValueError) if the
+        object has no modes below ``f_max``.
     """
     opts = {**_DEFAULTS, **plan}
     fs = float(opts["sample_rate"])
@@ -103,8 +104,8 @@ def acquire_pings(obj: VirtualObject, mesh: MultiresMesh, plan: dict, *, seed: i
     truth = true_modal_model(obj, mesh, verts, f_max=min(opts["f_max"], 0.45 * fs),
                              max_modes=opts["max_modes"], boundary=opts["boundary"], sample_rate=fs)
     if len(truth.frequencies) == 0:
-        from physcan.facility.outcome import no_modes_message
-        raise ValueError(no_modes_message(obj, min(opts["f_max"], 0.45 * fs), opts["boundary"]))
+        from physcan.facility.outcome import no_modes_error
+        raise no_modes_error(obj, min(opts["f_max"], 0.45 * fs), opts["boundary"])
     rng = np.random.default_rng(seed)
     R = int(plan["repeats"])
     n_samp = int(round(opts["duration_s"] * fs))
