@@ -98,7 +98,8 @@ def scan(obj: str = typer.Argument(..., metavar="OBJECT", help="tiger, pot, bloc
     from .facility.outcome import degenerate_modalities, merge_into_status
     from .fit_status import fit_status, format_status
     summary = summarize_model(result.model)
-    status = merge_into_status(fit_status(result.model), degenerate_modalities(result.model, target))
+    status = merge_into_status(fit_status(result.model),
+                               {**degenerate_modalities(result.model, target), **(result.failed or {})})
     if as_json:
         _print_json({"model": str(result.model_path), "bundle": str(result.bundle_path),
                      "seconds": result.seconds, "summary": summary, "fit_status": status,
