@@ -12,6 +12,7 @@ responses (``unprobed.py``) and of odd vertices by multiresolution inference
 from __future__ import annotations
 
 import numpy as np
+from scipy.spatial import cKDTree
 
 from ..bundle.findings import raise_first_error, warnings_of
 from ..geometry.model import MultiresMesh
@@ -52,6 +53,18 @@ def _infer_unprobed(U, free, have, mesh, level, probe_level, method, diag):
     diag["inferred_shifted"] = int(first["inferred"].sum() + rest["inferred"].sum())
     diag["inferred_any_normal"] = first["any_normal"] + rest["any_normal"]
     return inferred
+
+
+def stand_in_vertices(x: np.ndarray, free: np.ndarray, responds: np.ndarray,
+                      targets: np.ndarray) -> list:
+    """[[level vertex id, nearest level vertex id with a response], …] for the free positions
+    ``targets`` (n,) bool, from those that ``responds`` (n,) bool; x (V, 3) m level vertices.
+    Empty when nothing responds. What a contact solver uses instead of a zero column."""
+    src, dst = free[np.flatnonzero(responds)], free[np.flatnonzero(targets)]
+    if not len(src) or not len(dst):
+        return []
+    near = cKDTree(x[src]).query(x[dst])[1]
+    return [[int(k), int(src[i])] for k, i in zip(dst, near)]
 
 
 def fill_by_reciprocity(U: np.ndarray, have: np.ndarray, areas: np.ndarray) -> int:
@@ -161,6 +174,13 @@ def fit_deformation(bundle, mesh: MultiresMesh, *, progress=None, symmetrize: bo
         inferred = _infer_unprobed(U, free, have, mesh, level, rec.probe_level, infer, diag)
     missing = ~(have | inferred)
     diag["unknown_columns"] = free[missing].tolist()
+    diag["stand_in"] = stand_in_vertices(v.astype(np.float64), free, ~missing, missing)
+    if missing.any():
+        diag["warnings"].append(
+            f"{int(missing.sum())} free vertices have no response (neither probed nor inferred, "
+            f"infer={infer!r}): their columns are zero and measured = 0, so a contact there would "
+            "push back 0 N; diagnostics['stand_in'] names the nearest vertex with a response for "
+            "each (use infer='shifted' to infer them)")
     U[:, np.repeat(missing, 3)] = 0.0
     if fill:
         U = np.nan_to_num(U)

@@ -20,7 +20,10 @@ class GreensFunction:
     vertex_areas : (n,) float32, m², the effective area of each free vertex
     U : (3n, 3n) float32, m/Pa: block (i, j) = U[3i:3i+3, 3j:3j+3] maps traction at
         free vertex j to displacement of free vertex i
-    measured : (n,) uint8: 2 = column measured by probing, 1 = inferred (multiresolution), 0 = filled
+    measured : (n,) uint8: 2 = column measured by probing (unobserved rows filled), 1 =
+        inferred from measured neighbours (shifted responses or multiresolution), 0 = no
+        response: neither probed nor inferred, its column is zero — the fit warns and names
+        the nearest vertex with a response in ``diagnostics["stand_in"]``
     diagnostics : dict, JSON-serialisable fit figures
     """
 
