@@ -1,0 +1,177 @@
+"""``physcan foundry …``: the command group, a thin layer over ``server``, ``users`` and
+``client.FoundryClient`` (registered in ``physcan.cli``; same error handling: a user error
+exits 2 with its message). Client commands read ``PHYSCAN_SERVER`` / ``PHYSCAN_TOKEN``;
+``--json`` prints one JSON object (with ``id``; ``token`` for ``user add``)."""
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Optional
+
+import typer
+
+from ..cli import USER_ERRORS, _fail, _modalities, _print_json
+
+foundry_app = typer.Typer(no_args_is_help=True, help="The model foundry: a multi-user service that turns bundles, meshes and scan orders into models (docs/foundry.md).")
+user_app = typer.Typer(no_args_is_help=True, help="Foundry users and their API tokens.")
+foundry_app.add_typer(user_app, name="user")
+
+MIB = 2 ** 20
+_DATA = typer.Option(..., "--data", help="the foundry's data directory (blobs, work, SQLite database)")
+_DB = typer.Option(None, "--database", envvar="PHYSCAN_FOUNDRY_DATABASE",
+                   help="postgresql://USER@HOST/DB (default: SQLite in --data)")
+_SERVER = typer.Option(None, "--server", envvar="PHYSCAN_SERVER", help="the foundry's URL, e.g. http://127.0.0.1:8600")
+_TOKEN = typer.Option(None, "--token", envvar="PHYSCAN_TOKEN", help="your API token (from `physcan foundry user add`)")
+_JSON = typer.Option(False, "--json", help="print one JSON object")
+
+
+@foundry_app.command("serve")
+def serve(data: Path = _DATA, database: Optional[str] = _DB,
+          port: int = typer.Option(8600, "--port", min=1, max=65535, help="TCP port"),
+          host: str = typer.Option("127.0.0.1", "--host", help="address to listen on (0.0.0.0: every interface)"),
+          workers: int = typer.Option(2, "--workers", min=0, help="worker processes to start (0: none, e.g. workers on other machines)"),
+          max_upload_mb: float = typer.Option(1024, "--max-upload-mb", help="largest upload accepted, MiB"),
+          quota_mb: float = typer.Option(10240, "--quota-mb", help="quota of new users, MiB"),
+          lease: float = typer.Option(30.0, "--lease", help="job lease, s: a killed worker's job is re-run after it")):
+    """Serve the foundry's API (OpenAPI at /openapi.json) and web pages; run its workers."""
+    from .server import serve as run
+    try:
+        run(data, port=port, host=host, database_url=database, workers=workers,
+            max_upload_bytes=int(max_upload_mb * MIB), default_quota_bytes=int(quota_mb * MIB), lease_s=lease)
+    except USER_ERRORS as err:
+        _fail(err)
+    except KeyboardInterrupt:
+        pass
+
+
+@user_app.command("add")
+def user_add(name: str = typer.Argument(..., help="the user's name"), data: Path = _DATA, database: Optional[str] = _DB,
+             admin: bool = typer.Option(False, "--admin", help="may read the whole audit log"),
+             quota_mb: float = typer.Option(10240, "--quota-mb", help="the user's quota, MiB"),
+             as_json: bool = _JSON):
+    """Create a user and print their API token (shown once; only its hash is stored)."""
+    from .server import open_foundry
+    from .users import add_user
+    try:
+        _, engine = open_foundry(data, database)
+        user, token = add_user(engine, name, admin=admin, quota_bytes=int(quota_mb * MIB))
+    except USER_ERRORS as err:
+        _fail(err)
+    if as_json:
+        _print_json({"id": user.id, "name": user.name, "admin": user.is_admin, "token": token})
+    else:
+        typer.echo(f"user {user.name} ({user.id}){' admin' if admin else ''}\ntoken: {token}\n"
+                   "(shown once: only its hash is stored)")
+
+
+def _client(server, token):
+    from .client import FoundryClient
+    return FoundryClient(server, token)
+
+
+def _wait(client, job: dict, as_json: bool) -> dict:
+    from ..progress import rich_progress
+    with rich_progress(enabled=not as_json) as stage:
+        report = stage(f"job {job['id'][:8]} ({job['kind']})")
+        return client.wait(job["id"], progress=report)
+
+
+def _job_line(job: dict) -> str:
+    model = f"  model {job['model_id']}" if job.get("model_id") else ""
+    error = f"\n  error: {job['error']}" if job.get("error") else ""
+    return (f"{job['id']}  {job['kind']:<7} {job['state']:<9} {100 * job['progress']:3.0f}%  "
+            f"attempt {job['attempts']}/{job['max_attempts']}  {job['stage']}{model}{error}")
+
+
+@foundry_app.command("submit")
+def submit(target: Optional[Path] = typer.Argument(None, metavar="BUNDLE|MESH", help="a bundle directory or .zip, or a mesh file"),
+           virtual: Optional[str] = typer.Option(None, "--virtual", metavar="OBJECT", help="a virtual scan order: tiger, pot or block"),
+           server: Optional[str] = _SERVER, token: Optional[str] = _TOKEN,
+           material: Optional[str] = typer.Option(None, "--material", help="mesh: material name"),
+           units: Optional[str] = typer.Option(None, "--units", help="mesh: mm, cm, m or in"),
+           size: Optional[str] = typer.Option(None, "--size", help="mesh: longest side, e.g. 15cm"),
+           only: Optional[str] = typer.Option(None, "--only", help="scan: comma-separated modalities"),
+           seed: Optional[int] = typer.Option(None, "--seed", help="scan: seed of every random process"),
+           wait: bool = typer.Option(False, "--wait", help="wait for the job, with a progress bar"),
+           as_json: bool = _JSON):
+    """Submit a bundle to fit, a mesh to scan, or a virtual scan order; print the job id."""
+    from ..errors import PhyscanError
+    from ..facility.objects.user_mesh import SUFFIXES
+    try:
+        if (target is None) == (virtual is None):
+            raise PhyscanError("give exactly one of BUNDLE|MESH and --virtual OBJECT")
+        modalities = _modalities(only)
+        scan_opts = {k: v for k, v in (("seed", seed), ("modalities", list(modalities) if modalities else None)) if v is not None}
+        with _client(server, token) as c:
+            if virtual is not None:
+                job = c.submit_virtual(virtual, **scan_opts)
+            elif target.suffix.lower() in SUFFIXES:
+                mesh = {k: v for k, v in (("material", material), ("units", units), ("size", size)) if v is not None}
+                job = c.submit_mesh(target, **mesh, **scan_opts)
+            elif target.is_dir() or target.suffix.lower() == ".zip":
+                job = c.submit_bundle(target)
+            else:
+                raise PhyscanError(f"{target}: allowed: a bundle directory or .zip, or a mesh ending in {', '.join(SUFFIXES)}")
+            if wait:
+                job = _wait(c, job, as_json)
+    except USER_ERRORS as err:
+        _fail(err)
+    _print_json(job) if as_json else typer.echo(_job_line(job) if wait else job["id"])
+    if wait and job["state"] != "succeeded":
+        raise typer.Exit(code=3)
+
+
+@foundry_app.command("status")
+def status(job_id: str = typer.Argument(..., metavar="JOB"), server: Optional[str] = _SERVER,
+           token: Optional[str] = _TOKEN, as_json: bool = _JSON):
+    """Show a job: state, progress, attempts, its model."""
+    try:
+        with _client(server, token) as c:
+            job = c.job(job_id)
+    except USER_ERRORS as err:
+        _fail(err)
+    _print_json(job) if as_json else typer.echo(_job_line(job))
+
+
+@foundry_app.command("list")
+def list_jobs(server: Optional[str] = _SERVER, token: Optional[str] = _TOKEN, as_json: bool = _JSON):
+    """List your jobs and models."""
+    try:
+        with _client(server, token) as c:
+            jobs, models, me = c.jobs(), c.models(), c.me()
+    except USER_ERRORS as err:
+        _fail(err)
+    if as_json:
+        _print_json({"id": me["id"], "jobs": jobs, "models": models})
+        return
+    typer.echo("\n".join(_job_line(j) for j in jobs) or "no jobs")
+    for m in models:
+        typer.echo(f"model {m['id']}  {m['name']}  {m['size']} bytes  from job {m['job_id']}")
+
+
+@foundry_app.command("download")
+def download(job_id: str = typer.Argument(..., metavar="JOB"),
+             out: Path = typer.Option(..., "--out", help="the model file to write (.glb)"),
+             server: Optional[str] = _SERVER, token: Optional[str] = _TOKEN, as_json: bool = _JSON):
+    """Download a succeeded job's model (checked against its sha256)."""
+    from ..errors import PhyscanError
+    if out.suffix.lower() != ".glb":
+        _fail(PhyscanError(f"--out {out}: the model file must end in .glb"))
+    try:
+        with _client(server, token) as c:
+            path = c.download(job_id, out)
+            job = c.job(job_id)
+    except USER_ERRORS as err:
+        _fail(err)
+    _print_json({"id": job["model_id"], "job_id": job_id, "path": str(path)}) if as_json else typer.echo(f"wrote {path}")
+
+
+@foundry_app.command("cancel")
+def cancel(job_id: str = typer.Argument(..., metavar="JOB"), server: Optional[str] = _SERVER,
+           token: Optional[str] = _TOKEN, as_json: bool = _JSON):
+    """Cancel a job (a running one stops within a quarter of its lease)."""
+    try:
+        with _client(server, token) as c:
+            job = c.cancel(job_id)
+    except USER_ERRORS as err:
+        _fail(err)
+    _print_json(job) if as_json else typer.echo(_job_line(job))
