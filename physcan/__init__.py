@@ -14,11 +14,11 @@ Estimation (bundle → behavior model; never reads the truth)
 Model (one .glb file)
     BehaviorModel, MultiresMesh, GreensFunction, ContactTexture, ModalModel,
     write_model, read_model, summarize_model
-Rendering (explicit state; block output equals one-shot output)
-    sound:            init_synth, synth_block, render_impact
-    deformation:      init_contact, step_contact, render_deformation
-    contact texture:  init_texture, step_texture, render_texture_path, friction_force,
-                      scrape_excitation
+Rendering (the contract of physcan.realtime: init → state, block(state, input, out), clear)
+    sound:            init_synth, synth_block, clear_synth, render_impact
+    deformation:      init_contact, contact_block, clear_contact, step_contact, render_deformation
+    contact texture:  init_texture, texture_block, scrape_block, clear_texture, step_texture,
+                      friction_force
 Validation and reports
     validate_model, write_report, scan_object, serve_viewer
 """
@@ -46,12 +46,14 @@ _API = {
     "GreensFunction": "deformation.model", "ContactTexture": "contact_texture.model",
     "ModalModel": "sound.model",
     "write_model": "modelfile", "read_model": "modelfile", "summarize_model": "modelfile",
-    "init_synth": "sound.synth", "synth_block": "sound.synth", "render_impact": "sound.synth",
+    "init_synth": "sound.synth", "synth_block": "sound.synth", "clear_synth": "sound.synth",
+    "render_impact": "sound.synth",
     "init_contact": "deformation.contact", "step_contact": "deformation.contact",
+    "contact_block": "deformation.contact", "clear_contact": "deformation.contact",
     "render_deformation": "deformation.render",
     "init_texture": "contact_texture.render", "step_texture": "contact_texture.render",
-    "render_texture_path": "contact_texture.render", "friction_force": "contact_texture.render",
-    "scrape_excitation": "contact_texture.render",
+    "texture_block": "contact_texture.render", "scrape_block": "contact_texture.render",
+    "clear_texture": "contact_texture.render", "friction_force": "contact_texture.render",
     "validate_model": "validation", "write_report": "report", "serve_viewer": "viewer",
 }
 

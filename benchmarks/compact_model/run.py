@@ -43,7 +43,7 @@ def poke_force(gf, mesh, vertex: int, depth: float = 0.002) -> np.ndarray:
     st = init_contact(gf, mesh, backend="numpy")
     level_vertices = mesh.vertices[: mesh.level_vertex_counts[gf.level]].astype(np.float64)
     normal = mesh.vertex_normals(gf.level)[vertex]
-    centre = level_vertices[vertex] + (st.radius - depth) * normal
+    centre = level_vertices[vertex] + (st.model.radius - depth) * normal
     for _ in range(12):                         # let the active set settle
         force = step_contact(st, centre).copy()
     return force

@@ -24,13 +24,13 @@ class RefactorSolver:
 
     def step(self, q, max_changes: int = 8) -> np.ndarray:
         st = self.st
-        D = st.X - q
+        D = st.model.positions - q
         r2 = np.einsum("ij,ij->i", D, D)
-        b = np.einsum("ij,ij->i", D, st.N)
-        disc = b * b - r2 + st.radius ** 2
+        b = np.einsum("ij,ij->i", D, st.model.normals)
+        disc = b * b - r2 + st.model.radius ** 2
         sq = np.sqrt(np.maximum(disc, 0.0))
         tlo, thi = -b - sq, sq - b
-        eps = 1e-9 * st.radius
+        eps = 1e-9 * st.model.radius
         S = self.S
         for _ in range(max_changes):
             if S:
@@ -40,28 +40,28 @@ class RefactorSolver:
                     S[k] = S[-1]
                     S.pop()
                     continue
-                lam = np.linalg.solve(st.Cn[np.ix_(idx, idx)], tlo[idx])
+                lam = np.linalg.solve(st.model.compliance[np.ix_(idx, idx)], tlo[idx])
                 k = int(np.argmax(lam))
                 if lam[k] > 0.0:
                     S[k] = S[-1]
                     S.pop()
                     continue
-                z = st.Cn[:, idx] @ lam
+                z = st.model.compliance[:, idx] @ lam
             else:
-                z = np.zeros(len(st.X))
+                z = np.zeros(len(st.model.positions))
             pen = z - tlo
             pen[(disc <= 0.0) | (z >= thi)] = 0.0
             if S:
                 pen[idx] = 0.0
             i = int(np.argmax(pen))
-            if pen[i] <= eps or len(S) >= st.smax:
+            if pen[i] <= eps or len(S) >= st.model.max_contacts:
                 break
             S.append(i)
         if not S:
             return np.zeros(3)
         idx = np.asarray(S)
-        self.lam = np.linalg.solve(st.Cn[np.ix_(idx, idx)], tlo[idx])
-        return -((st.A[idx] * self.lam) @ st.N[idx])
+        self.lam = np.linalg.solve(st.model.compliance[np.ix_(idx, idx)], tlo[idx])
+        return -((st.model.areas[idx] * self.lam) @ st.model.normals[idx])
 
 
 class FemContact:

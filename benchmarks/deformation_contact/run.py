@@ -40,9 +40,10 @@ if "--contact-file" in sys.argv:            # time another version of contact.py
     _mod = importlib.util.module_from_spec(_spec)
     sys.modules[_spec.name] = _mod
     _spec.loader.exec_module(_mod)
-    init_contact, step_contact = _mod.init_contact, _mod.step_contact
+    # a contact.py with the state split of physcan.realtime (model / live / scratch) and clear_contact
+    init_contact, step_contact, clear_contact = _mod.init_contact, _mod.step_contact, _mod.clear_contact
 else:
-    from physcan.deformation.contact import init_contact, step_contact  # noqa: E402
+    from physcan.deformation.contact import clear_contact, init_contact, step_contact  # noqa: E402
 
 TARGETS = (1, 2, 4, 8, 16, 32, 64)
 NS = 1e-9
@@ -55,10 +56,8 @@ def _pct(t):
 
 def reset(st, radius):
     """Nothing in contact, a new probe radius (m): reuse one state's model arrays."""
-    st.radius = float(radius)
-    st.s = 0
-    st.in_S[:] = False
-    st.saturated = False
+    st.model.radius = float(radius)
+    clear_contact(st)
     return st
 
 
@@ -69,7 +68,7 @@ def _median_s(st, path, radius, depth):
     s = np.empty(len(P))
     for t in range(len(P)):
         step_contact(st, P[t], displacement=False)
-        s[t] = st.s
+        s[t] = st.live.n_active
     return float(np.median(s))
 
 
@@ -95,7 +94,7 @@ def init_state(gf, mesh, backend):
         st = init_contact(gf, mesh, max_contacts=160, backend=backend)
     except TypeError:                       # an older contact.py (--contact-file): numpy only
         return None if backend == "c" else init_contact(gf, mesh, max_contacts=160)
-    return st if st.backend == backend else None
+    return st if st.model.backend == backend else None
 
 
 def time_case(st, path, radius, depth, fem=None, fem_steps=0, stc=None):
@@ -117,16 +116,16 @@ def time_case(st, path, radius, depth, fem=None, fem_steps=0, stc=None):
             a = clock()
             step_contact(st, P[t], displacement=False)
             t_inc[t] = clock() - a
-            F[t] = st.force
-            sizes[t] = st.s
+            F[t] = st.live.force
+            sizes[t] = st.live.n_active
         if stc is not None:
             reset(stc, radius)
             for t in range(T):
                 a = clock()
                 step_contact(stc, P[t], displacement=False)
                 t_c[t] = clock() - a
-                dFc = max(dFc, float(np.abs(stc.force - F[t]).max()))
-                same_S &= stc.s == sizes[t]
+                dFc = max(dFc, float(np.abs(stc.live.force - F[t]).max()))
+                same_S &= stc.live.n_active == sizes[t]
         for t in range(T):
             a = clock()
             f = ref.step(P[t])  # reads the model arrays of st only
@@ -138,9 +137,9 @@ def time_case(st, path, radius, depth, fem=None, fem_steps=0, stc=None):
         picks = np.linspace(0, T - 1, reps).astype(int)
         for k, t in enumerate(picks):
             step_contact(st, P[t], displacement=False)
-            s = st.s
+            s = st.live.n_active
             a = clock()
-            np.dot(st.Gu[:, :s], st.lam[:s], out=st.u)
+            np.dot(st.live.active_response[:, :s], st.live.traction[:s], out=st.live.displacement)
             t_u[k] = clock() - a
     finally:
         gc.enable()
@@ -159,15 +158,15 @@ def time_case(st, path, radius, depth, fem=None, fem_steps=0, stc=None):
         t_fem, err, fs = [], 0.0, []
         for t in picks:
             step_contact(st, P[t], displacement=False)
-            S = st.S[:st.s].copy()
-            tg = st.target[:st.s].copy()
+            S = st.live.active[:st.live.n_active].copy()
+            tg = st.scratch.target[:st.live.n_active].copy()
             if not len(S):
                 continue
             a = clock()
             f = fem.step(S, tg)
             t_fem.append(clock() - a)
             fs.append(len(S))
-            err = max(err, float(np.linalg.norm(f - st.force) / max(np.linalg.norm(st.force), 1e-30)))
+            err = max(err, float(np.linalg.norm(f - st.live.force) / max(np.linalg.norm(st.live.force), 1e-30)))
         row["fem_ms"] = [x * NS * 1e3 for x in _pct(np.array(t_fem))]
         row["fem_steps"] = len(t_fem)
         row["_fs"], row["_ft"] = np.array(fs), np.array(t_fem) * NS * 1e6

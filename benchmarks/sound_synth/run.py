@@ -207,7 +207,7 @@ def main(argv=None) -> dict:
             res["renderers"][f"physcan (block {block})"] = best_rate(
                 lambda N, a, b=block: time_physcan(N, a, block=b), big, audio_s)
         huge = [16384, 65536] if args.quick else [16384, 65536, 131072]
-        if init_synth(_bank(1), FS, backend="auto").backend == "c":
+        if init_synth(_bank(1), FS, backend="auto").model.backend == "c":
             for block in (32, 128, 512):
                 res["renderers"][f"physcan-c (block {block})"] = best_rate(
                     lambda N, a, b=block: time_physcan(N, a, block=b, backend="c"), huge, audio_s)

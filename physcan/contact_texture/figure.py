@@ -12,7 +12,7 @@ import numpy as np
 
 from physcan.atomic import atomic_path
 from physcan.contact_texture.fit import analyze_rub
-from physcan.contact_texture.render import init_texture, render_texture_path
+from physcan.contact_texture.render import init_texture, texture_block
 
 VIEW_ELEV_DEG = 15.0     # the paper's Fig. 8: the pot from the side, a little above
 VIEW_AZIM_DEG = -60.0
@@ -108,7 +108,7 @@ def figure_contact_texture(model, bundle, path) -> Path:
     st = init_texture(ct, seed=0)
     n = 1000
     ds = np.full(n, length / n)
-    sim = render_texture_path(st, np.full((n, 3), vid), np.tile([1.0, 0, 0], (n, 1)), ds)
+    sim = texture_block(st, np.full((n, 3), vid), np.tile([1.0, 0, 0], (n, 1)), ds, np.zeros(n))
     ax2.plot(np.arange(1, n + 1) * length / n * 1e3, sim, lw=1, color="C1")
     row = int(np.flatnonzero(ct.vertex_ids == vid)[0])
     ax2.set_title(f"simulated: μ={ct.mu[row]:.3f}, AR({int(ct.order[row])}), σ={ct.sigma[row]:.4f}")

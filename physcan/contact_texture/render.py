@@ -1,18 +1,20 @@
 """Real-time contact texture rendering: μ_e at a moving contact point (paper §6, "Rendering").
 
-Contract (init → state, step(state, …) → value, as in JAX-MD / scipy.signal streaming):
-``init_texture(model, seed)`` validates the model once and returns a ``TextureState``;
-``step_texture(state, face_vertex_ids, bary, distance_m)`` advances it and returns μ_e. The
+The real-time contract of ``physcan.realtime``: ``init_texture(model, seed)`` validates the
+model once and returns a ``TextureState``; ``texture_block(state, face_vertex_ids, bary,
+distance_m, out)`` writes μ_e for a block of contact samples (``step_texture`` is one sample);
+``scrape_block(state, face_vertex_ids, bary, speed, out)`` writes the scraping force at the
+audio rate from the same process; ``clear_texture(state)`` returns to the fresh state. The
 vertex models of the contact triangle are mixed with the barycentric weights in the
 reflection-coefficient domain (any convex combination of |k| < 1 is a stable filter), then
-converted to AR coefficients by the step-up recursion. The AR process runs on the spatial
-step Δ: the distance travelled over Δ says how many new values to generate, and the last two
-values are interpolated linearly to give μ̃ at the exact position; μ_e = μ + μ̃.
+converted to AR coefficients by the step-up recursion; the one AR process
+(``realtime.ArRoughness``) runs on the spatial step Δ, advanced by the distance travelled,
+and μ_e = μ + μ̃ with μ̃ interpolated at the exact position.
 
 After ``init_texture`` nothing throws: bad barycentric weights are clamped, unknown vertex ids
-use vertex row 0, negative or NaN distances count as 0 — each warned once. Noise comes from a
-pre-drawn buffer refilled from the seeded generator, so output depends only on the seed and
-the sequence of positions, never on how the calls were blocked.
+use vertex row 0, negative or NaN distances count as 0 — each warned once. Innovations are
+drawn from ``PortableRng(seed)``, so output depends only on the seed and the sequence of
+positions, never on how the calls were blocked.
 """
 from __future__ import annotations
 
@@ -22,33 +24,40 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from physcan.meshops import nearest_source
-from physcan.portable_rng import PortableRng
+from physcan.realtime import ArRoughness
 
-MAX_VALUES_PER_STEP = 4096   # a jump longer than this many Δ restarts the sequence from there
-BURN_IN = 64                 # values generated at the first contact (stationary start)
+
+@dataclass(frozen=True, eq=False)
+class TextureArrays:
+    """Read-only model arrays (float64): mu (K,), reflection (K, P), sigma (K,); row
+    (max id + 1,) vertex id → row (−1: none); step Δ m."""
+
+    mu: np.ndarray
+    reflection: np.ndarray
+    sigma: np.ndarray
+    row: np.ndarray
+    step: float
+
+
+@dataclass(eq=False)
+class TextureScratch:
+    """Per-contact work: the mixed reflection coefficients (P,), AR coefficients (P,) and the
+    step-up recursion's temporary (P,); the warnings already given."""
+
+    reflection: np.ndarray
+    ar: np.ndarray
+    tmp: np.ndarray
+    warned: set = field(default_factory=set)
 
 
 @dataclass(eq=False)
 class TextureState:
-    """Mutable renderer state. Model arrays (float64): mu (K,), refl (K, P), sigma (K,),
-    row (max id + 1,) vertex id → row; step Δ m. Process: ring (R,) past μ̃ values, head index,
-    n_gen index of the newest value, pos position in units of Δ; rng the portable generator; scratch."""
+    """model: ``TextureArrays``; live: the ``ArRoughness`` process (the replayable state);
+    scratch: ``TextureScratch``."""
 
-    mu: np.ndarray
-    refl: np.ndarray
-    sigma: np.ndarray
-    row: np.ndarray
-    step: float
-    rng: PortableRng
-    ring: np.ndarray
-    head: int = 0
-    n_gen: int = 0
-    pos: float = 0.0
-    started: bool = False
-    k: np.ndarray = field(default=None)
-    a: np.ndarray = field(default=None)
-    tmp: np.ndarray = field(default=None)
-    warned: set = field(default_factory=set)
+    model: TextureArrays
+    live: ArRoughness
+    scratch: TextureScratch
 
 
 def texture_rows(texture, mesh) -> np.ndarray:
@@ -95,19 +104,25 @@ def init_texture(model, seed: int) -> TextureState:
     row[ids] = np.arange(K)
     P = refl.shape[1]
     # PortableRng, not numpy's Generator: the TypeScript viewer draws the identical stream
-    return TextureState(mu=mu, refl=refl, sigma=sigma, row=row, step=float(model.step),
-                        rng=PortableRng(seed), ring=np.zeros(max(P, 2)), k=np.zeros(P),
-                        a=np.zeros(P), tmp=np.zeros(P))
+    return TextureState(model=TextureArrays(mu=mu, reflection=refl, sigma=sigma, row=row, step=float(model.step)),
+                        live=ArRoughness.for_order(P, seed),
+                        scratch=TextureScratch(reflection=np.zeros(P), ar=np.zeros(P), tmp=np.zeros(P)))
+
+
+def clear_texture(state: TextureState) -> None:
+    """Back to the state ``init_texture`` gave: no contact yet, the seed's first draw next."""
+    state.live.clear()
 
 
 def _warn(state, key, msg):
-    if key not in state.warned:
-        state.warned.add(key)
+    if key not in state.scratch.warned:
+        state.scratch.warned.add(key)
         warnings.warn(msg, RuntimeWarning, stacklevel=3)
 
 
 def _contact(state, face_vertex_ids, bary) -> tuple[float, float, int]:
-    """Mix the three vertex models into state.a (AR form); returns (mu, sigma, order P)."""
+    """Mix the three vertex models into state.scratch.ar (AR form); returns (mu, sigma, order P)."""
+    m, sc = state.model, state.scratch
     w0, w1, w2 = float(bary[0]), float(bary[1]), float(bary[2])
     if not (w0 >= 0 and w1 >= 0 and w2 >= 0) or not (w0 + w1 + w2 > 0):
         _warn(state, "bary", "barycentric weights outside the triangle: clamped")
@@ -120,80 +135,53 @@ def _contact(state, face_vertex_ids, bary) -> tuple[float, float, int]:
     rows = []
     for vid in (face_vertex_ids[0], face_vertex_ids[1], face_vertex_ids[2]):
         vid = int(vid)
-        r = state.row[vid] if 0 <= vid < len(state.row) else -1
+        r = m.row[vid] if 0 <= vid < len(m.row) else -1
         if r < 0:
             _warn(state, "vid", f"vertex id {vid} not in the contact texture model: using row 0")
             r = 0
         rows.append(r)
-    k, a, tmp = state.k, state.a, state.tmp
+    k, a, tmp, refl = sc.reflection, sc.ar, sc.tmp, m.reflection
     P = len(k)
     for i in range(P):
-        k[i] = (w0 * state.refl[rows[0], i] + w1 * state.refl[rows[1], i]
-                + w2 * state.refl[rows[2], i]) / tot
+        k[i] = (w0 * refl[rows[0], i] + w1 * refl[rows[1], i] + w2 * refl[rows[2], i]) / tot
     # step-up recursion into a (α form, A(z) = 1 + Σ α_i z^-i), then a_i = −α_i
-    for m in range(P):
-        km = k[m]
-        for i in range(m):
-            tmp[i] = a[i] + km * a[m - 1 - i]
-        for i in range(m):
+    for j in range(P):
+        kj = k[j]
+        for i in range(j):
+            tmp[i] = a[i] + kj * a[j - 1 - i]
+        for i in range(j):
             a[i] = tmp[i]
-        a[m] = km
+        a[j] = kj
     for i in range(P):
         a[i] = -a[i]
-    mu = (w0 * state.mu[rows[0]] + w1 * state.mu[rows[1]] + w2 * state.mu[rows[2]]) / tot
-    sg = (w0 * state.sigma[rows[0]] + w1 * state.sigma[rows[1]] + w2 * state.sigma[rows[2]]) / tot
+    mu = (w0 * m.mu[rows[0]] + w1 * m.mu[rows[1]] + w2 * m.mu[rows[2]]) / tot
+    sg = (w0 * m.sigma[rows[0]] + w1 * m.sigma[rows[1]] + w2 * m.sigma[rows[2]]) / tot
     return mu, sg, P
 
 
-def _generate(state, sigma: float, P: int, count: int) -> None:
-    """Append ``count`` AR values to the ring."""
-    ring, a = state.ring, state.a
-    R = len(ring)
-    for _ in range(count):
-        v = sigma * state.rng.normal()
-        h = state.head
-        for i in range(P):
-            v += a[i] * ring[(h - i) % R]
-        state.head = (h + 1) % R
-        ring[state.head] = v
-    state.n_gen += count
+def _steps(state, distance_m) -> float:
+    """Distance (m) → spatial steps Δ; negative or NaN counts as 0 (warned once)."""
+    d = float(distance_m)
+    if not d >= 0:
+        _warn(state, "dist", "negative or NaN distance: counted as 0")
+        d = 0.0
+    return d / state.model.step
 
 
 def step_texture(state: TextureState, face_vertex_ids, bary, distance_m: float) -> float:
     """Advance by ``distance_m`` (m, ≥ 0) along the surface at the contact point given by
     ``face_vertex_ids`` (3,) and ``bary`` (3,); return μ_e (dimensionless, ≥ 0)."""
     mu, sigma, P = _contact(state, face_vertex_ids, bary)
-    if not state.started:
-        _generate(state, sigma, P, BURN_IN)
-        state.n_gen = 1
-        state.started = True
-    d = float(distance_m)
-    if not d >= 0:   # NaN or negative
-        _warn(state, "dist", "negative or NaN distance: counted as 0")
-        d = 0.0
-    state.pos += d / state.step
-    need = int(np.floor(state.pos)) + 1 - state.n_gen
-    if need > MAX_VALUES_PER_STEP:
-        state.n_gen += need - MAX_VALUES_PER_STEP
-        need = MAX_VALUES_PER_STEP
-    if need > 0:
-        _generate(state, sigma, P, need)
-    frac = state.pos - np.floor(state.pos)
-    R = len(state.ring)
-    last, prev = state.ring[state.head], state.ring[(state.head - 1) % R]
-    mu_e = mu + (1.0 - frac) * prev + frac * last
+    mu_e = mu + state.live.advance(state.scratch.ar, P, sigma, _steps(state, distance_m))
     return mu_e if mu_e > 0.0 else 0.0
 
 
-def render_texture_path(state: TextureState, face_vertex_ids, bary, distance_m, out=None) -> np.ndarray:
-    """Block form of ``step_texture`` over T contact samples: face_vertex_ids (T, 3),
-    bary (T, 3), distance_m (T,) m → μ_e (T,). Equal to T single steps."""
-    fv = np.asarray(face_vertex_ids)
-    b = np.asarray(bary, dtype=np.float64)
-    d = np.asarray(distance_m, dtype=np.float64).ravel()
-    out = np.empty(len(d)) if out is None else out
-    for t in range(len(d)):
-        out[t] = step_texture(state, fv[t], b[t], d[t])
+def texture_block(state: TextureState, face_vertex_ids, bary, distance_m, out: np.ndarray) -> np.ndarray:
+    """μ_e for T contact samples into ``out`` (T,) (overwritten; returned): face_vertex_ids
+    (T, 3), bary (T, 3), distance_m (T,) m travelled before each sample. Equal to T calls of
+    ``step_texture``, however the samples are blocked."""
+    for t in range(len(out)):
+        out[t] = step_texture(state, face_vertex_ids[t], bary[t], distance_m[t])
     return out
 
 
@@ -216,41 +204,17 @@ def friction_force(mu_e: float, normal_force_vec, velocity, out=None) -> np.ndar
     return out
 
 
-def scrape_excitation(state: TextureState, face_vertex_ids, bary, speed, n_samples: int, *,
-                      sample_rate: float = 44100.0, normal_force: float = 1.0) -> np.ndarray:
-    """Tangential force fluctuation (n_samples,) N for the scraping sound (paper §7):
-    f(t) = |f_n| (μ_e(t) − μ) at the audio rate, the contact fixed for the block, ``speed``
-    m/s scalar or (n_samples,). Advances ``state`` exactly as n_samples steps of
-    ``step_texture`` with distance speed / sample_rate would."""
-    n = int(n_samples)
-    sp_ = np.broadcast_to(np.asarray(speed, dtype=np.float64), (n,))
-    d = np.where(sp_ >= 0, sp_, 0.0) / sample_rate
+def scrape_block(state: TextureState, face_vertex_ids, bary, speed, out: np.ndarray, *,
+                 sample_rate: float = 44100.0, normal_force: float = 1.0) -> np.ndarray:
+    """Tangential force fluctuation for the scraping sound (paper §7) into ``out`` (B,) N
+    (overwritten; returned): f(t) = |f_n| (μ_e(t) − μ) at the audio rate, the contact
+    (``face_vertex_ids`` (3,), ``bary`` (3,)) fixed for the block, ``speed`` (B,) m/s. Advances
+    the one roughness process exactly as B calls of ``step_texture`` with distance
+    speed / sample_rate would."""
     mu, sigma, P = _contact(state, face_vertex_ids, bary)
-    if not state.started:
-        _generate(state, sigma, P, BURN_IN)
-        state.n_gen = 1
-        state.started = True
-    cum = np.cumsum(np.concatenate([[state.pos], d / state.step]))[1:]
-    out = np.empty(n)
-    R = len(state.ring)
-    vals = np.empty(2)
-    start = 0
-    while start < n:   # chunks so the AR values needed fit in one array
-        j = np.floor(cum[start:]).astype(np.int64)
-        lim = np.searchsorted(j, state.n_gen - 1 + MAX_VALUES_PER_STEP, side="left")
-        stop = start + max(int(lim), 1)
-        jj = j[: stop - start]
-        base = state.n_gen - 1
-        total = int(jj[-1]) + 1 - state.n_gen
-        vals = np.empty(2 + max(total, 0))
-        vals[0], vals[1] = state.ring[(state.head - 1) % R], state.ring[state.head]
-        for i in range(max(total, 0)):
-            _generate(state, sigma, P, 1)
-            vals[2 + i] = state.ring[state.head]
-        c = cum[start:stop]
-        frac = c - np.floor(c)
-        mu_e = mu + (1.0 - frac) * vals[jj - base] + frac * vals[jj - base + 1]
-        out[start:stop] = normal_force * (np.maximum(mu_e, 0.0) - mu)
-        state.pos = float(c[-1])
-        start = stop
+    ar, live, step = state.scratch.ar, state.live, state.model.step
+    for t in range(len(out)):
+        v = float(speed[t])
+        mu_e = mu + live.advance(ar, P, sigma, (v if v >= 0 else 0.0) / sample_rate / step)
+        out[t] = normal_force * ((mu_e if mu_e > 0.0 else 0.0) - mu)
     return out

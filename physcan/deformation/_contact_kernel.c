@@ -1,5 +1,5 @@
 /* Capacitance-matrix contact force step (James & Pai 1999, 2001), the compiled twin of
- * contact.py's step_contact / _add / _remove: the same operations in the same order on the
+ * contact.py's step_contact / capacitance.py's add_contact / remove_contact: the same operations in the same order on the
  * same preallocated arrays (contact.ContactState), so the numpy path is its reference.
  *
  * Probe test of all n vertices (b = (X_i - q).n_i, disc = b^2 - |X_i - q|^2 + R^2, the normal
@@ -19,6 +19,13 @@
  * The active columns are read in place (Cn[:, S_k], CnR[:, S_k], W[:, S_k]) — the numpy
  * path's contiguous copies Gn, GnR, Gu (O(n) per change, the cost of a change at 5,000
  * vertices) are neither read nor kept up to date here.
+ *
+ * Names: ctx_t keeps the short names of the maths; kernel.py's _PTRS maps each to its field of
+ * contact.ContactState (model / live / scratch): X0 centroid, P5 probe_test, A areas, N normals,
+ * Cn compliance, CnR compliance_rows, W response; S active, in_S in_active, Cinv inverse,
+ * lam traction, u displacement, Gn / GnR / Gu active_compliance / _rows / active_response,
+ * NAS active_force (-A_i n_i per slot); tlo / thi line_near / line_far, z normal_move,
+ * pen penetration, row gathered, cand candidates.
  *
  * Layouts (numpy): X0 (3); P5 (2n, 5) C-order; Cn, CnR (n, n) F-order; W (3n, n) F-order;
  * Gn, GnR (n, smax) F-order; Gu (3n, smax) F-order; Cinv (smax, smax) C-order; N (n, 3) and

@@ -17,56 +17,59 @@ def add_contact(st, i: int) -> None:
     C' = [[C, b], [cᵀ, d]], w = C⁻¹ b, yᵀ = cᵀ C⁻¹, σ = d − cᵀ w,
     C'⁻¹ = [[C⁻¹ + w yᵀ/σ, −w/σ], [−yᵀ/σ, 1/σ]].
     """
-    s = st.s
-    if s >= st.smax:
-        st.saturated = True
+    m, lv, sc = st.model, st.live, st.scratch
+    s = lv.n_active
+    if s >= m.max_contacts:
+        lv.saturated = True
         return
-    w, y = st.w[:s], st.y[:s]
+    Ci = lv.inverse
+    w, y = sc.w[:s], sc.y[:s]
     if s:
-        bcol = st.GnR[i, :s]                      # C[S_k, i]
-        crow = st.Gn[i, :s]                       # C[i, S_k]
-        np.dot(st.Cinv[:s, :s], bcol, out=w)
-        np.dot(crow, st.Cinv[:s, :s], out=y)
-        sch = st.Cn[i, i] - float(np.dot(crow, w))
+        bcol = lv.active_compliance_rows[i, :s]   # C[S_k, i]
+        crow = lv.active_compliance[i, :s]        # C[i, S_k]
+        np.dot(Ci[:s, :s], bcol, out=w)
+        np.dot(crow, Ci[:s, :s], out=y)
+        sch = m.compliance[i, i] - float(np.dot(crow, w))
     else:
-        sch = st.Cn[i, i]
+        sch = m.compliance[i, i]
     if not sch > 0:
         return                                    # dependent constraint: skip, never throw
     if s:
-        o = st.outer[:s, :s]
+        o = sc.outer[:s, :s]
         np.outer(w, y, out=o)
         o /= sch
-        st.Cinv[:s, :s] += o
-        np.multiply(w, -1.0 / sch, out=st.Cinv[:s, s])
-        np.multiply(y, -1.0 / sch, out=st.Cinv[s, :s])
-    st.Cinv[s, s] = 1.0 / sch
-    st.S[s] = i
-    st.Gn[:, s] = st.Cn[:, i]
-    st.GnR[:, s] = st.CnR[:, i]
-    st.Gu[:, s] = st.W[:, i]
-    np.multiply(st.N[i], -st.A[i], out=st.NAS[s])
-    st.in_S[i] = True
-    st.s = s + 1
+        Ci[:s, :s] += o
+        np.multiply(w, -1.0 / sch, out=Ci[:s, s])
+        np.multiply(y, -1.0 / sch, out=Ci[s, :s])
+    Ci[s, s] = 1.0 / sch
+    lv.active[s] = i
+    lv.active_compliance[:, s] = m.compliance[:, i]
+    lv.active_compliance_rows[:, s] = m.compliance_rows[:, i]
+    lv.active_response[:, s] = m.response[:, i]
+    np.multiply(m.normals[i], -m.areas[i], out=lv.active_force[s])
+    lv.in_active[i] = True
+    lv.n_active = s + 1
 
 
 def remove_contact(st, k: int) -> None:
     """Drop the k-th active vertex: C⁻¹ ← C⁻¹ − e fᵀ / g with e, f, g the k-th column, row
     and diagonal of C⁻¹ (this zeroes row and column k), then move the last slot into k."""
-    last = st.s - 1
-    s = st.s
-    g = st.Cinv[k, k]
+    lv, sc = st.live, st.scratch
+    s = lv.n_active
+    last = s - 1
+    Ci = lv.inverse
+    g = Ci[k, k]
     if last:
-        o = st.outer[:s, :s]
-        np.outer(st.Cinv[:s, k], st.Cinv[k, :s], out=o)
+        o = sc.outer[:s, :s]
+        np.outer(Ci[:s, k], Ci[k, :s], out=o)
         o /= g
-        st.Cinv[:s, :s] -= o
-    st.in_S[st.S[k]] = False
+        Ci[:s, :s] -= o
+    lv.in_active[lv.active[k]] = False
     if k != last:
-        st.S[k] = st.S[last]
-        st.Cinv[k, :s] = st.Cinv[last, :s]
-        st.Cinv[:s, k] = st.Cinv[:s, last]
-        st.Gn[:, k] = st.Gn[:, last]
-        st.GnR[:, k] = st.GnR[:, last]
-        st.Gu[:, k] = st.Gu[:, last]
-        st.NAS[k] = st.NAS[last]
-    st.s = last
+        lv.active[k] = lv.active[last]
+        Ci[k, :s] = Ci[last, :s]
+        Ci[:s, k] = Ci[:s, last]
+        for a in (lv.active_compliance, lv.active_compliance_rows, lv.active_response):
+            a[:, k] = a[:, last]
+        lv.active_force[k] = lv.active_force[last]
+    lv.n_active = last

@@ -9,8 +9,9 @@ C λ = t, C_ij = n_iᵀ U_ij n_j, and every displacement is u = U_:S (n λ)_S. S
 vertex at a time, with the inverse of C grown by a bordered (Sherman–Morrison–Woodbury,
 ``capacitance.py``) update and shrunk by the matching downdate, O(|S|²) each, never refactored.
 
-State/step contract (JAX-MD style): ``init_contact`` → ``ContactState``; ``step_contact``
-mutates the state's preallocated buffers only, allocates no arrays and never raises. The
+The contract of ``physcan.realtime``: ``init_contact`` → ``ContactState``; ``contact_block``
+(and its one-step form ``step_contact``) mutates the state's preallocated buffers only,
+allocates no arrays and never raises; ``clear_contact`` lifts the probe off. The
 force (N) is the reaction on the probe, −Σ A_i λ_i n_i. Pin BLAS to one thread around step
 loops (FIELD-NOTES: two threads made the product 10× slower): ``run_haptic`` does.
 Limits: linear elastostatics, valid for displacements under ~15 % of the diameter (§5).
@@ -32,63 +33,91 @@ BACKENDS = ("auto", "c", "numpy")
 
 
 @dataclass(eq=False)
-class ContactState:
-    """Model (read-only): X (n, 3) m, N (n, 3) outward unit normals, A (n,) m², Cn (n, n) m/Pa
-    normal compliance (F-order), W (3n, n) m/Pa responses to unit normal traction (F-order),
-    radius m, smax, P5 (2n, 5) the geometry of the probe test as one matrix (see
-    ``step_contact``), X0 (3,) m the centroid it is taken about. Dynamic: S (smax,) int64 active ids (first ``s``), Cinv (smax, smax),
-    lam (smax,) Pa, target (smax,) m, force (3,) N, u (3n,) m, plus scratch buffers."""
+class ContactArrays:
+    """Read-only model arrays, float64. positions (n, 3) m and normals (n, 3) outward unit
+    normals of the free vertices; areas (n,) m²; compliance (n, n) m/Pa, C_ij = n_iᵀ U_ij n_j
+    (F-order) and compliance_rows its transpose (F-order: row i contiguous); response (3n, n)
+    m/Pa, U_:j n_j, the displacement per unit normal traction (F-order); radius m the probe
+    sphere; max_contacts the largest |S|; centroid (3,) m and probe_test (2n, 5) the probe
+    geometry as one matrix about it (``_probe_test_matrix``); backend "numpy" or "c" and the
+    loaded kernel. (``radius`` may be changed between runs: it is read per step.)"""
 
-    X: np.ndarray
-    N: np.ndarray
-    A: np.ndarray
-    Cn: np.ndarray
-    CnR: np.ndarray
-    W: np.ndarray
+    positions: np.ndarray
+    normals: np.ndarray
+    areas: np.ndarray
+    compliance: np.ndarray
+    compliance_rows: np.ndarray
+    response: np.ndarray
     radius: float
-    smax: int
-    S: np.ndarray
-    s: int
-    Cinv: np.ndarray
-    lam: np.ndarray
-    target: np.ndarray
+    max_contacts: int
+    centroid: np.ndarray
+    probe_test: np.ndarray
+    backend: str = "numpy"
+    kernel: object = None
+
+
+@dataclass(eq=False)
+class ContactLive:
+    """The replayable state. active (max_contacts,) int64 free-vertex ids in contact (the
+    first ``n_active``), in_active (n,) bool; inverse (max_contacts, max_contacts) C_SS⁻¹,
+    grown and shrunk with S; traction (max_contacts,) λ Pa; force (3,) N on the probe;
+    displacement (3n,) m; saturated (S reached max_contacts). Kept in step with S (derivable
+    from it): active_compliance (n, smax) Cn[:, S], active_compliance_rows (n, smax)
+    Cnᵀ[:, S], active_response (3n, smax) W[:, S] (F-order; the numpy step's contiguous
+    copies, the C step reads the columns in place), active_force (smax, 3) −A_i n_i."""
+
+    active: np.ndarray
+    in_active: np.ndarray
+    inverse: np.ndarray
+    traction: np.ndarray
     force: np.ndarray
-    u: np.ndarray
-    Gn: np.ndarray                  # Gn, GnR, Gu: contiguous copies of the active columns of
-    GnR: np.ndarray                 # Cn, CnR, W for the numpy path; the C step reads those
-    Gu: np.ndarray                  # columns in place and leaves these untouched
-    Xc: np.ndarray
-    Nc: np.ndarray
-    D: np.ndarray
-    tmp: np.ndarray
-    r2: np.ndarray
-    b: np.ndarray
+    displacement: np.ndarray
+    active_compliance: np.ndarray
+    active_compliance_rows: np.ndarray
+    active_response: np.ndarray
+    active_force: np.ndarray
+    n_active: int = 0
+    saturated: bool = False
+
+
+@dataclass(eq=False)
+class ContactScratch:
+    """Work buffers: target (smax,) m t_S; probe (5,) [q − centroid, 1, R² − |q − centroid|²];
+    geometry (2n,) probe_test @ probe; disc, root, line_near, line_far (n,) the normal lines'
+    discriminant, its root and the interval [tlo, thi] where they meet the sphere; normal_move
+    (n,) z = C λ; penetration (n,); excluded (n,) bool; gathered, w, y (smax,); outer (smax,
+    smax); candidates (n,) int64 (the C step); kernel_view and probe_xyz (3,) the C step's
+    view of these arrays (``kernel.py``) and its addresses."""
+
+    target: np.ndarray
+    probe: np.ndarray
+    geometry: np.ndarray
     disc: np.ndarray
-    tlo: np.ndarray
-    thi: np.ndarray
-    z: np.ndarray
-    pen: np.ndarray
+    root: np.ndarray
+    line_near: np.ndarray
+    line_far: np.ndarray
+    normal_move: np.ndarray
+    penetration: np.ndarray
+    excluded: np.ndarray
+    gathered: np.ndarray
     w: np.ndarray
     y: np.ndarray
     outer: np.ndarray
-    in_S: np.ndarray
-    mask: np.ndarray
-    col_n: np.ndarray
-    col_3n: np.ndarray
-    row: np.ndarray
-    P5: np.ndarray
-    q5: np.ndarray
-    g: np.ndarray
-    X0: np.ndarray
-    NAS: np.ndarray
-    cand: np.ndarray                # (n,) int64 scratch: the C step's candidate vertices
-    saturated: bool = False
-    backend: str = "numpy"          # "c": step_contact runs kernel.py's compiled step
-    kern: object = None
-    ctx: object = None              # the kernel's view of the arrays above (keeps them alive)
-    ctx_addr: int = 0
-    probe: np.ndarray | None = None
-    probe_addr: int = 0
+    candidates: np.ndarray
+    kernel_view: object = None
+    kernel_view_addr: int = 0
+    probe_xyz: np.ndarray | None = None
+    probe_xyz_addr: int = 0
+
+
+@dataclass(eq=False)
+class ContactState:
+    """A contact renderer (``physcan.realtime``): model ``ContactArrays``, live
+    ``ContactLive``, scratch ``ContactScratch``."""
+
+    model: ContactArrays
+    live: ContactLive
+    scratch: ContactScratch
 
 
 def init_contact(gf: GreensFunction, mesh: MultiresMesh, *, radius: float | None = None,
@@ -137,27 +166,40 @@ def init_contact(gf: GreensFunction, mesh: MultiresMesh, *, radius: float | None
     if backend == "c" and kern is None:
         raise ValueError('backend="c": the compiled contact kernel is unavailable (see the warning '
                          'or PHYSCAN_NO_KERNEL); use backend="auto" or "numpy"')
-    st = ContactState(X=X, N=N, A=np.ascontiguousarray(gf.vertex_areas, dtype=np.float64), Cn=Cn,
-                      CnR=np.asfortranarray(Cn.T), W=W,
-                      radius=float(radius), smax=smax, S=np.zeros(smax, dtype=np.int64), s=0,
-                      Cinv=z(smax, smax), lam=z(smax), target=z(smax), force=z(3), u=z(3 * n),
-                      Gn=np.zeros((n, smax), order="F"), GnR=np.zeros((n, smax), order="F"), Gu=np.zeros((3 * n, smax), order="F"),
-                      Xc=np.ascontiguousarray(X.T), Nc=np.ascontiguousarray(N.T),
-                      D=z(3, n), tmp=z(n), r2=z(n), b=z(n), disc=z(n), tlo=z(n), thi=z(n),
-                      z=z(n), pen=z(n), w=z(smax), y=z(smax), outer=z(smax, smax),
-                      in_S=np.zeros(n, dtype=bool), mask=np.zeros(n, dtype=bool),
-                      col_n=z(n), col_3n=z(3 * n), row=z(smax),
-                      P5=_probe_test_matrix(X - X0, N), q5=z(5), g=z(2 * n), X0=X0, NAS=z(smax, 3),
-                      cand=np.zeros(n, dtype=np.int64))
+    model = ContactArrays(positions=X, normals=N, areas=np.ascontiguousarray(gf.vertex_areas, dtype=np.float64),
+                          compliance=Cn, compliance_rows=np.asfortranarray(Cn.T), response=W,
+                          radius=float(radius), max_contacts=smax, centroid=X0,
+                          probe_test=_probe_test_matrix(X - X0, N),
+                          backend="c" if kern is not None else "numpy", kernel=kern)
+    live = ContactLive(active=np.zeros(smax, dtype=np.int64), in_active=np.zeros(n, dtype=bool),
+                       inverse=z(smax, smax), traction=z(smax), force=z(3), displacement=z(3 * n),
+                       active_compliance=np.zeros((n, smax), order="F"),
+                       active_compliance_rows=np.zeros((n, smax), order="F"),
+                       active_response=np.zeros((3 * n, smax), order="F"), active_force=z(smax, 3))
+    scratch = ContactScratch(target=z(smax), probe=z(5), geometry=z(2 * n), disc=z(n), root=z(n),
+                             line_near=z(n), line_far=z(n), normal_move=z(n), penetration=z(n),
+                             excluded=np.zeros(n, dtype=bool), gathered=z(smax), w=z(smax), y=z(smax),
+                             outer=z(smax, smax), candidates=np.zeros(n, dtype=np.int64))
+    st = ContactState(model=model, live=live, scratch=scratch)
     if kern is not None:
-        st.ctx, st.probe = kernel_context(st)
-        st.backend, st.kern = "c", kern
-        st.ctx_addr, st.probe_addr = ctypes.addressof(st.ctx), st.probe.ctypes.data
+        scratch.kernel_view, scratch.probe_xyz = kernel_context(st)
+        scratch.kernel_view_addr = ctypes.addressof(scratch.kernel_view)
+        scratch.probe_xyz_addr = scratch.probe_xyz.ctypes.data
     return st
 
 
+def clear_contact(st: ContactState) -> None:
+    """Back to the state ``init_contact`` gave: nothing in contact, zero force and
+    displacement (fills the live arrays; allocates nothing)."""
+    lv = st.live
+    for a in (lv.active, lv.in_active, lv.inverse, lv.traction, lv.force, lv.displacement, lv.active_compliance,
+              lv.active_compliance_rows, lv.active_response, lv.active_force):
+        a.fill(0)
+    lv.n_active, lv.saturated = 0, False
+
+
 def _probe_test_matrix(Xr: np.ndarray, N: np.ndarray) -> np.ndarray:
-    """P5 (2n, 5) with P5 @ [q, 1, R² − |q|²] = [R² − |X_i − q|², −(X_i − q)·n_i] (q, X_i
+    """probe_test (2n, 5) with probe_test @ [q, 1, R² − |q|²] = [R² − |X_i − q|², −(X_i − q)·n_i] (q, X_i
     about the centroid, which keeps the cancellation in |X_i − q|² small): the whole
     probe-geometry test in one matrix-vector product."""
     n = len(Xr)
@@ -172,56 +214,60 @@ def _probe_test_matrix(Xr: np.ndarray, N: np.ndarray) -> np.ndarray:
 
 def step_contact(st: ContactState, probe_position, *, displacement: bool = True,
                  max_changes: int = 8) -> np.ndarray:
-    """One haptic step: probe centre (3,) m → force (3,) N on the probe (``st.force``).
+    """One haptic step: probe centre (3,) m → force (3,) N on the probe (``st.live.force``).
 
     Updates the active set by at most ``max_changes`` single-vertex changes, solves
     C λ = t with the maintained inverse, and (if ``displacement``) writes u = U_:S p_S into
-    ``st.u`` (3n,) m. Allocation-free; never raises (a full S sets ``st.saturated``).
+    ``st.live.displacement`` (3n,) m. Allocation-free; never raises (a full S sets
+    ``st.live.saturated``).
 
     Vertex i's normal line X_i + t n_i meets the sphere for t in [tlo, thi] when
     disc = b² − |X_i − q|² + R² > 0, b = (X_i − q)·n_i; it penetrates once its normal
     displacement z_i = (C λ)_i passes tlo (and not thi). The Python call count per step is
-    what costs at small |S|, so the geometry is one product with ``st.P5`` and the tests
-    are a handful of whole-array operations. With ``st.backend == "c"`` the whole step runs
-    in ``_contact_kernel.c`` (scratch ``st.mask``, ``st.g``, ``st.q5`` and the column copies
-    ``st.Gn``, ``st.GnR``, ``st.Gu`` then stay unused).
+    what costs at small |S|, so the geometry is one product with ``probe_test`` and the tests
+    are a handful of whole-array operations. With the "c" backend the whole step runs in
+    ``_contact_kernel.c`` (it reads the active columns in place, so the live copies
+    ``active_compliance``, ``active_compliance_rows``, ``active_response`` stay unused).
     """
-    if st.backend == "c":
+    m, lv, sc = st.model, st.live, st.scratch
+    if m.kernel is not None:
         return kernel_step(st, probe_position, displacement, max_changes)
-    q5, g, n = st.q5, st.g, len(st.tmp)
-    np.subtract(probe_position, st.X0, out=q5[:3])
+    q5, g, n = sc.probe, sc.geometry, len(sc.disc)
+    np.subtract(probe_position, m.centroid, out=q5[:3])
     q5[3] = 1.0
-    q5[4] = st.radius * st.radius - float(np.dot(q5[:3], q5[:3]))
-    np.dot(st.P5, q5, out=g)
+    q5[4] = m.radius * m.radius - float(np.dot(q5[:3], q5[:3]))
+    np.dot(m.probe_test, q5, out=g)
     e, mb = g[:n], g[n:]                     # R² − |X − q|², −b
-    disc, sq, tlo, thi, z, pen, mask = st.disc, st.tmp, st.tlo, st.thi, st.z, st.pen, st.mask
+    disc, sq, tlo, thi, z, pen, mask = (sc.disc, sc.root, sc.line_near, sc.line_far, sc.normal_move,
+                                        sc.penetration, sc.excluded)
+    S, Cinv, lam_all, target, Gn = lv.active, lv.inverse, lv.traction, sc.target, lv.active_compliance
     np.multiply(mb, mb, out=disc)
     disc += e
     np.maximum(disc, 0.0, out=sq)
     np.sqrt(sq, out=sq)
     np.subtract(mb, sq, out=tlo)
     np.add(mb, sq, out=thi)
-    eps = 1e-9 * st.radius
+    eps = 1e-9 * m.radius
     fresh = False                           # λ solved for the current S
     for _ in range(max_changes):
-        s = st.s
+        s = lv.n_active
         if s:
-            lam = st.lam[:s]
-            np.take(disc, st.S[:s], out=st.row[:s], mode="clip")
-            k = int(st.row[:s].argmin())
-            if st.row[k] <= 0.0:              # its normal line misses the sphere: released
+            lam = lam_all[:s]
+            np.take(disc, S[:s], out=sc.gathered[:s], mode="clip")
+            k = int(sc.gathered[:s].argmin())
+            if sc.gathered[k] <= 0.0:         # its normal line misses the sphere: released
                 remove_contact(st, k)
                 fresh = False
                 continue
-            np.take(tlo, st.S[:s], out=st.target[:s], mode="clip")
-            np.dot(st.Cinv[:s, :s], st.target[:s], out=lam)
+            np.take(tlo, S[:s], out=target[:s], mode="clip")
+            np.dot(Cinv[:s, :s], target[:s], out=lam)
             fresh = True
             k = int(lam.argmax())
             if lam[k] > 0.0:
                 remove_contact(st, k)
                 fresh = False
                 continue
-            np.dot(st.Gn[:, :s], lam, out=z)
+            np.dot(Gn[:, :s], lam, out=z)
             np.subtract(z, tlo, out=pen)
             np.greater_equal(z, thi, out=mask)
         else:
@@ -231,36 +277,50 @@ def step_contact(st: ContactState, probe_position, *, displacement: bool = True,
         # disc ≤ 0 (sq = 0) pen is ≤ 0 already, below eps
         np.copyto(pen, 0.0, where=mask)
         if s:
-            np.put(pen, st.S[:s], 0.0, mode="clip")
+            np.put(pen, S[:s], 0.0, mode="clip")
         i = int(pen.argmax())
-        if pen[i] <= eps or st.saturated:
+        if pen[i] <= eps or lv.saturated:
             break
         add_contact(st, i)
         fresh = False
-    s = st.s
+    s = lv.n_active
     if s:
         if not fresh:
-            np.take(tlo, st.S[:s], out=st.target[:s], mode="clip")
-            np.dot(st.Cinv[:s, :s], st.target[:s], out=st.lam[:s])
-        np.dot(st.lam[:s], st.NAS[:s], out=st.force)
+            np.take(tlo, S[:s], out=target[:s], mode="clip")
+            np.dot(Cinv[:s, :s], target[:s], out=lam_all[:s])
+        np.dot(lam_all[:s], lv.active_force[:s], out=lv.force)
     else:
-        st.force[:] = 0.0
+        lv.force[:] = 0.0
     if displacement:
         if s:
-            np.dot(st.Gu[:, :s], st.lam[:s], out=st.u)
+            np.dot(lv.active_response[:, :s], lam_all[:s], out=lv.displacement)
         else:
-            st.u[:] = 0.0
-    return st.force
+            lv.displacement[:] = 0.0
+    return lv.force
+
+
+def contact_block(st: ContactState, probe_positions, out: np.ndarray, *, displacement: bool = True,
+                  max_changes: int = 8) -> np.ndarray:
+    """Forces (B, 3) N on the probe into ``out`` (overwritten; returned) along probe centres
+    ``probe_positions`` (B, 3) m; with ``displacement`` the global displacement
+    ``st.live.displacement`` is refreshed once, at the block's last step (the display rate).
+    Equal to B calls of ``step_contact``, however the steps are blocked."""
+    B = len(out)
+    for t in range(B):
+        out[t] = step_contact(st, probe_positions[t], displacement=displacement and t == B - 1,
+                              max_changes=max_changes)
+    return out
 
 
 def run_haptic(st: ContactState, positions: np.ndarray, *, displacement_every: int = 16) -> np.ndarray:
     """Forces (T, 3) N along a probe path (T, 3) m, BLAS pinned to one thread; the global
-    displacement ``st.u`` is refreshed every ``displacement_every`` steps (display rate)."""
+    displacement ``st.live.displacement`` is refreshed every ``displacement_every`` steps
+    (display rate, at the last step of each ``contact_block``)."""
     P = np.asarray(positions, dtype=np.float64).reshape(-1, 3)
     out = np.zeros((len(P), 3))
     with threadpool_limits(limits=1, user_api="blas"):
-        for t in range(len(P)):
-            out[t] = step_contact(st, P[t], displacement=(t % displacement_every == 0))
+        for s in range(0, len(P), displacement_every):
+            contact_block(st, P[s:s + displacement_every], out[s:s + displacement_every])
     return out
 
 

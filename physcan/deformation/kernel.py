@@ -18,14 +18,24 @@ from ..ckernel import load_compiled
 
 _SRC = Path(__file__).with_name("_contact_kernel.c")
 _cache: dict = {}
-_PTRS = ("X0", "P5", "A", "N", "Cn", "CnR", "W", "S", "in_S", "Cinv", "lam", "target", "force", "u",
-         "Gn", "GnR", "Gu", "NAS", "disc", "tlo", "thi", "z", "pen", "w", "y", "row", "cand")
+#: The C struct's pointers (``ctx_t`` of ``_contact_kernel.c``, in its order) and where each
+#: lives in a ContactState: part and field.
+_PTRS = (("X0", "model", "centroid"), ("P5", "model", "probe_test"), ("A", "model", "areas"),
+         ("N", "model", "normals"), ("Cn", "model", "compliance"), ("CnR", "model", "compliance_rows"),
+         ("W", "model", "response"), ("S", "live", "active"), ("in_S", "live", "in_active"),
+         ("Cinv", "live", "inverse"), ("lam", "live", "traction"), ("target", "scratch", "target"),
+         ("force", "live", "force"), ("u", "live", "displacement"), ("Gn", "live", "active_compliance"),
+         ("GnR", "live", "active_compliance_rows"), ("Gu", "live", "active_response"),
+         ("NAS", "live", "active_force"), ("disc", "scratch", "disc"), ("tlo", "scratch", "line_near"),
+         ("thi", "scratch", "line_far"), ("z", "scratch", "normal_move"), ("pen", "scratch", "penetration"),
+         ("w", "scratch", "w"), ("y", "scratch", "y"), ("row", "scratch", "gathered"),
+         ("cand", "scratch", "candidates"))
 _FORTRAN = ("Cn", "CnR", "W", "Gn", "GnR", "Gu")
 _DTYPE = {"S": np.int64, "in_S": np.bool_, "cand": np.int64}
 
 
 class _Ctx(ctypes.Structure):
-    _fields_ = [("n", ctypes.c_int64), ("smax", ctypes.c_int64)] + [(f, ctypes.c_void_p) for f in _PTRS]
+    _fields_ = [("n", ctypes.c_int64), ("smax", ctypes.c_int64)] + [(c, ctypes.c_void_p) for c, _, _ in _PTRS]
 
 
 class ContactKernel:
@@ -56,24 +66,28 @@ def kernel_context(st) -> tuple[_Ctx, np.ndarray]:
     Raises
     ------
     ValueError
-        If an array of ``st`` is not float64 (S: int64, in_S: bool) in the layout the kernel
-        reads (see ``_contact_kernel.c``).
+        If an array of ``st`` is not float64 (active: int64, in_active: bool) in the layout
+        the kernel reads (see ``_contact_kernel.c``).
     """
-    for name in _PTRS:
-        a = getattr(st, name)
-        ok = a.flags.f_contiguous if name in _FORTRAN else a.flags.c_contiguous
-        if a.dtype != _DTYPE.get(name, np.float64) or not ok:
-            raise ValueError(f"ContactState.{name}: dtype {a.dtype}, "
-                             f"{'F' if name in _FORTRAN else 'C'}-contiguous={ok}; the kernel needs "
-                             f"{np.dtype(_DTYPE.get(name, np.float64))} in that layout")
-    ctx = _Ctx(len(st.X), st.smax, *(getattr(st, f).ctypes.data for f in _PTRS))
+    arrays = []
+    for c_name, part, name in _PTRS:
+        a = getattr(getattr(st, part), name)
+        ok = a.flags.f_contiguous if c_name in _FORTRAN else a.flags.c_contiguous
+        if a.dtype != _DTYPE.get(c_name, np.float64) or not ok:
+            raise ValueError(f"ContactState.{part}.{name}: dtype {a.dtype}, "
+                             f"{'F' if c_name in _FORTRAN else 'C'}-contiguous={ok}; the kernel needs "
+                             f"{np.dtype(_DTYPE.get(c_name, np.float64))} in that layout")
+        arrays.append(a.ctypes.data)
+    ctx = _Ctx(len(st.model.positions), st.model.max_contacts, *arrays)
     return ctx, np.zeros(3)
 
 
 def kernel_step(st, probe_position, displacement: bool, max_changes: int) -> np.ndarray:
-    """``step_contact`` on the compiled path (``st.backend == "c"``)."""
-    np.copyto(st.probe, probe_position, casting="unsafe")
-    r = st.kern.step(st.ctx_addr, st.probe_addr, st.radius, st.s, st.saturated, displacement, max_changes)
-    st.s = r >> 1
-    st.saturated = bool(r & 1)
-    return st.force
+    """``step_contact`` on the compiled path (``st.model.backend == "c"``)."""
+    lv, sc = st.live, st.scratch
+    np.copyto(sc.probe_xyz, probe_position, casting="unsafe")
+    r = st.model.kernel.step(sc.kernel_view_addr, sc.probe_xyz_addr, st.model.radius, lv.n_active,
+                             lv.saturated, displacement, max_changes)
+    lv.n_active = r >> 1
+    lv.saturated = bool(r & 1)
+    return lv.force

@@ -8,7 +8,7 @@ renamed into place, so concurrent first uses never load a half-written file. It 
 ctypes (the generic build/load code is ``physcan.ckernel``). Without a working compiler ``load_kernel()`` returns None and warns once; the numpy
 path in ``synth.py`` is then used (it is also the reference the kernel is tested against).
 
-Set ``PHYSCAN_NO_KERNEL=1`` to disable the kernel. ``kernel_state`` and ``kernel_block`` are
+Set ``PHYSCAN_NO_KERNEL=1`` to disable the kernel. ``kernel_poles`` and ``kernel_block`` are
 the compiled path of ``synth.init_synth`` / ``synth.synth_block``.
 """
 from __future__ import annotations
@@ -62,29 +62,29 @@ def _split(c: np.ndarray) -> np.ndarray:
     return np.stack([c.real, c.imag])
 
 
-def kernel_state(kern: ModalKernel, d: np.ndarray, f: np.ndarray, fs: float, B: int) -> dict:
-    """The SynthState fields of the compiled path: q = p − 1 and the drift correction
-    e = log(p / (1 + fl32(q))), (4, N padded to the tile) float32, scratch, the chunk clock."""
+def kernel_poles(kern: ModalKernel, d: np.ndarray, f: np.ndarray, fs: float) -> np.ndarray:
+    """The compiled path's poles: q = p − 1 and the drift correction
+    e = log(p / (1 + fl32(q))), (4, N padded to the tile) float32 rows q_re, q_im, e_re, e_im."""
     n = len(f)
     npad = -(-max(n, 1) // kern.tile) * kern.tile
-    q = np.zeros((4, npad), np.float32)                      # q_re, q_im, e_re, e_im
+    q = np.zeros((4, npad), np.float32)
     q64 = _pole_minus_one(d, f, fs)
     q[:2, :n] = q64
     q32 = q[0, :n].astype(np.float64) + 1j * q[1, :n]
     q[2:, :n] = _split(np.log1p((q64[0] + 1j * q64[1] - q32) / (1.0 + q32)))
-    return dict(backend="c", _kern=kern, _q=q, _phase=np.zeros(1, np.int32),
-                _xs=np.zeros(B, np.float32), _os=np.zeros(B, np.float32))
+    return q
 
 
 def kernel_block(state, x, out) -> np.ndarray:
-    """``synth_block`` on the compiled path (``state.backend == "c"``): direct pointers when
-    x and out are contiguous float32 (x at least as long as out: the kernel reads len(out)
-    samples), else the state's scratch buffers in chunks of max_block, so nothing is
+    """``synth_block`` on the compiled path (``state.model.backend == "c"``): direct pointers
+    when x and out are contiguous float32 (x at least as long as out: the kernel reads
+    len(out) samples), else the state's scratch buffers in chunks of max_block, so nothing is
     allocated."""
-    k, q, Bm, n = state._kern, state._q, state.max_block, len(state.z)
+    m, lv, sc = state.model, state.live, state.scratch
+    k, q, Bm, n = m.kernel, m.kernel_poles, m.max_block, len(lv.z)
     qr, qi, er, ei = (q[i].ctypes.data for i in range(4))
-    a, z, gate = state.gains.ctypes.data, state.z.ctypes.data, state.gate_pa
-    ph = state._phase.ctypes.data
+    a, z, gate = lv.gains.ctypes.data, lv.z.ctypes.data, m.gate_pa
+    ph = lv.gate_clock.ctypes.data
     x_ok = x is None or (x.dtype == np.float32 and x.flags.c_contiguous and len(x) >= len(out))
     o_ok = out.dtype == np.float32 and out.flags.c_contiguous
     if x_ok and o_ok:
@@ -93,7 +93,7 @@ def kernel_block(state, x, out) -> np.ndarray:
         return out
     for s in range(0, len(out), Bm):
         e = min(s + Bm, len(out))
-        xs, os_ = state._xs[:e - s], state._os[:e - s]
+        xs, os_ = sc.input[:e - s], sc.output[:e - s]
         if x is not None:
             np.copyto(xs, x[s:e], casting="unsafe")
         xp = 0 if x is None else xs.ctypes.data

@@ -12,7 +12,7 @@ excite higher modes (steel on steel 1e11 Pa: τ ≈ 60 µs; a felt mallet 1e7 Pa
 
 Scrape. A contact path (T, 4) [t s, x y z m] is resampled at the audio rate, projected on
 the finest mesh block by block (``BLOCK`` samples), and drives the contact texture's AR
-roughness process by the distance travelled (``scrape_excitation``): the force fluctuation
+roughness process by the distance travelled (``scrape_block``): the force fluctuation
 |f_n|(μ_e − μ) advances with arc length, so its pitch follows the sliding speed. Gains are
 interpolated barycentrically over the triangle under the contact and change only what is
 injected from then on (no clicks).
@@ -30,7 +30,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..contact_texture.render import texture_rows
-from .synth import clear_synth, contact_gains, gain_columns, init_synth, render_impact, synth_block
+from .synth import contact_gains, gain_columns, init_synth, render_impact, synth_block
 from .wav import write_rendered_wav
 
 #: Effective contact modulus E* (Pa) of named hardnesses.
@@ -187,6 +187,28 @@ def _contact_track(model, path_csv_or_array, fs, tail_s):
     return n_contact, T, speed, starts, fv, bary
 
 
+def _scrape(model, track, fs: float, excite) -> np.ndarray:
+    """The one scrape loop: per contact block of ``track`` (``_contact_track``) the gains
+    interpolated over the triangle under the contact and ``excite(b, s, e, force)`` writing
+    the tangential force (e − s,) N into ``force``; then the ringing tail. (T,) float32 Pa."""
+    snd = _sound(model)
+    n_contact, T, speed, starts, fv, bary = track
+    cols = gain_columns(snd, model.mesh)
+    state = init_synth(snd, fs, max_block=BLOCK)
+    out = np.zeros(T, np.float32)
+    force = np.zeros(BLOCK, np.float64)
+    x = np.zeros(BLOCK, np.float32)
+    for b, s in enumerate(starts):
+        e = min(s + BLOCK, n_contact)
+        g = contact_gains(snd, (fv[b], bary[b]), columns=cols)
+        excite(b, s, e, force[:e - s])
+        np.divide(force[:e - s], fs, out=x[:e - s], casting="unsafe")          # N → N·s per sample
+        synth_block(state, x[:e - s], out[s:e], gains=g)
+    if T > n_contact:
+        synth_block(state, None, out[n_contact:])
+    return out
+
+
 def render_scrape_wav(model, path_csv_or_array, path, *, normal_force: float = 1.0,
                       fs: float = 44100.0, tail_s: float = 0.5, seed: int = 0,
                       fmt: str = "pcm16") -> np.ndarray:
@@ -210,31 +232,21 @@ def render_scrape_wav(model, path_csv_or_array, path, *, normal_force: float = 1
         No sound or contact-texture part, a bad path, a path point off the mesh, or
         normal_force ≤ 0.
     """
-    from ..contact_texture.render import init_texture, scrape_excitation
-    snd = _sound(model)
+    from ..contact_texture.render import init_texture, scrape_block
+    _sound(model)
     if getattr(model, "contact_texture", None) is None:
         raise ValueError(f"model {model.name!r} has no contact texture; a scrape needs its roughness")
     if not (np.isfinite(normal_force) and normal_force > 0):
         raise ValueError(f"normal_force={normal_force!r} N; must be > 0")
-    n_contact, T, speed, starts, fv, bary = _contact_track(model, path_csv_or_array, fs, tail_s)
+    track = _contact_track(model, path_csv_or_array, fs, tail_s)
+    speed, fv, bary = track[2], track[4], track[5]
     tex = model.contact_texture
     tex_vid = np.asarray(tex.vertex_ids, np.int64)[texture_rows(tex, model.mesh)]   # finest vertex → its model's id
-    cols = gain_columns(snd, model.mesh)
-    state = init_synth(snd, fs, max_block=BLOCK)
-    clear_synth(state)
     ts = init_texture(tex, seed)
-    out = np.zeros(T, np.float32)
-    x = np.zeros(BLOCK, np.float32)
-    for b, s in enumerate(starts):
-        e = min(s + BLOCK, n_contact)
-        ids = fv[b]
-        g = contact_gains(snd, (ids, bary[b]), columns=cols)
-        force = scrape_excitation(ts, tex_vid[ids], bary[b], speed[s:e], e - s, sample_rate=fs,
-                                  normal_force=normal_force)
-        x[:e - s] = force / fs                                  # N → N·s per sample
-        synth_block(state, x[:e - s], out[s:e], gains=g)
-    if T > n_contact:
-        synth_block(state, None, out[n_contact:])
+
+    def excite(b, s, e, force):
+        scrape_block(ts, tex_vid[fv[b]], bary[b], speed[s:e], force, sample_rate=fs, normal_force=normal_force)
+    out = _scrape(model, track, fs, excite)
     write_rendered_wav(path, out, fs, fmt=fmt)
     return out
 
@@ -247,7 +259,8 @@ def render_wavetable_scrape(model, path_csv_or_array, path, table, *, normal_for
     interpolation to the contact speed and scaled by the frictional power μ F v relative to
     its reference; μ is the contact texture's, interpolated over the triangle under the
     contact (the table's reference μ when the model has no contact texture). Gains are
-    interpolated barycentrically per ``BLOCK`` samples, as for ``render_scrape_wav``.
+    interpolated barycentrically per ``BLOCK`` samples, as for ``render_scrape_wav`` (the
+    same loop, another exciter).
 
     Parameters
     ----------
@@ -267,30 +280,23 @@ def render_wavetable_scrape(model, path_csv_or_array, path, table, *, normal_for
         normal_force ≤ 0, or fs ≤ 2 f_max.
     """
     from .wavetable import WaveTable, init_wavetable, wavetable_block
-    snd = _sound(model)
+    _sound(model)
     if not isinstance(table, WaveTable):
         raise ValueError(f"table={type(table).__name__}; need a WaveTable (make_wavetable or read_wavetable)")
     if not (np.isfinite(normal_force) and normal_force > 0):
         raise ValueError(f"normal_force={normal_force!r} N; must be > 0")
-    n_contact, T, speed, starts, fv, bary = _contact_track(model, path_csv_or_array, fs, tail_s)
+    track = _contact_track(model, path_csv_or_array, fs, tail_s)
+    speed, fv, bary = track[2], track[4], track[5]
     tex = getattr(model, "contact_texture", None)
     mu_at = None
     if tex is not None:
         mu_v = np.asarray(tex.mu, np.float64)[texture_rows(tex, model.mesh)]   # finest vertex → μ
         mu_at = np.sum(mu_v[fv] * bary, axis=1)
-    cols = gain_columns(snd, model.mesh)
-    state = init_synth(snd, fs, max_block=BLOCK)
     player = init_wavetable(table, fs, max_block=BLOCK)
-    out = np.zeros(T, np.float32)
-    force = np.zeros(BLOCK, np.float32)
-    for b, s in enumerate(starts):
-        e = min(s + BLOCK, n_contact)
-        g = contact_gains(snd, (fv[b], bary[b]), columns=cols)
-        wavetable_block(player, speed[s:e], force[:e - s], normal_force=normal_force,
+
+    def excite(b, s, e, force):
+        wavetable_block(player, speed[s:e], force, normal_force=normal_force,
                         friction=None if mu_at is None else float(mu_at[b]))
-        force[:e - s] *= 1.0 / fs                                # N → N·s per sample
-        synth_block(state, force[:e - s], out[s:e], gains=g)
-    if T > n_contact:
-        synth_block(state, None, out[n_contact:])
+    out = _scrape(model, track, fs, excite)
     write_rendered_wav(path, out, fs, fmt=fmt)
     return out

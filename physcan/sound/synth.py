@@ -14,8 +14,9 @@ Blocks are computed in closed form from a table of powers p^j (j ≤ max_block):
 free response Im(p^{j+1}·z), forced response x ⋆ h with h[j] = Im Σ a_n p_n^j (a lower
 triangular Toeplitz product), and the state update z ← p^B z + a·Σ_m p^{B−1−m} x[m].
 Cost O(B·N + B²) per block and no allocation; block output equals one-shot output to
-float32 rounding. Interface after STK / JAX-MD: ``state = init_synth(model, fs)``,
-``synth_block(state, x, out)``, ``set_gains(state, a)``, ``clear_synth(state)``.
+float32 rounding. The contract of ``physcan.realtime``: ``state = init_synth(model, fs)``,
+``synth_block(state, x, out)`` (overwrites ``out``), ``clear_synth(state)``; ``set_gains(state, a)``
+changes the contact.
 
 Backends: ``backend="c"`` advances the same state with the compiled per-sample kernel
 (``_modal_kernel.c``, loaded by ``kernel.py``; pole stored as q = p − 1 in float32 and
@@ -35,43 +36,70 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.lib.stride_tricks import as_strided
 
-from .kernel import kernel_block, kernel_state, load_kernel
+from .kernel import kernel_block, kernel_poles, load_kernel
 from .model import ModalModel
 from .pulse import pulse_samples
 
 _FLUSH = 1e-20
 
 
-@dataclass(eq=False)
-class SynthState:
-    """Explicit resonator-bank state; the arrays are owned here and reused every block.
-
-    fs Hz; poles (N,) complex128; gains (N,) complex64, Pa/(N·s) of the current contact;
-    z (N,) complex64, Pa; max_block int; gate_pa float.
-    """
+@dataclass(frozen=True, eq=False)
+class SynthArrays:
+    """Read-only model arrays. fs Hz; poles (N,) complex128; max_block int; gate_pa Pa;
+    backend "numpy" or "c". numpy: powers (max_block + 1, N) complex64, p_n^j (entries below
+    1e-20 flushed). c: kernel the loaded ``ModalKernel``, kernel_poles (4, N padded) float32
+    q = p − 1 and its drift correction (``kernel.py``)."""
 
     fs: float
     poles: np.ndarray
-    gains: np.ndarray
-    z: np.ndarray
     max_block: int
     gate_pa: float
-    _pow: np.ndarray
-    _buf: np.ndarray
-    _toep: np.ndarray
-    _hc: np.ndarray
-    _xc: np.ndarray
-    _zacc: np.ndarray
-    _free: np.ndarray
-    _yconv: np.ndarray
-    _absz: np.ndarray
-    _mask: np.ndarray
     backend: str = "numpy"
-    _kern: object = None
-    _q: np.ndarray | None = None
-    _xs: np.ndarray | None = None
-    _os: np.ndarray | None = None
-    _phase: np.ndarray | None = None
+    powers: np.ndarray | None = None
+    kernel: object = None
+    kernel_poles: np.ndarray | None = None
+
+
+@dataclass(eq=False)
+class SynthLive:
+    """The replayable state: z (N,) complex64 resonator states, Pa; gains (N,) complex64,
+    Pa/(N·s), of the current contact; gate_clock (1,) int32 samples since the start modulo
+    the compiled kernel's gating period (unused by numpy)."""
+
+    z: np.ndarray
+    gains: np.ndarray
+    gate_clock: np.ndarray
+
+
+@dataclass(eq=False)
+class SynthScratch:
+    """Work buffers. numpy: impulse_row (2B − 1,) float32 and toeplitz (B, B) its lower
+    triangular Toeplitz view; response (B,) complex64 h[j]; reversed_input (B,) complex64;
+    injected (N,) complex64; free (B,) complex64; forced (B,) float32. Both: magnitude (N,)
+    float32 and below (N,) bool for the gate. c: input (B,), output (B,) float32 for inputs
+    that are not contiguous float32."""
+
+    magnitude: np.ndarray
+    below: np.ndarray
+    impulse_row: np.ndarray | None = None
+    toeplitz: np.ndarray | None = None
+    response: np.ndarray | None = None
+    reversed_input: np.ndarray | None = None
+    injected: np.ndarray | None = None
+    free: np.ndarray | None = None
+    forced: np.ndarray | None = None
+    input: np.ndarray | None = None
+    output: np.ndarray | None = None
+
+
+@dataclass(eq=False)
+class SynthState:
+    """A resonator bank (``physcan.realtime``): model ``SynthArrays``, live ``SynthLive``,
+    scratch ``SynthScratch``; the arrays are owned here and reused every block."""
+
+    model: SynthArrays
+    live: SynthLive
+    scratch: SynthScratch
 
 
 def check_modal_model(model: ModalModel, fs: float | None = None) -> None:
@@ -132,74 +160,77 @@ def init_synth(model: ModalModel, fs: float = 44100.0, *, max_block: int = 512,
     d = np.asarray(model.decay_rates, dtype=np.float64)
     poles = np.exp((-d + 2j * np.pi * f) / fs)
     n = len(f)
+    live = SynthLive(z=np.zeros(n, np.complex64), gains=np.zeros(n, np.complex64),
+                     gate_clock=np.zeros(1, np.int32))
+    gate = dict(magnitude=np.zeros(n, np.float32), below=np.zeros(n, bool))
     if backend != "numpy":
         kern = load_kernel()
         if kern is None and backend == "c":
             raise ValueError("backend='c' but the compiled modal kernel is unavailable "
                              "(see the warning); use backend='numpy' or 'auto'")
         if kern is not None:
-            e1, e0 = np.zeros(1, np.float32), np.zeros((1, 1), np.float32)
-            return SynthState(fs=float(fs), poles=poles, gains=np.zeros(n, np.complex64),
-                              z=np.zeros(n, np.complex64), max_block=B, gate_pa=float(gate_pa),
-                              _pow=np.zeros((0, n), np.complex64), _buf=e1, _toep=e0,
-                              _hc=e1, _xc=e1, _zacc=e1, _free=e1, _yconv=e1,
-                              _absz=np.zeros(n, np.float32), _mask=np.zeros(n, bool),
-                              **kernel_state(kern, d, f, fs, B))
+            return SynthState(model=SynthArrays(fs=float(fs), poles=poles, max_block=B, gate_pa=float(gate_pa),
+                                                backend="c", kernel=kern,
+                                                kernel_poles=kernel_poles(kern, d, f, fs)),
+                              live=live, scratch=SynthScratch(input=np.zeros(B, np.float32),
+                                                              output=np.zeros(B, np.float32), **gate))
     j = np.arange(B + 1, dtype=np.float64)[:, None]
     pw = np.exp(j * ((-d + 2j * np.pi * f) / fs)[None, :])
     pw[np.abs(pw) < _FLUSH] = 0.0
-    buf = np.zeros(2 * B - 1, dtype=np.float32)
-    base = buf[B - 1:]
-    st = buf.strides[0]
-    toep = as_strided(base, shape=(B, B), strides=(st, -st), writeable=True)  # toep[k,m]=buf[B-1+k-m]
-    return SynthState(fs=float(fs), poles=poles, gains=np.zeros(n, np.complex64),
-                      z=np.zeros(n, np.complex64), max_block=B, gate_pa=float(gate_pa),
-                      _pow=pw.astype(np.complex64), _buf=buf, _toep=toep,
-                      _hc=np.zeros(B, np.complex64), _xc=np.zeros(B, np.complex64),
-                      _zacc=np.zeros(n, np.complex64), _free=np.zeros(B, np.complex64),
-                      _yconv=np.zeros(B, np.float32), _absz=np.zeros(n, np.float32),
-                      _mask=np.zeros(n, bool))
+    row = np.zeros(2 * B - 1, dtype=np.float32)
+    base = row[B - 1:]
+    st = row.strides[0]
+    toep = as_strided(base, shape=(B, B), strides=(st, -st), writeable=True)  # toep[k,m]=row[B-1+k-m]
+    return SynthState(model=SynthArrays(fs=float(fs), poles=poles, max_block=B, gate_pa=float(gate_pa),
+                                        powers=pw.astype(np.complex64)),
+                      live=live,
+                      scratch=SynthScratch(impulse_row=row, toeplitz=toep, response=np.zeros(B, np.complex64),
+                                           reversed_input=np.zeros(B, np.complex64),
+                                           injected=np.zeros(n, np.complex64), free=np.zeros(B, np.complex64),
+                                           forced=np.zeros(B, np.float32), **gate))
 
 
 def set_gains(state: SynthState, gains: np.ndarray) -> None:
     """Set the contact's gain vector (N,) in Pa/(N·s); tiny gains are flushed to zero."""
-    np.copyto(state.gains, gains, casting="unsafe")
-    np.abs(state.gains, out=state._absz)
-    np.less(state._absz, _FLUSH, out=state._mask)
-    np.copyto(state.gains, 0, where=state._mask)
+    g, sc = state.live.gains, state.scratch
+    np.copyto(g, gains, casting="unsafe")
+    np.abs(g, out=sc.magnitude)
+    np.less(sc.magnitude, _FLUSH, out=sc.below)
+    np.copyto(g, 0, where=sc.below)
 
 
 def clear_synth(state: SynthState) -> None:
-    """Silence the bank (state z ← 0)."""
-    state.z[:] = 0
-    if state._phase is not None:
-        state._phase[:] = 0
+    """Back to the state ``init_synth`` gave: silent (z ← 0), gains zero, gate clock 0."""
+    state.live.z[:] = 0
+    state.live.gains[:] = 0
+    state.live.gate_clock[:] = 0
 
 
 def _block(state: SynthState, x, out) -> None:
     B = len(out)
-    pw = state._pow
-    free = state._free[:B]
-    np.matmul(pw[1:B + 1], state.z, out=free)                 # Σ_n p_n^{k+1} z_n
+    m, lv, sc = state.model, state.live, state.scratch
+    pw = m.powers
+    free = sc.free[:B]
+    np.matmul(pw[1:B + 1], lv.z, out=free)                    # Σ_n p_n^{k+1} z_n
     np.copyto(out, free.imag, casting="unsafe")
     if x is not None:
-        hc = state._hc[:B]
-        np.matmul(pw[:B], state.gains, out=hc)               # h[j] = Σ_n a_n p_n^j
-        Bm = state.max_block
-        np.copyto(state._buf[Bm - 1:Bm - 1 + B], hc.imag)
-        yc = state._yconv[:B]
-        np.matmul(state._toep[:B, :B], x, out=yc)
+        hc = sc.response[:B]
+        np.matmul(pw[:B], lv.gains, out=hc)                   # h[j] = Σ_n a_n p_n^j
+        Bm = m.max_block
+        np.copyto(sc.impulse_row[Bm - 1:Bm - 1 + B], hc.imag)
+        yc = sc.forced[:B]
+        np.matmul(sc.toeplitz[:B, :B], x, out=yc)
         np.add(out, yc, out=out, casting="unsafe")
-        xc = state._xc[:B]
+        xc = sc.reversed_input[:B]
         np.copyto(xc, x[::-1], casting="unsafe")
-        np.matmul(xc, pw[:B], out=state._zacc)
-        np.multiply(state._zacc, state.gains, out=state._zacc)
-    np.multiply(state.z, pw[B], out=state.z)
+        np.matmul(xc, pw[:B], out=sc.injected)
+        np.multiply(sc.injected, lv.gains, out=sc.injected)
+    np.multiply(lv.z, pw[B], out=lv.z)
     if x is not None:
-        np.add(state.z, state._zacc, out=state.z)
-    np.abs(state.z, out=state._absz)
-    np.less(state._absz, state.gate_pa, out=state._mask)
-    np.copyto(state.z, 0, where=state._mask)
+        np.add(lv.z, sc.injected, out=lv.z)
+    np.abs(lv.z, out=sc.magnitude)
+    np.less(sc.magnitude, m.gate_pa, out=sc.below)
+    np.copyto(lv.z, 0, where=sc.below)
 
 
 def synth_block(state: SynthState, excitation: np.ndarray | None, out: np.ndarray,
@@ -214,14 +245,14 @@ def synth_block(state: SynthState, excitation: np.ndarray | None, out: np.ndarra
     out : (B,) float32, Pa, caller-supplied; overwritten
     gains : optional (N,) new contact gains, applied from this block on (``set_gains``)
 
-    Returns ``out``. Blocks longer than ``state.max_block`` are processed in chunks; the
+    Returns ``out``. Blocks longer than ``max_block`` are processed in chunks; the
     call never allocates new arrays of its own and never raises.
     """
     if gains is not None:
         set_gains(state, gains)
-    if state._kern is not None:
+    if state.model.kernel is not None:
         return kernel_block(state, excitation, out)
-    B, Bm = len(out), state.max_block
+    B, Bm = len(out), state.model.max_block
     for s in range(0, B, Bm):
         e = min(s + Bm, B)
         _block(state, None if excitation is None else excitation[s:e], out[s:e])

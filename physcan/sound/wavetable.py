@@ -11,7 +11,7 @@ speed and force ... stored in wave-tables"). At run time it is
 - scaled in volume proportionally to the power lost to friction, P = μ F v, relative to
   the reference power P_ref = μ_ref F_ref v_ref (van den Doel, Kry & Pai, SIGGRAPH 2001).
 
-The table loops. Interface after STK / scipy.signal: ``state = init_wavetable(table, fs)``,
+The table loops. The contract of ``physcan.realtime``: ``state = init_wavetable(table, fs)``,
 ``wavetable_block(state, speed, out, normal_force=…, friction=…)``, ``clear_wavetable``.
 The read position is accumulated sample by sample in float64, unwrapped (exact integer
 part up to 2^53 table samples: centuries of audio), so block output equals one-shot output
@@ -74,24 +74,46 @@ def read_wavetable(path, **reference) -> WaveTable:
     return make_wavetable(x * (G or 1.0), fs, **reference)
 
 
-@dataclass(eq=False)
-class WaveTableState:
-    """Explicit player state: table (L+1,) float64 with the first sample repeated at the end;
-    position float64 (table samples, unwrapped); step_per_m_s table samples per output sample
-    per m/s; inv_ref_power 1/W; reference_friction μ_ref; scratch arrays of ``max_block`` (+1) samples."""
+@dataclass(frozen=True, eq=False)
+class WaveTableArrays:
+    """Read-only: table (L+1,) float64 with the first sample repeated at the end; step_per_m_s
+    table samples per output sample per m/s; inv_ref_power 1/W; reference_friction μ_ref;
+    max_block samples."""
 
     table: np.ndarray
-    position: float
     step_per_m_s: float
     inv_ref_power: float
     reference_friction: float
     max_block: int
-    _acc: np.ndarray
-    _idx: np.ndarray
-    _frac: np.ndarray
-    _a: np.ndarray
-    _b: np.ndarray
-    _amp: np.ndarray
+
+
+@dataclass(eq=False)
+class WaveTableLive:
+    """The replayable state: position float64 (table samples, unwrapped)."""
+
+    position: float = 0.0
+
+
+@dataclass(eq=False)
+class WaveTableScratch:
+    """Work buffers of ``max_block`` samples: positions (B+1,), index (B,) int64, frac, left,
+    right, amplitude (B,) float64."""
+
+    positions: np.ndarray
+    index: np.ndarray
+    frac: np.ndarray
+    left: np.ndarray
+    right: np.ndarray
+    amplitude: np.ndarray
+
+
+@dataclass(eq=False)
+class WaveTableState:
+    """A wave-table player (``physcan.realtime``): model, live and scratch parts."""
+
+    model: WaveTableArrays
+    live: WaveTableLive
+    scratch: WaveTableScratch
 
 
 def init_wavetable(table: WaveTable, fs: float = 44100.0, *, max_block: int = 512) -> WaveTableState:
@@ -108,48 +130,50 @@ def init_wavetable(table: WaveTable, fs: float = 44100.0, *, max_block: int = 51
         raise ValueError(f"max_block={max_block!r}; must be an integer ≥ 1")
     x = np.asarray(table.samples, np.float64)               # one dtype per ufunc: no cast buffers
     B = int(max_block)
-    return WaveTableState(table=np.concatenate([x, x[:1]]), position=0.0,
-                          step_per_m_s=table.sample_rate / (fs * table.reference_speed_m_s),
-                          inv_ref_power=1.0 / (table.reference_friction * table.reference_normal_force_n
-                                               * table.reference_speed_m_s),
-                          reference_friction=table.reference_friction, max_block=B, _acc=np.zeros(B + 1), _idx=np.zeros(B, np.int64),
-                          _frac=np.zeros(B), _a=np.zeros(B), _b=np.zeros(B),
-                          _amp=np.zeros(B))
+    model = WaveTableArrays(table=np.concatenate([x, x[:1]]),
+                            step_per_m_s=table.sample_rate / (fs * table.reference_speed_m_s),
+                            inv_ref_power=1.0 / (table.reference_friction * table.reference_normal_force_n
+                                                 * table.reference_speed_m_s),
+                            reference_friction=table.reference_friction, max_block=B)
+    scratch = WaveTableScratch(positions=np.zeros(B + 1), index=np.zeros(B, np.int64), frac=np.zeros(B),
+                               left=np.zeros(B), right=np.zeros(B), amplitude=np.zeros(B))
+    return WaveTableState(model=model, live=WaveTableLive(), scratch=scratch)
 
 
 def clear_wavetable(state: WaveTableState) -> None:
     """Rewind the player to the table's start."""
-    state.position = 0.0
+    state.live.position = 0.0
 
 
 def _chunk(state, speed, out, normal_force, friction):
+    m, sc = state.model, state.scratch
     B = len(out)
-    L = len(state.table) - 1
-    acc, amp = state._acc[:B + 1], state._amp[:B]
-    np.multiply(speed, state.step_per_m_s, out=acc[1:])
+    L = len(m.table) - 1
+    acc, amp = sc.positions[:B + 1], sc.amplitude[:B]
+    np.multiply(speed, m.step_per_m_s, out=acc[1:])
     np.fmax(acc[1:], 0.0, out=acc[1:])                      # NaN and negative speeds → at rest
     np.minimum(acc[1:], 1e12, out=acc[1:])                  # inf → a huge but finite step
     np.fmax(acc[1:], 0.0, out=amp)                          # amp ∝ speed (read before accumulating)
-    acc[0] = state.position
+    acc[0] = state.live.position
     np.add.accumulate(acc, out=acc)                         # sequential: blocks == one-shot
     pos = acc[1:]
-    idx, frac = state._idx[:B], state._frac[:B]
+    idx, frac = sc.index[:B], sc.frac[:B]
     np.floor(pos, out=frac)
     np.copyto(idx, frac, casting="unsafe")
     np.subtract(pos, frac, out=frac)
     np.remainder(idx, L, out=idx)
-    a, b = state._a[:B], state._b[:B]
-    np.take(state.table, idx, out=a, mode="clip")   # "raise" would buffer
+    a, b = sc.left[:B], sc.right[:B]
+    np.take(m.table, idx, out=a, mode="clip")   # "raise" would buffer
     idx += 1
-    np.take(state.table, idx, out=b, mode="clip")
+    np.take(m.table, idx, out=b, mode="clip")
     np.subtract(b, a, out=b)
     np.multiply(b, frac, out=b)
     np.add(a, b, out=a)
     # P / P_ref = μ F v / (μ_ref F_ref v_ref), v = step / step_per_m_s
-    np.multiply(amp, normal_force * friction * state.inv_ref_power / state.step_per_m_s, out=amp)
+    np.multiply(amp, normal_force * friction * m.inv_ref_power / m.step_per_m_s, out=amp)
     np.multiply(a, amp, out=a)
     np.copyto(out, a, casting="unsafe")
-    state.position = float(acc[B])
+    state.live.position = float(acc[B])
 
 
 def wavetable_block(state: WaveTableState, speed: np.ndarray, out: np.ndarray, *,
@@ -166,8 +190,8 @@ def wavetable_block(state: WaveTableState, speed: np.ndarray, out: np.ndarray, *
     Returns ``out``. Blocks longer than ``max_block`` are processed in chunks; never allocates
     arrays of its own and never raises (see the module docstring).
     """
-    fr = state.reference_friction if friction is None else friction
-    Bm = state.max_block
+    fr = state.model.reference_friction if friction is None else friction
+    Bm = state.model.max_block
     for s in range(0, len(out), Bm):
         e = min(s + Bm, len(out))
         _chunk(state, speed[s:e], out[s:e], float(normal_force), float(fr))

@@ -4,8 +4,16 @@ import pytest
 
 from physcan.contact_texture.ar import ar_to_reflection, is_stable, reflection_to_ar
 from physcan.contact_texture.model import ContactTexture
-from physcan.contact_texture.render import (friction_force, init_texture, render_texture_path,
-                                            scrape_excitation, step_texture, texture_rows)
+from physcan.contact_texture.render import (friction_force, init_texture, scrape_block, step_texture,
+                                            texture_block, texture_rows)
+
+
+def render_texture_path(state, f, b, d):
+    return texture_block(state, f, b, d, np.zeros(len(d)))
+
+
+def scrape_excitation(state, face, bary, speed, n, sample_rate):
+    return scrape_block(state, face, bary, np.broadcast_to(float(speed), (n,)), np.zeros(n), sample_rate=sample_rate)
 
 
 def model(a_rows, mu=(0.142, 0.3, 0.09), sigma=(0.0148, 0.01, 0.002), step=1e-4):

@@ -19,13 +19,13 @@ def state(truth, mesh):
 
 
 def _press(st, xy=(0.004, 0.003), depth=0.004):
-    return step_contact(st, np.array([xy[0], xy[1], TOP + st.radius - depth])).copy()
+    return step_contact(st, np.array([xy[0], xy[1], TOP + st.model.radius - depth])).copy()
 
 
 def test_contact_matches_direct_fem_solve_with_the_same_constraints(state, truth, mesh, block):
     F = _press(state)
-    S = state.S[:state.s].copy()
-    t = state.target[:state.s].copy()
+    S = state.live.active[:state.live.n_active].copy()
+    t = state.scratch.target[:state.live.n_active].copy()
     assert len(S) >= 3
     # the FEM with normal constraints on the hat averages of the contact vertices (KKT system)
     system = fem_system(block)
@@ -42,34 +42,34 @@ def test_contact_matches_direct_fem_solve_with_the_same_constraints(state, truth
     u[fd] = sol[:len(fd)]
     lam_fem = -sol[len(fd):] / areas[S]
     u_fem = (Bv.T @ u) / np.repeat(areas, 3)
-    assert np.abs(state.lam[:state.s] - lam_fem).max() < TOL["contact_vs_fem"] * np.abs(lam_fem).max() * 1e3
-    assert np.abs(state.u - u_fem).max() < 1e-4 * np.abs(u_fem).max()
+    assert np.abs(state.live.traction[:state.live.n_active] - lam_fem).max() < TOL["contact_vs_fem"] * np.abs(lam_fem).max() * 1e3
+    assert np.abs(state.live.displacement - u_fem).max() < 1e-4 * np.abs(u_fem).max()
     F_fem = -np.sum((areas[S] * lam_fem)[:, None] * N[S], axis=0)
     np.testing.assert_allclose(F, F_fem, rtol=1e-4)
 
 
 def test_contact_equals_direct_capacitance_solve(state, truth, mesh):
     _press(state)
-    lam, u = solve_contact_direct(truth, mesh, state.S[:state.s], state.target[:state.s])
-    np.testing.assert_allclose(state.lam[:state.s], lam, rtol=TOL["contact_vs_fem"])
-    np.testing.assert_allclose(state.u, u, rtol=1e-6, atol=1e-12)
+    lam, u = solve_contact_direct(truth, mesh, state.live.active[:state.live.n_active], state.scratch.target[:state.live.n_active])
+    np.testing.assert_allclose(state.live.traction[:state.live.n_active], lam, rtol=TOL["contact_vs_fem"])
+    np.testing.assert_allclose(state.live.displacement, u, rtol=1e-6, atol=1e-12)
 
 
 def test_incremental_inverse_equals_refactoring(state):
     rng = np.random.default_rng(0)
-    n = len(state.X)
+    n = len(state.model.positions)
     for _ in range(60):
-        if state.s and (rng.random() < 0.4 or state.s >= 20):
-            remove_contact(state, int(rng.integers(state.s)))
+        if state.live.n_active and (rng.random() < 0.4 or state.live.n_active >= 20):
+            remove_contact(state, int(rng.integers(state.live.n_active)))
         else:
             i = int(rng.integers(n))
-            if not state.in_S[i]:
+            if not state.live.in_active[i]:
                 add_contact(state, i)
-        S = state.S[:state.s]
-        if state.s:
-            ref = np.linalg.inv(state.Cn[np.ix_(S, S)])
-            assert np.abs(state.Cinv[:state.s, :state.s] - ref).max() < TOL["incremental"] * np.abs(ref).max()
-        assert state.in_S.sum() == state.s
+        S = state.live.active[:state.live.n_active]
+        if state.live.n_active:
+            ref = np.linalg.inv(state.model.compliance[np.ix_(S, S)])
+            assert np.abs(state.live.inverse[:state.live.n_active, :state.live.n_active] - ref).max() < TOL["incremental"] * np.abs(ref).max()
+        assert state.live.in_active.sum() == state.live.n_active
 
 
 def test_force_opposes_penetration_and_grows_with_depth(state):
@@ -77,32 +77,32 @@ def test_force_opposes_penetration_and_grows_with_depth(state):
     F = _press(state, depth=0.004)
     assert F[2] > 0 and abs(F[0]) < 0.2 * F[2]             # pushes the probe up, out of the top
     assert forces[0] < forces[1] < forces[2]
-    assert np.all(state.lam[:state.s] < 0)                 # compressive tractions only
-    assert np.linalg.norm(step_contact(state, np.array([0.0, 0.0, TOP + 2 * state.radius]))) == 0
-    assert state.s == 0
+    assert np.all(state.live.traction[:state.live.n_active] < 0)                 # compressive tractions only
+    assert np.linalg.norm(step_contact(state, np.array([0.0, 0.0, TOP + 2 * state.model.radius]))) == 0
+    assert state.live.n_active == 0
 
 
 def test_force_is_smooth_while_sliding_across_vertices(truth, mesh):
     st = init_contact(truth, mesh, radius=0.02)
     x = np.linspace(-0.02, 0.02, 2000)                      # 20 µm per step across ~4 vertices
-    path = np.stack([x, np.full_like(x, 0.003), np.full_like(x, TOP + st.radius - 0.003)], 1)
+    path = np.stack([x, np.full_like(x, 0.003), np.full_like(x, TOP + st.model.radius - 0.003)], 1)
     F = run_haptic(st, path)
     jumps = np.linalg.norm(np.diff(F, axis=0), axis=1)
     assert np.max(jumps) < 0.02 * np.median(np.linalg.norm(F, axis=1))
 
 
 def test_step_writes_preallocated_buffers_without_allocating(state):
-    u_buf, f_buf = state.u, state.force
+    u_buf, f_buf = state.live.displacement, state.live.force
     for k in range(20):
         _press(state, xy=(0.004 + 1e-4 * k, 0.003))
     tracemalloc.start()
     base = tracemalloc.get_traced_memory()[0]
     for k in range(50):
-        step_contact(state, np.array([0.006 + 1e-5 * k, 0.003, TOP + state.radius - 0.004]))
+        step_contact(state, np.array([0.006 + 1e-5 * k, 0.003, TOP + state.model.radius - 0.004]))
     peak = tracemalloc.get_traced_memory()[1] - base
     tracemalloc.stop()
-    assert state.u is u_buf and state.force is f_buf
-    assert peak < 8 * len(state.X)                              # not even one n-vector temporary
+    assert state.live.displacement is u_buf and state.live.force is f_buf
+    assert peak < 8 * len(state.model.positions)                              # not even one n-vector temporary
 
 
 def test_init_contact_rejects_bad_input(truth, mesh):

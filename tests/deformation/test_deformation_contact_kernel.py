@@ -30,24 +30,24 @@ def _path(R, T=400, seed=0):
 def test_c_and_numpy_give_the_same_active_sets_and_forces(truth, mesh, R):
     a = init_contact(truth, mesh, radius=R, backend="numpy")
     b = init_contact(truth, mesh, radius=R, backend="c")
-    assert (a.backend, b.backend) == ("numpy", "c")
+    assert (a.model.backend, b.model.backend) == ("numpy", "c")
     P = _path(R, seed=int(R * 1e4))
     Fa, Fb, sizes = np.zeros((len(P), 3)), np.zeros((len(P), 3)), []
     for t, p in enumerate(P):
         disp = t % 7 == 0
         Fa[t] = step_contact(a, p, displacement=disp)
         Fb[t] = step_contact(b, p, displacement=disp)
-        assert a.s == b.s and np.array_equal(a.S[:a.s], b.S[:b.s]), f"active sets differ at step {t}"
-        assert np.array_equal(a.in_S, b.in_S)
+        assert a.live.n_active == b.live.n_active and np.array_equal(a.live.active[:a.live.n_active], b.live.active[:b.live.n_active]), f"active sets differ at step {t}"
+        assert np.array_equal(a.live.in_active, b.live.in_active)
         if disp:
-            assert np.abs(a.u - b.u).max() <= KERNEL_REL * max(np.abs(a.u).max(), 1e-300)
-        sizes.append(a.s)
+            assert np.abs(a.live.displacement - b.live.displacement).max() <= KERNEL_REL * max(np.abs(a.live.displacement).max(), 1e-300)
+        sizes.append(a.live.n_active)
     scale = np.abs(Fa).max()
     assert scale > 0 and max(sizes) >= 1
     assert np.abs(Fa - Fb).max() <= KERNEL_REL * scale
-    s = a.s
-    np.testing.assert_allclose(b.Cinv[:s, :s], a.Cinv[:s, :s], rtol=0, atol=KERNEL_REL * np.abs(a.Cinv[:s, :s]).max())
-    np.testing.assert_allclose(b.disc, a.disc, rtol=0, atol=KERNEL_REL * np.abs(a.disc).max())
+    s = a.live.n_active
+    np.testing.assert_allclose(b.live.inverse[:s, :s], a.live.inverse[:s, :s], rtol=0, atol=KERNEL_REL * np.abs(a.live.inverse[:s, :s]).max())
+    np.testing.assert_allclose(b.scratch.disc, a.scratch.disc, rtol=0, atol=KERNEL_REL * np.abs(a.scratch.disc).max())
 
 
 @needs_kernel
@@ -60,17 +60,17 @@ def test_c_matches_numpy_through_releases_saturation_and_few_changes(truth, mesh
         for p in P:
             Fa = step_contact(a, p, max_changes=1).copy()
             Fb = step_contact(b, p, max_changes=1)
-            assert a.s == b.s and np.array_equal(a.S[:a.s], b.S[:b.s])
-            assert a.saturated == b.saturated
+            assert a.live.n_active == b.live.n_active and np.array_equal(a.live.active[:a.live.n_active], b.live.active[:b.live.n_active])
+            assert a.live.saturated == b.live.saturated
             assert np.abs(Fa - Fb).max() <= KERNEL_REL * max(np.abs(Fa).max(), 1e-300)
-        assert b.s == 0 and np.all(b.force == 0)
-    assert b.saturated                             # max_contacts=3 filled up
+        assert b.live.n_active == 0 and np.all(b.live.force == 0)
+    assert b.live.saturated                             # max_contacts=3 filled up
 
 
 @needs_kernel
 def test_c_step_writes_preallocated_buffers_without_allocating(truth, mesh):
     st = init_contact(truth, mesh, radius=0.03, backend="c")
-    u_buf, f_buf = st.u, st.force
+    u_buf, f_buf = st.live.displacement, st.live.force
     P = _path(0.03, 120)
     for p in P[:20]:
         step_contact(st, p)
@@ -80,8 +80,8 @@ def test_c_step_writes_preallocated_buffers_without_allocating(truth, mesh):
         step_contact(st, p)
     peak = tracemalloc.get_traced_memory()[1] - base
     tracemalloc.stop()
-    assert st.u is u_buf and st.force is f_buf and st.s > 0
-    assert peak < 8 * len(st.X)                              # not even one n-vector temporary
+    assert st.live.displacement is u_buf and st.live.force is f_buf and st.live.n_active > 0
+    assert peak < 8 * len(st.model.positions)                              # not even one n-vector temporary
 
 
 @needs_kernel
@@ -100,7 +100,7 @@ def test_unknown_backend_is_an_error(truth, mesh):
 def test_disabled_kernel_falls_back_to_numpy(monkeypatch, truth, mesh):
     monkeypatch.setattr(kernel_mod, "_cache", {})
     monkeypatch.setenv("PHYSCAN_NO_KERNEL", "1")
-    assert init_contact(truth, mesh).backend == "numpy"
+    assert init_contact(truth, mesh).model.backend == "numpy"
     with pytest.raises(ValueError, match="unavailable"):
         init_contact(truth, mesh, backend="c")
 
@@ -112,7 +112,7 @@ def test_missing_compiler_warns_once_and_falls_back(monkeypatch, tmp_path, truth
     monkeypatch.setattr(shutil, "which", lambda name: None)
     with pytest.warns(RuntimeWarning, match="no C compiler"):
         st = init_contact(truth, mesh, radius=0.02)
-    assert st.backend == "numpy"
-    assert init_contact(truth, mesh).backend == "numpy"        # no second warning needed
+    assert st.model.backend == "numpy"
+    assert init_contact(truth, mesh).model.backend == "numpy"        # no second warning needed
     assert not list(tmp_path.iterdir())
     assert np.linalg.norm(step_contact(st, np.array([0.004, 0.003, TOP + 0.02 - 0.003]))) > 0

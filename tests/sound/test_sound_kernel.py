@@ -43,7 +43,7 @@ def test_kernel_matches_numpy(N, B):
     m, x = model(N, seed=N), noise(3000)
     ref, _ = run(m, x, 3000, "numpy", max_block=3000)
     out, st = run(m, x, B, "c")
-    assert st.backend == "c"
+    assert st.model.backend == "c"
     assert np.abs(out - ref).max() <= KERNEL_REL * np.abs(ref).max()
 
 
@@ -78,7 +78,7 @@ def test_kernel_gates_silent_modes_to_exact_zero():
     for _ in range(100):
         synth_block(st, None, out)
     tiny = np.finfo(np.float32).tiny
-    assert np.all(st.z == 0)
+    assert np.all(st.live.z == 0)
     assert np.all(out == 0)
     assert not np.any((np.abs(out) > 0) & (np.abs(out) < tiny))
 
@@ -96,11 +96,11 @@ def test_kernel_no_input_equals_zero_input_and_odd_arrays_work():
 
 
 def test_kernel_state_is_the_numpy_state():
-    """The kernel advances state.z itself: a bank can be read or cleared like the numpy one."""
+    """The kernel advances state.live.z itself: a bank can be read or cleared like the numpy one."""
     m, x = model(40), noise(512)
     _, sc = run(m, x, 512, "c")
     _, sn = run(m, x, 512, "numpy")
-    assert np.abs(sc.z - sn.z).max() <= KERNEL_REL * np.abs(sn.z).max()
+    assert np.abs(sc.live.z - sn.live.z).max() <= KERNEL_REL * np.abs(sn.live.z).max()
 
 
 def test_unknown_backend_is_an_error():
@@ -111,7 +111,7 @@ def test_unknown_backend_is_an_error():
 def test_disabled_kernel_falls_back_to_numpy(monkeypatch):
     monkeypatch.setattr(kernel_mod, "_cache", {})
     monkeypatch.setenv("PHYSCAN_NO_KERNEL", "1")
-    assert init_synth(model(), FS).backend == "numpy"
+    assert init_synth(model(), FS).model.backend == "numpy"
     with pytest.raises(ValueError, match="unavailable"):
         init_synth(model(), FS, backend="c")
 
@@ -121,6 +121,6 @@ def test_missing_compiler_warns_once_and_falls_back(monkeypatch, tmp_path):
     monkeypatch.setenv("PHYSCAN_CACHE", str(tmp_path))
     monkeypatch.setattr(kernel_mod.shutil, "which", lambda name: None)
     with pytest.warns(RuntimeWarning, match="no C compiler"):
-        assert init_synth(model(), FS).backend == "numpy"
-    assert init_synth(model(), FS).backend == "numpy"          # no second warning needed
+        assert init_synth(model(), FS).model.backend == "numpy"
+    assert init_synth(model(), FS).model.backend == "numpy"          # no second warning needed
     assert not list(tmp_path.iterdir())

@@ -57,7 +57,7 @@ def test_silent_modes_are_gated_to_exact_zero():
     for _ in range(200):
         synth_block(st, x, out)
     tiny = np.finfo(np.float32).tiny
-    assert np.all(st.z == 0)
+    assert np.all(st.live.z == 0)
     assert not np.any((np.abs(out) > 0) & (np.abs(out) < tiny))
 
 

@@ -40,7 +40,7 @@ def test_wavetable_block_equals_one_shot(block):
     for s in range(0, T, block):
         wavetable_block(st, speed[s:s + block], y2[s:s + block], normal_force=1.5, friction=0.4)
     assert np.array_equal(y1, y2)
-    assert st.position == one.position
+    assert st.live.position == one.live.position
 
 
 @pytest.mark.parametrize("v", [0.05, 0.1, 0.23])
@@ -94,7 +94,7 @@ def test_wavetable_loops_and_rest_is_silent():
     wavetable_block(st, np.zeros(100), z)
     assert not np.any(z)
     clear_wavetable(st)
-    assert st.position == 0.0
+    assert st.live.position == 0.0
 
 
 def test_block_never_raises_on_bad_speeds():

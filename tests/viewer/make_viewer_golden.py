@@ -15,7 +15,7 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).parent))
 import viewer_models  # noqa: E402
 
-from physcan.contact_texture.render import init_texture, render_texture_path, texture_rows
+from physcan.contact_texture.render import init_texture, texture_block, texture_rows
 from physcan.deformation.contact import init_contact, step_contact
 from physcan.sound.render import BLOCK as SCRAPE_BLOCK
 from physcan.sound.render import locate_contacts, read_contact_path, render_scrape_wav
@@ -48,14 +48,14 @@ def tap_golden(model) -> dict:
 def poke_path(model, st) -> np.ndarray:
     """Probe centres: descend along the vertex normal, then slide sideways (S grows and shrinks)."""
     j = POKE_VERTEX
-    x, n = st.X[j], st.N[j]
+    x, n = st.model.positions[j], st.model.normals[j]
     t = np.cross(n, [0.0, 0.0, 1.0])
     t /= np.linalg.norm(t)
     out = []
     for k in range(POKE_STEPS):
         depth = min(k, 6) * 0.002
         slide = max(k - 6, 0) * 0.01
-        out.append(x + (st.radius - depth) * n + slide * t)
+        out.append(x + (st.model.radius - depth) * n + slide * t)
     return np.array(out)
 
 
@@ -65,10 +65,10 @@ def poke_golden(model) -> dict:
     forces, us, active = [], [], []
     for p in path:
         forces.append(step_contact(st, p).copy())
-        us.append(st.u.copy())
-        active.append(st.s)
+        us.append(st.live.displacement.copy())
+        active.append(st.live.n_active)
     return {"centres": path, "force": np.array(forces), "u": np.array(us), "active": np.array(active),
-            "radius": st.radius}
+            "radius": st.model.radius}
 
 
 def fine_model():
@@ -82,10 +82,10 @@ def fine_poke_path(st) -> np.ndarray:
     """Probe centres for a wide probe (FINE_POKE["radius"]): press on the top vertex, slide along a great
     circle at constant depth (vertices ahead enter S while those behind leave), then lift off."""
     R, depth, dth = FINE_POKE["radius"], FINE_POKE["depth"], FINE_POKE["slide_rad"]
-    j = int(np.argmax(st.X[:, 2]))
+    j = int(np.argmax(st.model.positions[:, 2]))
     c = np.array([0.0, 0.0, viewer_models.RADIUS])
-    u0 = (st.X[j] - c) / np.linalg.norm(st.X[j] - c)
-    t = np.cross(st.N[j], [1.0, 0.0, 0.0])
+    u0 = (st.model.positions[j] - c) / np.linalg.norm(st.model.positions[j] - c)
+    t = np.cross(st.model.normals[j], [1.0, 0.0, 0.0])
     t /= np.linalg.norm(t)
 
     def at(th, dep):
@@ -102,13 +102,13 @@ def fine_poke_golden(model) -> dict:
     forces, us, active, sets = [], [], [], []
     for p in path:
         forces.append(step_contact(st, p).copy())
-        us.append(st.u.copy())
-        active.append(st.s)
-        S = np.full(st.smax, -1, np.int64)
-        S[:st.s] = np.sort(st.S[:st.s])
+        us.append(st.live.displacement.copy())
+        active.append(st.live.n_active)
+        S = np.full(st.model.max_contacts, -1, np.int64)
+        S[:st.live.n_active] = np.sort(st.live.active[:st.live.n_active])
         sets.append(S)
     return {"centres": path, "force": np.array(forces), "u": np.array(us), "active": np.array(active),
-            "sets": np.array(sets), "radius": st.radius}
+            "sets": np.array(sets), "radius": st.model.radius}
 
 
 def rub_path(model) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -123,6 +123,10 @@ def rub_path(model) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     bary = rng.dirichlet([2.0, 2.0, 2.0], size=len(order))
     dist = rng.uniform(0.0, 0.004, size=len(order))
     return f[order].astype(np.int64), bary, dist
+
+
+def render_texture_path(state, faces, bary, dist) -> np.ndarray:
+    return texture_block(state, faces, bary, dist, np.zeros(len(dist)))
 
 
 def rub_golden(model) -> dict:

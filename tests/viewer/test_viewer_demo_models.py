@@ -52,23 +52,23 @@ def test_demo_models_load_and_name_what_they_lack(open_viewer, demo):
 def test_poking_the_tigers_back_moves_its_head(open_viewer, demo):
     model = read_model(demo["tiger"])
     st = init_contact(model.deformation, model.mesh)
-    X, N = st.X, st.N
+    X, N = st.model.positions, st.model.normals
     lo, hi = X.min(0), X.max(0)
     s = (X[:, 0] - lo[0]) / (hi[0] - lo[0])                  # nose at +x, tail at −x
     back = np.nonzero((s > 0.3) & (s < 0.6) & (N[:, 2] > 0.9))[0]
     j = back[np.argmax(X[back, 2])]                          # the top of the back
-    centres = np.array([X[j] + (st.radius - PRESS_M * k / 4) * N[j] for k in range(1, 5)])
+    centres = np.array([X[j] + (st.model.radius - PRESS_M * k / 4) * N[j] for k in range(1, 5)])
     ref_f, ref_u = [], []
     for c in centres:
         ref_f.append(step_contact(st, c).copy())
-        ref_u.append(st.u.copy())
+        ref_u.append(st.live.displacement.copy())
     ref_f, ref_u = np.array(ref_f), np.array(ref_u)
     u = ref_u[-1].reshape(-1, 3)
     head = s > 0.85
     assert np.linalg.norm(u[head], axis=1).max() > HEAD_SHARE * np.linalg.norm(u[j])
 
     v = open_viewer(demo["tiger"])
-    out = v.page.evaluate("([c, r]) => physcan.poke(c, r, 64)", [centres.ravel().tolist(), float(st.radius)])
+    out = v.page.evaluate("([c, r]) => physcan.poke(c, r, 64)", [centres.ravel().tolist(), float(st.model.radius)])
     force = np.array(out["force"]).reshape(-1, 3)
     uv = _f64(out["u"]).reshape(len(force), -1)
     assert np.abs(force - ref_f).max() <= POKE_REL_TOL * np.abs(ref_f).max()
