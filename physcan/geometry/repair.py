@@ -15,14 +15,18 @@ The repair is made of small, counted steps, each a standard mesh-processing oper
 5. the orientation is made consistent and outward (trimesh ``fix_normals``).
 
 Where the result is still not a closed manifold (self-intersections, holes that cross each
-other), the solid is rebuilt from inside/outside instead: the generalised winding number
+other), where the kept piece has holes and is under half of the input's area (open pieces
+that bound the object together: a CAD export or a scan in patches), or where its caps
+would be most of it, the solid is rebuilt from inside/outside instead: the generalised winding number
 of the input (Jacobson et al., SIGGRAPH 2013; the fast approximation of Barill et al.,
 SIGGRAPH 2018, from gpytoolbox) is sampled on a grid and its ½ level set extracted by
 marching cubes (scikit-image), which is a closed surface by construction; its accuracy is
 the grid step (``grid`` cells along the longest side).
 
 What has no volume of its own is refused, saying so: a flat sheet, or an open sheet whose
-hole caps would be most of the surface (``MAX_HOLE_SHARE``). Every change is
+closing would be most of the surface (``MAX_HOLE_SHARE``) — as fan caps, and as the
+winding-number solid (the share of its surface away from the input, or beyond the input's
+area: an open sheet's solid is a thin lens of twice its area). Every change is
 counted in a ``RepairReport`` together with the sampled Hausdorff distance between the
 input and the repaired surface (``geometry.measure.surface_distance``).
 """
@@ -163,15 +167,24 @@ def repair_surface(vertices, faces, *, grid: int = 64, name: str = "mesh", sampl
         decimated = len(mf) - len(cf)
     pv, pf, steps, overlapping = _patch(cv, cf)
     method = "patched"
-    if overlapping or len(pf) < 4 or not is_closed_manifold(pv, pf):
-        # overlapping solids (their union is the object) or a surface patching cannot close
-        pv, pf, dropped = solid_from_winding_number(cv, cf, grid=grid)
+    open_share = _cap_share(pv, pf, steps.get("hole_faces", 0))
+    # open pieces that together bound the object: the kept one has holes and is under half of it
+    fragmented = bool(steps.get("hole_faces") and steps.get("dropped_faces")) and \
+        _areas(pv, pf)[:len(pf) - steps["hole_faces"]].sum() < 0.5 * _areas(cv, cf).sum()
+    if overlapping or len(pf) < 4 or not is_closed_manifold(pv, pf) or fragmented or open_share > MAX_HOLE_SHARE:
+        # overlapping solids (their union is the object), a surface patching cannot close,
+        # open pieces that bound the object together, or caps that would be most of the
+        # surface: the solid from inside/outside, unless most of ITS surface lies away from
+        # the input too (then it is an open sheet)
+        wv, wf, dropped = solid_from_winding_number(cv, cf, grid=grid)
+        wshare = _uncovered_share(wv, wf, cv, cf, grid) if len(wf) else 1.0
+        if wshare > MAX_HOLE_SHARE:
+            _refuse_open_sheet(open_share if open_share > MAX_HOLE_SHARE else wshare, name)
+        pv, pf = wv, wf
         steps, method = {"dropped_parts": dropped}, "winding-number"
     steps["decimated_faces"] = decimated
     if decimated:
         steps["merged_vertices"] = len(v) - len(mv)
-    if method == "patched" and steps.get("hole_faces"):
-        _refuse_open_sheet(pv, pf, steps["hole_faces"], name)
     _refuse_without_volume(pv, pf, name)
     dist = surface_distance(pv, pf, v, f, samples=samples, per_point=True)["distances"]
     added, left_out = float(dist[0].max()), float(dist[1].max())
@@ -398,10 +411,30 @@ def solid_from_winding_number(v: np.ndarray, f: np.ndarray, grid: int = 96):
     return rv, rf, max(len(parts) - 1, 0)
 
 
-def _refuse_open_sheet(v, f, hole_faces, name):
-    """Refuse a surface whose hole caps (the last ``hole_faces`` faces) are most of it."""
+def _cap_share(v, f, hole_faces) -> float:
+    """Share of the closed surface's area in its hole caps (the last ``hole_faces`` faces)."""
+    if not hole_faces:
+        return 0.0
     area = _areas(v, f)
-    share = float(area[-hole_faces:].sum() / max(area.sum(), 1e-300))
+    return float(area[-hole_faces:].sum() / max(area.sum(), 1e-300))
+
+
+def _uncovered_share(v, f, ref_v, ref_f, grid, samples: int = 4000) -> float:
+    """The winding-number solid's analogue of a hole cap's share: the larger of the share of
+    the area of (v, f) lying more than two grid cells from the input (ref_v, ref_f), and
+    the area it has beyond the input's (a thin open sheet becomes a lens of twice its area
+    whose far side lies close to it; open pieces that bound a solid together have about
+    the solid's area)."""
+    used = np.unique(ref_f)
+    h = float(np.ptp(ref_v[used], axis=0).max()) / int(grid)
+    d = surface_distance(v, f, ref_v, ref_f, samples=samples, per_point=True)["distances"][0]
+    beyond = 1.0 - _areas(ref_v, ref_f).sum() / max(_areas(v, f).sum(), 1e-300)
+    return float(max(np.mean(d > 2.0 * h), beyond))
+
+
+def _refuse_open_sheet(share, name):
+    """Refuse a surface whose closing (hole caps, or the winding-number solid's surface away
+    from the input) would be ``share`` > ``MAX_HOLE_SHARE`` of it."""
     if share > MAX_HOLE_SHARE:
         raise ValueError(f"{name}: an open sheet, not a solid: its holes are {100 * share:.0f} % "
                          f"of the closed surface (allowed up to {100 * MAX_HOLE_SHARE:.0f} %), so "

@@ -156,3 +156,21 @@ def test_a_curved_open_sheet_is_refused_but_a_bowl_scan_is_closed(sphere):
         repair_surface(v, f[c > 0.6 * R], name="cap.ply")           # a small cap
     rv, rf, r = repair_surface(v, f[c > -0.3 * R])                   # the underside missing
     assert is_closed_manifold(rv, rf) and r.holes_filled == 1
+
+
+def test_open_pieces_that_bound_a_solid_together_are_rebuilt_whole(sphere):
+    # the sphere as four open pieces, each with vertices of its own (a CAD export or a
+    # scan in patches, like CGAL's pig.stl): keeping the largest piece and capping it would
+    # keep a quarter; the winding number of all of them is the solid
+    v, f = sphere
+    c = trimesh.Trimesh(v, f).triangles_center
+    quadrant = (c[:, 0] > 0).astype(int) * 2 + (c[:, 1] > 0)
+    vs, fs = [], []
+    for k in range(4):
+        used, sub = np.unique(f[quadrant == k], return_inverse=True)
+        fs.append(sub.reshape(-1, 3) + sum(len(x) for x in vs))
+        vs.append(v[used] * (1 + 1e-3 * k))          # not merged back into one surface
+    rv, rf, r = repair_surface(np.vstack(vs), np.vstack(fs))
+    assert r.method == "winding-number"
+    _ok(rv, rf, rel=0.05)                             # grid 64: about 1.5 % of the volume
+    assert r.hausdorff_fraction < HAUSDORFF_GOAL
