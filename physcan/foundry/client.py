@@ -69,7 +69,8 @@ class FoundryClient:
         if not token:
             raise PhyscanError("no token: give --token T or set PHYSCAN_TOKEN (from `physcan foundry user add`)")
         self.server = server.rstrip("/")
-        self._http = httpx.Client(base_url=self.server, timeout=timeout_s,
+        # Plain http needs no CA store (loading it costs 0.2-0.5 s per client).
+        self._http = httpx.Client(base_url=self.server, timeout=timeout_s, verify=self.server.startswith("https:"),
                                   headers={"Authorization": f"Bearer {token}"})
 
     def close(self) -> None:
