@@ -36,15 +36,16 @@ def _tip_noise(samples, c, N):
     return sig
 
 
-def _infer_unprobed(U, free, have, mesh, level, probe_level, method, diag):
-    """Unprobed probe-level vertices by shifted neighbour responses, then odd vertices of
+def _infer_unprobed(U, free, have, observed, mesh, level, probe_level, method, diag):
+    """Unprobed probe-level vertices by shifted neighbour responses (amplitude calibrated on
+    ``observed`` (n, |have|), rows seen in the measured columns), then odd vertices of
     finer levels by multiresolution (from measured and inferred parents), then anything
     left by shifted neighbour responses again; returns the inferred mask (n,)."""
     v, f = mesh.level(level)
     geo = {"vertices": v.astype(np.float64), "faces": f, "areas": mesh.vertex_areas(level),
            "normals": mesh.vertex_normals(level).astype(np.float64)}
     even = free < mesh.level_vertex_counts[probe_level]
-    first = infer_unprobed_columns(U, free, have, targets=even, **geo)
+    first = infer_unprobed_columns(U, free, have, targets=even, observed=observed, **geo)
     inferred = first["inferred"]
     if level > probe_level:
         inferred |= infer_odd_columns(U, free, have | inferred, mesh, level, method=method)
@@ -171,7 +172,8 @@ def fit_deformation(bundle, mesh: MultiresMesh, *, progress=None, symmetrize: bo
     inferred = np.zeros(n, dtype=bool)
     if infer != "none" and fill and have.any():
         report(0.9, "deformation: inference of unprobed columns")
-        inferred = _infer_unprobed(U, free, have, mesh, level, rec.probe_level, infer, diag)
+        inferred = _infer_unprobed(U, free, have, ~unobs[:, ::3], mesh, level, rec.probe_level,
+                                   infer, diag)
     missing = ~(have | inferred)
     diag["unknown_columns"] = free[missing].tolist()
     diag["stand_in"] = stand_in_vertices(v.astype(np.float64), free, ~missing, missing)
