@@ -9,7 +9,7 @@ VIEWER  := viewer
 CHROMIUM := /usr/bin/chromium
 SEED    ?= 1
 
-.PHONY: all install demo test bench clean node viewer browser gltf-transform sound-bench-deps
+.PHONY: all install demo test bench clean node viewer browser gltf-transform sound-bench-deps postgresql
 
 all: demo
 
@@ -49,6 +49,12 @@ $(CHROMIUM):
 
 browser: $(CHROMIUM)
 
+# Debian's PostgreSQL server binaries for the foundry tests (tests/foundry start a server of
+# their own in a temporary directory; the Debian package's cluster is not used).
+postgresql:
+	@ls /usr/lib/postgresql/*/bin/initdb >/dev/null 2>&1 || \
+	  (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq postgresql)
+
 # Debian packages of the sound benchmarks: harminv (the peer) and hydrogen's drum kits (the
 # real recordings of benchmarks/sound_real).
 sound-bench-deps:
@@ -69,8 +75,8 @@ demo: install
 
 # One BLAS thread per test process: on a 2-core machine shared with other work, two
 # OpenBLAS threads contending for one core made some fits 50-100x slower.
-test: install browser
-	PHYSCAN_REQUIRE_BROWSER=1 OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 $(VENV)/bin/python -m pytest -q
+test: install browser postgresql
+	PHYSCAN_REQUIRE_BROWSER=1 PHYSCAN_REQUIRE_POSTGRES=1 OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 $(VENV)/bin/python -m pytest -q
 
 bench: install sound-bench-deps
 	@for b in benchmarks/*/run.py; do echo "== $$b"; $(VPY) $$b || exit 1; done
