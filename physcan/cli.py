@@ -349,6 +349,11 @@ def view(model: Path = typer.Argument(..., help="behavior model (.glb) to open")
         server.server_close()
 
 
+# The model foundry's commands (physcan/foundry/commands.py; imported last: it uses the helpers above).
+from .foundry.commands import foundry_app  # noqa: E402
+app.add_typer(foundry_app, name="foundry")
+
+
 def main() -> None:  # pragma: no cover - console entry
     app()
 
