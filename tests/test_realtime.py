@@ -2,7 +2,7 @@
 blocks of 1, 37 and 128 samples give the one-shot output; ``clear`` returns the live state to
 the one ``init`` gave and the renderer then repeats its first run exactly; a ``snapshot`` of
 the live state replays the rest of a run; the block path allocates no arrays (tracemalloc).
-The TypeScript renderers are held to the same contract by viewer/test/realtime.test.mjs
+The TypeScript renderers are held to the same contract by viewer/test/realtime.test.ts
 (tests/viewer/test_viewer_units.py runs it)."""
 from __future__ import annotations
 
@@ -100,7 +100,7 @@ CASES = _cases()
 
 
 def _run(c: Case, size: int, lo: int = 0, hi: int = T) -> np.ndarray:
-    y = np.zeros_like(c.out)
+    y = np.full_like(c.out, np.nan)                      # block must overwrite, not add
     for s in range(lo, hi, size):
         e = min(s + size, hi)
         c.block(c.state, *(a[s:e] for a in c.inputs), y[s:e])

@@ -70,9 +70,8 @@ class ModalSynthProcessor extends AudioWorkletProcessor {
     const p = this.pulse;
     for (let k = 0; k < B; k++) exc[k] = this.pulsePos < p.length ? p.samples[this.pulsePos++] : 0;
     if (this.script) this.scripted(B);
-    else if (this.scrape.fill(this.scr, B, sampleRate)) for (let k = 0; k < B; k++) exc[k] += this.scr[k];
-    out.fill(0);
-    this.bank.process(exc, out, this.scale);
+    else if (this.scrape.block(this.scr, B, sampleRate)) for (let k = 0; k < B; k++) exc[k] += this.scr[k];
+    this.bank.block(exc, out, this.scale);
     for (let c = 1; c < channels.length; c++) channels[c].set(out);
     this.frame += B;
     return true;
@@ -88,7 +87,7 @@ class ModalSynthProcessor extends AudioWorkletProcessor {
       ex.force = sc.force;
     }
     const n = Math.max(0, Math.min(B, sc.speeds.length - this.frame));
-    if (n > 0 && ex.fill(this.scr, n, sampleRate, sc.speeds, this.frame)) for (let k = 0; k < n; k++) this.exc[k] += this.scr[k];
+    if (n > 0 && ex.block(this.scr, n, sampleRate, sc.speeds, this.frame)) for (let k = 0; k < n; k++) this.exc[k] += this.scr[k];
   }
 }
 

@@ -44,7 +44,7 @@ export class PokeMode implements ModeHandler {
       this.inward[c] = -s.N[3 * j + c];
       this.touch[c] = s.X[3 * j + c] + s.radius * s.N[3 * j + c];
     }
-    s.reset();
+    s.clear();
     this.depth = 0;
     this.dirty = true;
     this.v.wake();
@@ -70,7 +70,7 @@ export class PokeMode implements ModeHandler {
   release(): void {
     if (this.contact < 0) return;
     this.contact = -1;
-    this.v.solver?.reset();
+    this.v.solver?.clear();
     this.v.restoreRest();
     this.v.arrow.visible = false;
     this.v.marker.visible = false;

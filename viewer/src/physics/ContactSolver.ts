@@ -3,14 +3,17 @@ import type { DeformationData, MeshData } from '../model/BehaviorData';
 
 /**
  * Capacitance-matrix contact over the Green's function (paper §5; James & Pai 1999): a
- * line-by-line port of physcan/deformation/contact.py (`init_contact` / `step_contact`).
+ * line-by-line port of physcan/deformation/contact.py (`init_contact` / `contact_block` /
+ * `clear_contact`).
  * A spherical probe (the pressure mask) presses the free surface; contact vertices S get
  * frictionless normal constraints n_iᵀu_i = t_i; the capacitance system C λ = t,
  * C_ij = n_iᵀ U_ij n_j, is kept as C⁻¹ grown by a bordered update and shrunk by the matching
  * downdate as S changes one vertex at a time; u = U_:S (nλ)_S, force on the probe
  * −Σ A_i λ_i n_i (N). Columns of C and of U·n are formed from U only for vertices entering
- * S, so memory is O(n·smax), not O(n²). Float64 throughout; `step` never allocates or throws.
- * Valid for displacements under ~15 % of the object's diameter.
+ * S, so memory is O(n·smax), not O(n²). Float64 throughout. The real-time contract
+ * (physcan/realtime.py): `block` (forces along probe centres, overwritten) and its one-step
+ * form `step` never allocate or throw; `clear` lifts the probe off. Valid for displacements
+ * under ~15 % of the object's diameter.
  */
 export class ContactSolver {
   readonly n: number;
@@ -107,8 +110,8 @@ export class ContactSolver {
     return n;
   }
 
-  /** Forget every contact. */
-  reset(): void {
+  /** Back to the state the constructor gave: nothing in contact, zero force and displacement. */
+  clear(): void {
     while (this.s > 0) this.remove(this.s - 1);
     this.saturated = false;
     this.u.fill(0);
@@ -259,5 +262,18 @@ export class ContactSolver {
       }
     }
     return this.force;
+  }
+
+  /**
+   * Forces (3B,) N on the probe into `out` (overwritten; returned) along probe centres
+   * `centres` (3B,) m; with `displacement`, `u` is refreshed once, at the block's last step.
+   */
+  block(centres: ArrayLike<number>, out: Float64Array, displacement = true, maxChanges = 8): Float64Array {
+    const B = out.length / 3;
+    for (let t = 0; t < B; t++) {
+      const f = this.step(centres[3 * t], centres[3 * t + 1], centres[3 * t + 2], displacement && t === B - 1, maxChanges);
+      out[3 * t] = f[0]; out[3 * t + 1] = f[1]; out[3 * t + 2] = f[2];
+    }
+    return out;
   }
 }

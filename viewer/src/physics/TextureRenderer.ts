@@ -1,18 +1,17 @@
 import type { ContactTextureData } from '../model/BehaviorData';
+import { ArRoughness } from './ArRoughness';
 import type { NoiseSource } from './NoiseSource';
 
-const MAX_VALUES_PER_STEP = 4096;
-const BURN_IN = 64;
-const NOISE_BLOCK = 4096;
-
 /**
- * μ_e at a moving contact point (paper §6 "Rendering"): a line-by-line port of
- * physcan/contact_texture/render.py (`init_texture` / `step_texture`), so that for the
- * same noise stream the two give the same μ_e sequence to float64 rounding. The three
- * vertex models of the contact triangle are mixed barycentrically in the reflection
- * domain (always stable), turned into AR coefficients by the step-up recursion, and the
- * AR process runs on the spatial step Δ, advanced by distance; μ_e = μ + μ̃ (≥ 0).
- * State and scratch are preallocated; `step` never allocates and never throws.
+ * μ_e at a moving contact point (paper §6 "Rendering"): the port of
+ * physcan/contact_texture/render.py (`init_texture` / `texture_block` / `clear_texture`), so
+ * that for the same noise stream the two give the same μ_e sequence to float64 rounding. The
+ * three vertex models of the contact triangle are mixed barycentrically in the reflection
+ * domain (always stable), turned into AR coefficients by the step-up recursion, and the one
+ * roughness process (ArRoughness) runs on the spatial step Δ, advanced by distance;
+ * μ_e = μ + μ̃ (≥ 0). The real-time contract (physcan/realtime.py): `block` overwrites its
+ * output, `stepTexture` is one sample, `clear` returns to the fresh state; nothing on those
+ * paths allocates or throws.
  */
 export class TextureRenderer {
   readonly P: number;
@@ -25,13 +24,7 @@ export class TextureRenderer {
   private readonly k: Float64Array;
   private readonly tmp: Float64Array;
   private readonly row: Int32Array<ArrayBufferLike>;
-  private readonly ring: Float64Array;
-  private readonly noise = new Float64Array(NOISE_BLOCK);
-  private noiseI = 0;
-  private head = 0;
-  private nGen = 0;
-  private pos = 0;
-  private started = false;
+  private readonly ar: ArRoughness;
   /** True once `stepTexture` ran (the live rub's test: with sound playing, only the worklet's process runs). */
   startedAny = false;
 
@@ -42,7 +35,7 @@ export class TextureRenderer {
    *   identical traversal). Without it a vertex not in the texture uses row 0, as
    *   `physcan.contact_texture.render.step_texture` does for an unknown id.
    */
-  constructor(private readonly tex: ContactTextureData, private readonly source: NoiseSource, rows?: Int32Array<ArrayBufferLike>) {
+  constructor(private readonly tex: ContactTextureData, source: NoiseSource, rows?: Int32Array<ArrayBufferLike>) {
     this.P = tex.maxOrder;
     this.step = tex.step;
     this.a = new Float64Array(this.P);
@@ -55,8 +48,7 @@ export class TextureRenderer {
       this.row = new Int32Array(maxId + 1).fill(-1);
       for (let i = 0; i < tex.vertexIds.length; i++) this.row[tex.vertexIds[i]] = i;
     }
-    this.ring = new Float64Array(Math.max(this.P, 2));
-    source.fill(this.noise);
+    this.ar = new ArRoughness(this.P, source);
   }
 
   private rowOf(vid: number): number {
@@ -88,43 +80,29 @@ export class TextureRenderer {
     this.sigma = (w0 * sg[r0] + w1 * sg[r1] + w2 * sg[r2]) / tot;
   }
 
-  private generate(count: number): void {
-    const ring = this.ring, a = this.a, R = ring.length, P = this.P, sigma = this.sigma;
-    for (let c = 0; c < count; c++) {
-      if (this.noiseI >= NOISE_BLOCK) {
-        this.source.fill(this.noise);
-        this.noiseI = 0;
-      }
-      let v = sigma * this.noise[this.noiseI++];
-      const h = this.head;
-      for (let i = 0; i < P; i++) v += a[i] * ring[(((h - i) % R) + R) % R];
-      this.head = (h + 1) % R;
-      ring[this.head] = v;
-    }
-    this.nGen += count;
-  }
-
   /** Advance `distance` m at the contact (face vertex ids, barycentric weights); return μ_e. */
   stepTexture(v0: number, v1: number, v2: number, b0: number, b1: number, b2: number, distance: number): number {
     this.contact(v0, v1, v2, b0, b1, b2);
-    if (!this.started) {
-      this.startedAny = true;
-      this.generate(BURN_IN);
-      this.nGen = 1;
-      this.started = true;
-    }
+    this.startedAny = true;
     const d = distance >= 0 ? distance : 0;
-    this.pos += d / this.step;
-    let need = Math.floor(this.pos) + 1 - this.nGen;
-    if (need > MAX_VALUES_PER_STEP) {
-      this.nGen += need - MAX_VALUES_PER_STEP;
-      need = MAX_VALUES_PER_STEP;
-    }
-    if (need > 0) this.generate(need);
-    const frac = this.pos - Math.floor(this.pos);
-    const R = this.ring.length;
-    const last = this.ring[this.head], prev = this.ring[(((this.head - 1) % R) + R) % R];
-    const muE = this.mu + (1.0 - frac) * prev + frac * last;
+    const muE = this.mu + this.ar.advance(this.a, this.P, this.sigma, d / this.step);
     return muE > 0 ? muE : 0;
+  }
+
+  /**
+   * μ_e for `out.length` contact samples into `out` (overwritten; returned): face vertex ids
+   * `faces` (3B,), barycentric weights `bary` (3B,), distances (B,) m travelled before each.
+   */
+  block(faces: ArrayLike<number>, bary: ArrayLike<number>, distances: ArrayLike<number>, out: Float64Array): Float64Array {
+    for (let t = 0; t < out.length; t++) {
+      out[t] = this.stepTexture(faces[3 * t], faces[3 * t + 1], faces[3 * t + 2],
+        bary[3 * t], bary[3 * t + 1], bary[3 * t + 2], distances[t]);
+    }
+    return out;
+  }
+
+  /** Back to the fresh state: no contact yet, the seed's first draw next. */
+  clear(): void {
+    this.ar.clear();
   }
 }
