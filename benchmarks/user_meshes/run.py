@@ -1,15 +1,18 @@
 """User-mesh corpus benchmark (issue 17): does every mesh a user brings scan, or get refused
 for a reason the user can act on, within 5 min and 4 GB up to 1 M triangles?
 
-For every corpus mesh (``corpus.py``: a public range-scan reconstruction and broken
-variants) it runs, each in its own process so the peak RSS is that run's alone:
+For every corpus mesh (``corpus.py``: twelve real scans from CGAL's data set as Debian
+ships it, the npm Stanford bunny and broken variants of it) it runs, each in its own
+process so the peak RSS is that run's alone:
 
-1. **prepare** — ``load_user_object`` (read, scale, repair, truth surface, FEM truth):
-   outcome (prepared / refused with the message), the repair made, the Hausdorff distances
-   input↔repaired and repaired↔truth surface, seconds, peak RSS;
-2. **scan** (for the meshes named by ``--scan``; default the original and the 1 M input) —
-   ``physcan scan FILE --out DIR --json`` with every modality: exit status, each
-   modality's status, seconds, peak RSS, and the Khronos glTF-Validator's errors/warnings.
+1. **scan** (the meshes named by ``--scan``; default every real scan, the npm original and
+   the 1 M input) — ``physcan scan FILE --out DIR --json`` with the default modalities:
+   exit status, each modality's status and reason, the preparation (repair made, the
+   Hausdorff distances input↔repaired and repaired↔truth surface), seconds, peak RSS, and
+   the Khronos glTF-Validator's errors/warnings; a real scan counts as scanned whole with
+   exit 0 and no validator error (goal: ≥ 9 of 10);
+2. **prepare** only, for the others — ``load_user_object`` (read, scale, repair, truth
+   surface, FEM truth): prepared / refused with the message, seconds, peak RSS.
 
 The peer is the state before this issue: the old loader refused every mesh that was not
 already a single watertight, consistently oriented manifold and had no unit options; its
@@ -108,12 +111,24 @@ def prepare(entry) -> dict:
     code, text, wall, gb, cpu = _run([PYTHON, "-c", _PREPARE, entry["path"], json.dumps(_options(entry))])
     res = _last_json(text) or {"outcome": "crashed", "message": text[-400:]}
     _, old, _, _, _ = _run([PYTHON, "-c", _OLD_LOADER, entry["path"]])
-    try:
-        res["old_loader"] = "accepted" if json.loads(old.strip().splitlines()[-1])["accepted"] else "refused"
-    except (ValueError, IndexError, KeyError):
-        res["old_loader"] = "error"
+    res["old_loader"] = _old_verdict(old)
     res.update(wall_s=round(wall, 1), cpu_s=round(cpu, 1), peak_rss_gb=round(gb, 2), exit=code)
     return res
+
+
+def _old_verdict(text: str) -> str:
+    try:
+        return "accepted" if json.loads(text.strip().splitlines()[-1])["accepted"] else "refused"
+    except (ValueError, IndexError, KeyError):
+        return "error"
+
+
+def scanned_whole(row) -> bool:
+    """A scan that succeeded: exit 0 (every default modality whole) and a glTF-Validator
+    report without errors."""
+    s = row.get("scan") or {}
+    gv = s.get("gltf_validator")
+    return s.get("exit") == 0 and isinstance(gv, dict) and gv["errors"] == 0
 
 
 def scan(entry, out_dir: Path) -> dict:
@@ -124,7 +139,10 @@ def scan(entry, out_dir: Path) -> dict:
     res = {"exit": code, "wall_s": round(wall, 1), "cpu_s": round(cpu, 1), "peak_rss_gb": round(gb, 2)}
     try:
         js = json.loads(text[text.index("{"):])
+        res["preparation"] = js.get("preparation")
         res["status"] = {k: v["status"] for k, v in js.get("fit_status", {}).items() if isinstance(v, dict)}
+        res["why"] = {k: [i["why"] for i in v.get("items", [])] for k, v in js.get("fit_status", {}).items()
+                      if isinstance(v, dict) and v.get("status") != "ok"}
         res["seconds"] = js.get("seconds")
         glb = Path(js["model"])
         try:
@@ -140,22 +158,35 @@ def scan(entry, out_dir: Path) -> dict:
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--scan", default="original,1M", help="comma-separated corpus names to scan fully ('all' for every one)")
+    ap.add_argument("--scan", default="real,original,1M",
+                    help="comma-separated corpus names to scan fully ('real' for every real scan, 'all' for every mesh)")
+    ap.add_argument("--only", default=None, help="comma-separated corpus names to run (default: all)")
     ap.add_argument("--no-big", action="store_true", help="leave the 1 M-triangle mesh out")
     args = ap.parse_args()
     work = Path(tempfile.mkdtemp(prefix="physcan-user-meshes-"))
     entries = make_corpus(work / "corpus", big=not args.no_big)
-    chosen = {e["name"] for e in entries} if args.scan == "all" else set(args.scan.split(","))
+    if args.only:
+        entries = [e for e in entries if e["name"] in args.only.split(",")]
+    names = set(args.scan.split(","))
+    chosen = {e["name"] for e in entries if args.scan == "all" or e["name"] in names
+              or ("real" in names and e.get("kind") == "real")}
     rows = []
     print("| mesh | faces | old loader | outcome | repair | Hausdorff in↔rep | truth Hausdorff | "
           "prepare s (CPU s) | prepare GB | scan exit | modalities | scan s (CPU s) | scan GB | glTF-Validator |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for e in entries:
-        p = prepare(e)
-        row = {"name": e["name"], "faces": e["faces"], "expect": e["expect"], "options": e["options"],
-               "prepare": p}
-        if e["name"] in chosen and p["outcome"] == "prepared":
-            row["scan"] = scan(e, work / "out")
+        row = {"name": e["name"], "kind": e.get("kind", "variant"), "what": e.get("what", ""),
+               "faces": e["faces"], "expect": e["expect"], "options": e["options"]}
+        if e["name"] in chosen:     # the scan prepares too (its JSON has the preparation)
+            row["scan"] = s = scan(e, work / "out")
+            _, old, _, _, _ = _run([PYTHON, "-c", _OLD_LOADER, e["path"]])
+            p = {"outcome": "prepared" if s.get("preparation") else "refused",
+                 "preparation": s.get("preparation"), "old_loader": _old_verdict(old),
+                 "wall_s": s["wall_s"], "cpu_s": s["cpu_s"], "peak_rss_gb": s["peak_rss_gb"],
+                 **({} if s.get("preparation") else {"message": s.get("message", "")[-300:]})}
+        else:
+            p = prepare(e)
+        row["prepare"] = p
         rows.append(row)
         prep = p.get("preparation") or {}
         rep = prep.get("repair", {})
@@ -172,16 +203,24 @@ def main() -> None:
               f"{scan_time} | "
               f"{s.get('peak_rss_gb', '')} | {gv_text} |", flush=True)
     ok = sum((r["prepare"]["outcome"] == "prepared") == (r["expect"] == "scan") for r in rows)
+    real = [r for r in rows if r["kind"] == "real"]
+    real_ok = [r["name"] for r in real if scanned_whole(r)]
     big = [r for r in rows if r["name"] == "1M" and "scan" in r]
     summary = {
         "as_expected": f"{ok}/{len(rows)}",
+        "real_scans_whole": f"{len(real_ok)}/{len(real)}",
+        "real_scans_not_whole": {r["name"]: (r.get("scan") or {}).get("why") or r["prepare"].get("message", "")
+                                 for r in real if not scanned_whole(r)},
         "old_loader_accepted": sum(r["prepare"]["old_loader"] == "accepted" for r in rows),
+        "over_budget": [r["name"] for r in rows if "scan" in r and (
+            r["scan"]["wall_s"] > GOAL_S or r["scan"]["peak_rss_gb"] > GOAL_GB)],
         "goal_1M": None if not big else {
             "wall_s": big[0]["scan"]["wall_s"], "cpu_s": big[0]["scan"]["cpu_s"],
             "peak_rss_gb": big[0]["scan"]["peak_rss_gb"],
             "met": big[0]["scan"]["wall_s"] <= GOAL_S and big[0]["scan"]["peak_rss_gb"] <= GOAL_GB},
     }
-    print(f"\nas expected (scans where it should, refused where it should): {summary['as_expected']}; "
+    print(f"\nreal scans scanned whole (exit 0, valid glTF): {summary['real_scans_whole']}; "
+          f"as expected (scans where it should, refused where it should): {summary['as_expected']}; "
           f"old loader accepted {summary['old_loader_accepted']}; 1 M goal: {summary['goal_1M']}")
     write_result("user_meshes", {"config": {"scanned": sorted(chosen), "big": not args.no_big,
                                             "note": "prepare for every mesh; full scan (all modalities) "
