@@ -9,7 +9,14 @@ from typing import Optional
 
 import typer
 
-from ..cli import USER_ERRORS, _fail, _modalities, _print_json
+from ..errors import PhyscanError
+
+def _cli():
+    """physcan.cli, for its error handling (USER_ERRORS, _fail) and JSON printing; looked up
+    when called, since physcan.cli imports this module last (so ``python -m physcan.cli`` works)."""
+    from .. import cli
+    return cli
+
 
 foundry_app = typer.Typer(no_args_is_help=True, help="The model foundry: a multi-user service that turns bundles, meshes and scan orders into models (docs/foundry.md).")
 user_app = typer.Typer(no_args_is_help=True, help="Foundry users and their API tokens.")
@@ -37,8 +44,8 @@ def serve(data: Path = _DATA, database: Optional[str] = _DB,
     try:
         run(data, port=port, host=host, database_url=database, workers=workers,
             max_upload_bytes=int(max_upload_mb * MIB), default_quota_bytes=int(quota_mb * MIB), lease_s=lease)
-    except USER_ERRORS as err:
-        _fail(err)
+    except _cli().USER_ERRORS as err:
+        _cli()._fail(err)
     except KeyboardInterrupt:
         pass
 
@@ -54,10 +61,10 @@ def user_add(name: str = typer.Argument(..., help="the user's name"), data: Path
     try:
         _, engine = open_foundry(data, database)
         user, token = add_user(engine, name, admin=admin, quota_bytes=int(quota_mb * MIB))
-    except USER_ERRORS as err:
-        _fail(err)
+    except _cli().USER_ERRORS as err:
+        _cli()._fail(err)
     if as_json:
-        _print_json({"id": user.id, "name": user.name, "admin": user.is_admin, "token": token})
+        _cli()._print_json({"id": user.id, "name": user.name, "admin": user.is_admin, "token": token})
     else:
         typer.echo(f"user {user.name} ({user.id}){' admin' if admin else ''}\ntoken: {token}\n"
                    "(shown once: only its hash is stored)")
@@ -94,12 +101,11 @@ def submit(target: Optional[Path] = typer.Argument(None, metavar="BUNDLE|MESH", 
            wait: bool = typer.Option(False, "--wait", help="wait for the job, with a progress bar"),
            as_json: bool = _JSON):
     """Submit a bundle to fit, a mesh to scan, or a virtual scan order; print the job id."""
-    from ..errors import PhyscanError
     from ..facility.objects.user_mesh import SUFFIXES
     try:
         if (target is None) == (virtual is None):
             raise PhyscanError("give exactly one of BUNDLE|MESH and --virtual OBJECT")
-        modalities = _modalities(only)
+        modalities = _cli()._modalities(only)
         scan_opts = {k: v for k, v in (("seed", seed), ("modalities", list(modalities) if modalities else None)) if v is not None}
         with _client(server, token) as c:
             if virtual is not None:
@@ -113,9 +119,9 @@ def submit(target: Optional[Path] = typer.Argument(None, metavar="BUNDLE|MESH", 
                 raise PhyscanError(f"{target}: allowed: a bundle directory or .zip, or a mesh ending in {', '.join(SUFFIXES)}")
             if wait:
                 job = _wait(c, job, as_json)
-    except USER_ERRORS as err:
-        _fail(err)
-    _print_json(job) if as_json else typer.echo(_job_line(job) if wait else job["id"])
+    except _cli().USER_ERRORS as err:
+        _cli()._fail(err)
+    _cli()._print_json(job) if as_json else typer.echo(_job_line(job) if wait else job["id"])
     if wait and job["state"] != "succeeded":
         raise typer.Exit(code=3)
 
@@ -127,9 +133,9 @@ def status(job_id: str = typer.Argument(..., metavar="JOB"), server: Optional[st
     try:
         with _client(server, token) as c:
             job = c.job(job_id)
-    except USER_ERRORS as err:
-        _fail(err)
-    _print_json(job) if as_json else typer.echo(_job_line(job))
+    except _cli().USER_ERRORS as err:
+        _cli()._fail(err)
+    _cli()._print_json(job) if as_json else typer.echo(_job_line(job))
 
 
 @foundry_app.command("list")
@@ -138,10 +144,10 @@ def list_jobs(server: Optional[str] = _SERVER, token: Optional[str] = _TOKEN, as
     try:
         with _client(server, token) as c:
             jobs, models, me = c.jobs(), c.models(), c.me()
-    except USER_ERRORS as err:
-        _fail(err)
+    except _cli().USER_ERRORS as err:
+        _cli()._fail(err)
     if as_json:
-        _print_json({"id": me["id"], "jobs": jobs, "models": models})
+        _cli()._print_json({"id": me["id"], "jobs": jobs, "models": models})
         return
     typer.echo("\n".join(_job_line(j) for j in jobs) or "no jobs")
     for m in models:
@@ -153,16 +159,15 @@ def download(job_id: str = typer.Argument(..., metavar="JOB"),
              out: Path = typer.Option(..., "--out", help="the model file to write (.glb)"),
              server: Optional[str] = _SERVER, token: Optional[str] = _TOKEN, as_json: bool = _JSON):
     """Download a succeeded job's model (checked against its sha256)."""
-    from ..errors import PhyscanError
     if out.suffix.lower() != ".glb":
-        _fail(PhyscanError(f"--out {out}: the model file must end in .glb"))
+        _cli()._fail(PhyscanError(f"--out {out}: the model file must end in .glb"))
     try:
         with _client(server, token) as c:
             path = c.download(job_id, out)
             job = c.job(job_id)
-    except USER_ERRORS as err:
-        _fail(err)
-    _print_json({"id": job["model_id"], "job_id": job_id, "path": str(path)}) if as_json else typer.echo(f"wrote {path}")
+    except _cli().USER_ERRORS as err:
+        _cli()._fail(err)
+    _cli()._print_json({"id": job["model_id"], "job_id": job_id, "path": str(path)}) if as_json else typer.echo(f"wrote {path}")
 
 
 @foundry_app.command("cancel")
@@ -172,6 +177,6 @@ def cancel(job_id: str = typer.Argument(..., metavar="JOB"), server: Optional[st
     try:
         with _client(server, token) as c:
             job = c.cancel(job_id)
-    except USER_ERRORS as err:
-        _fail(err)
-    _print_json(job) if as_json else typer.echo(_job_line(job))
+    except _cli().USER_ERRORS as err:
+        _cli()._fail(err)
+    _cli()._print_json(job) if as_json else typer.echo(_job_line(job))
