@@ -12,7 +12,7 @@ Authentication: ``Authorization: Bearer TOKEN`` on every API call. The web pages
 token in an HttpOnly, SameSite=Strict cookie, which is accepted for GET/HEAD only, so a
 forged cross-site form cannot change anything. A request for another user's job, upload or
 model answers 404 exactly as for an id that does not exist (ids cannot be probed).
-Rate limit: a token bucket per user (``FoundryConfig.rate_per_s``/``rate_burst``), 429 with
+A token's user is cached for 5 s (``UserCache``). Rate limit: a token bucket per user (``FoundryConfig.rate_per_s``/``rate_burst``), 429 with
 ``Retry-After`` past it. Every answer has ``X-Content-Type-Options: nosniff``, a
 Content-Security-Policy (the API's: nothing may load; the pages': their own scripts and
 styles only), ``Cache-Control: no-store`` and ``Referrer-Policy: no-referrer``.
@@ -29,7 +29,7 @@ from .. import __version__
 from .blobs import BlobStore
 from .config import FoundryConfig
 from .db import make_engine, read_session
-from .users import user_for_token
+from .users import hash_token, user_for_token
 
 COOKIE = "physcan_token"
 API_CSP = "default-src 'none'; frame-ancestors 'none'; base-uri 'none'; form-action 'none'"
@@ -56,6 +56,51 @@ class RateLimiter:
             return 0.0
 
 
+class SecurityHeaders:
+    """ASGI middleware adding the security headers to every answer (a plain ASGI wrapper:
+    Starlette's ``BaseHTTPMiddleware`` costs several ms a request)."""
+
+    FIXED = [(b"x-content-type-options", b"nosniff"), (b"referrer-policy", b"no-referrer")]
+    DEFAULTS = [(b"content-security-policy", API_CSP.encode()), (b"cache-control", b"no-store")]
+
+    def __init__(self, app):
+        self.app = app
+
+    async def __call__(self, scope, receive, send):
+        if scope["type"] != "http":
+            return await self.app(scope, receive, send)
+
+        async def send_with_headers(message):
+            if message["type"] == "http.response.start":
+                headers = list(message.get("headers", []))
+                have = {k.lower() for k, _ in headers}
+                headers += self.FIXED + [(k, v) for k, v in self.DEFAULTS if k not in have]
+                message = {**message, "headers": headers}
+            await send(message)
+        await self.app(scope, receive, send_with_headers)
+
+
+class UserCache:
+    """Users by token for ``ttl_s`` seconds (a status call then costs one query, not two).
+    Keyed by the token's hash, so no token is kept in clear even in memory longer than a
+    request."""
+
+    def __init__(self, ttl_s: float = 5.0, size: int = 4096):
+        self.ttl_s, self.size = ttl_s, size
+        self._items: dict[str, tuple[float, object]] = {}
+
+    def get(self, token: str | None):
+        if not token:
+            return None
+        hit = self._items.get(hash_token(token))
+        return hit[1] if hit and hit[0] > time.monotonic() else None
+
+    def put(self, token: str, user) -> None:
+        if len(self._items) >= self.size:
+            self._items.clear()
+        self._items[hash_token(token)] = (time.monotonic() + self.ttl_s, user)
+
+
 def bearer_token(request: Request) -> str | None:
     """The request's token: the Authorization header, or (GET/HEAD only) the page cookie."""
     header = request.headers.get("authorization", "")
@@ -69,8 +114,13 @@ def bearer_token(request: Request) -> str | None:
 def current_user(request: Request):
     """The authenticated user (401 without a valid token, 429 past the rate limit)."""
     state = request.app.state
-    with read_session(state.engine) as s:
-        user = user_for_token(s, bearer_token(request))
+    token = bearer_token(request)
+    user = state.users.get(token)
+    if user is None:
+        with read_session(state.engine) as s:
+            user = user_for_token(s, token)
+        if user is not None:
+            state.users.put(token, user)
     if user is None:
         raise HTTPException(401, "a valid API token is required: Authorization: Bearer TOKEN "
                                  "(from `physcan foundry user add NAME`)",
@@ -98,18 +148,11 @@ def create_app(cfg: FoundryConfig, engine=None) -> FastAPI:
     app.state.engine = engine or make_engine(cfg.database_url)
     app.state.store = BlobStore(cfg.blob_dir)
     app.state.limiter = RateLimiter(cfg.rate_per_s, cfg.rate_burst)
+    app.state.users = UserCache()
     app.include_router(router, prefix="/api", dependencies=[Depends(current_user)])
     add_pages(app)
 
-    @app.middleware("http")
-    async def security_headers(request: Request, call_next):
-        response = await call_next(request)
-        h = response.headers
-        h.setdefault("Content-Security-Policy", API_CSP)
-        h["X-Content-Type-Options"] = "nosniff"
-        h["Referrer-Policy"] = "no-referrer"
-        h.setdefault("Cache-Control", "no-store")
-        return response
+    app.add_middleware(SecurityHeaders)
 
     @app.exception_handler(ValueError)
     async def bad_input(request: Request, err: ValueError):

@@ -94,6 +94,7 @@ class Worker:
         self.engine = make_engine(cfg.database_url)
         self.store = BlobStore(cfg.blob_dir)
         self._stopping = False
+        self._next_recovery = 0.0
 
     def stop(self, *_):
         self._stopping = True
@@ -105,8 +106,11 @@ class Worker:
                 time.sleep(self.poll_s)
 
     def run_one(self) -> bool:
-        """Recover lapsed leases, claim one job and run it; False if none was queued."""
-        recover_expired(self.engine)
+        """Recover lapsed leases (every quarter lease), claim one job and run it; False if
+        none was queued."""
+        if time.monotonic() >= self._next_recovery:
+            recover_expired(self.engine)
+            self._next_recovery = time.monotonic() + self.cfg.lease_s / 4
         claim = claim_job(self.engine, self.name, self.cfg.lease_s)
         if claim is None:
             return False
@@ -146,7 +150,10 @@ class Worker:
         proc.start()
         sender.close()
         beat = self.cfg.lease_s / 4
-        progress, stage, next_beat, outcome = 0.0, "running", time.monotonic(), None
+        # The claim set the lease: the first renewal is due a quarter lease from now (a short
+        # job then never writes its progress, and the parent, whose pages were just shared
+        # copy-on-write with the job process, stays off the database while the job runs).
+        progress, stage, next_beat, outcome = 0.0, "running", time.monotonic() + beat, None
         try:
             while outcome is None:
                 if receiver.poll(max(0.0, next_beat - time.monotonic())):
