@@ -201,22 +201,32 @@ def _patch(v: np.ndarray, f: np.ndarray):
     steps = {}
     pv, pf = merge_vertices(v, f)
     steps["merged_vertices"] = len(v) - len(pv)
-    ok = (pf[:, 0] != pf[:, 1]) & (pf[:, 1] != pf[:, 2]) & (pf[:, 2] != pf[:, 0])
-    steps["degenerate_faces"] = int((~ok).sum())
-    pf = pf[ok]
-    _, first = np.unique(_face_keys(pf), return_index=True)
-    steps["duplicate_faces"] = len(pf) - len(first)
-    pf = pf[np.sort(first)]
+    pf, steps["degenerate_faces"], steps["duplicate_faces"] = drop_degenerate_faces(pf)
     pf, steps["non_manifold_faces"] = _drop_non_manifold_edges(pv, pf)
     pv, pf, steps["split_vertices"] = split_non_manifold_vertices(pv, pf)
     pf, steps["dropped_parts"], steps["dropped_faces"], overlapping = _keep_largest_part(pv, pf)
-    pv, pf = _drop_unused(pv, pf)
+    pv, pf = drop_unused_vertices(pv, pf)
     kept = pf
     # orientation first, so each hole's border runs one way; then outward once closed
     pv, pf, steps["holes_filled"], steps["hole_faces"] = fill_holes(pv, _orient(pv, pf, outward=False))
     pf = _orient(pv, pf)
     steps["flipped_faces"] = int(np.any(pf[:len(kept)] != kept, axis=1).sum())
     return pv, pf, steps, overlapping
+
+
+def drop_degenerate_faces(f: np.ndarray) -> tuple[np.ndarray, int, int]:
+    """Faces (F', 3) without those that repeat a vertex and without repeats of a face (the
+    same three vertices, either orientation; the first is kept), and the two counts dropped.
+
+    By topology only (step 1 of the module docstring): a zero-area sliver of a closed
+    surface is kept, so the surface stays closed — dropping faces by area (trimesh's
+    ``nondegenerate_faces``) opens it. Apply to merged vertices (``merge_vertices``).
+    """
+    f = np.asarray(f, dtype=np.int64).reshape(-1, 3)
+    ok = (f[:, 0] != f[:, 1]) & (f[:, 1] != f[:, 2]) & (f[:, 2] != f[:, 0])
+    f = f[ok]
+    _, first = np.unique(_face_keys(f), return_index=True)
+    return f[np.sort(first)], int((~ok).sum()), len(f) - len(first)
 
 
 def _orient(v: np.ndarray, f: np.ndarray, outward: bool = True) -> np.ndarray:
@@ -455,7 +465,8 @@ def _areas(v, f):
     return 0.5 * np.linalg.norm(np.cross(v[f[:, 1]] - v[f[:, 0]], v[f[:, 2]] - v[f[:, 0]]), axis=1)
 
 
-def _drop_unused(v, f):
+def drop_unused_vertices(v, f):
+    """(vertices, faces) without the vertices no face uses, faces renumbered."""
     used = np.unique(f)
     remap = np.full(len(v), -1, dtype=np.int64)
     remap[used] = np.arange(len(used))

@@ -174,3 +174,18 @@ def test_open_pieces_that_bound_a_solid_together_are_rebuilt_whole(sphere):
     assert r.method == "winding-number"
     _ok(rv, rf, rel=0.05)                             # grid 64: about 1.5 % of the volume
     assert r.hausdorff_fraction < HAUSDORFF_GOAL
+
+
+def test_degenerate_faces_are_dropped_by_topology_so_a_zero_area_sliver_keeps_it_closed(sphere):
+    from physcan.geometry.repair import drop_degenerate_faces
+    v, f = sphere
+    a, b, c = f[0]
+    m = len(v)                                        # a T-junction on edge a-b, closed by a sliver
+    f2 = np.vstack([f[1:], [[a, m, c], [m, b, c], [m, a, b]]])
+    v2 = np.vstack([v, (v[a] + v[b]) / 2])
+    assert is_closed_manifold(v2, f2)
+    kept, degenerate, duplicate = drop_degenerate_faces(np.vstack([f2, f2[:2, ::-1], [[a, a, b]]]))
+    assert (degenerate, duplicate) == (1, 2) and len(kept) == len(f2)
+    assert is_closed_manifold(v2, kept)               # the zero-area sliver stays
+    by_area = trimesh.Trimesh(v2, f2, process=False)
+    assert not by_area.nondegenerate_faces().all()    # what area would have dropped (opening it)

@@ -2,7 +2,8 @@
 
 Shape: a smooth union (polynomial smooth-min) of ellipsoids (body, head, muzzle, ears) and
 capsules (four thick legs, tail), cut flat at z = 0 where the feet stand, meshed by marching
-cubes (scikit-image) and decimated (fast-simplification), then Lawson-flipped towards a
+cubes (scikit-image) and decimated (fast-simplification), cleaned as the repair path's
+first step (``geometry.repair``), then Lawson-flipped towards a
 Delaunay surface so the tetrahedralizer recovers its faces. About 21 cm long.
 Material: "soft-toy", with the head 3× stiffer and the belly 0.5× (per tet).
 Surface: orange fur with black stripes and a white belly; fabric μ ≈ 0.55–0.6.
@@ -12,13 +13,13 @@ from __future__ import annotations
 from functools import lru_cache
 
 import numpy as np
-import trimesh
 
 from physcan.facility.objects.assemble import assemble_object
 from physcan.facility.objects.delaunay_flip import flip_to_delaunay
 from physcan.facility.objects.implicit import capsule_sdf, ellipsoid_sdf, mesh_sdf, smooth_union
 from physcan.facility.objects.materials import get_material
 from physcan.facility.objects.virtual_object import SurfaceMaps, VirtualObject
+from physcan.geometry.repair import drop_unused_vertices, drop_degenerate_faces, merge_vertices
 
 HEAD_CENTER = np.array([0.068, 0.0, 0.108])
 BODY_CENTER, BODY_RADII = np.array([0.0, 0.0, 0.072]), np.array([0.062, 0.036, 0.034])
@@ -91,10 +92,11 @@ def build_tiger(resolution: int):
     """(VirtualObject, TetQuality) of the tiger; cached."""
     voxel = 0.002 if resolution <= 8000 else 0.0012
     v, f = mesh_sdf(tiger_sdf, (-0.11, -0.06, -0.004), (0.12, 0.06, 0.16), voxel, resolution)
-    m = trimesh.Trimesh(v, f)               # merges duplicate vertices
-    m.update_faces(m.nondegenerate_faces())
-    m.remove_unreferenced_vertices()
-    v = np.array(m.vertices)
+    # the repair path's first step: merged vertices, faces dropped by topology only (the
+    # 568 that repeat a vertex), never by area, which would open a closed surface
+    v, f = merge_vertices(v, f)
+    f, _, _ = drop_degenerate_faces(f)
+    v, f = drop_unused_vertices(v, f)
     v[:, 2] = np.maximum(v[:, 2], 0.0)
-    f = flip_to_delaunay(v, np.asarray(m.faces))
+    f = flip_to_delaunay(v, f)
     return assemble_object("tiger", v, f, get_material("soft-toy"), TIGER_MAPS, stiffness_scale)
