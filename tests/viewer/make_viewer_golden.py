@@ -6,6 +6,7 @@ Python renderers still reproduce them (so a change on either side is caught).
 """
 from __future__ import annotations
 
+import dataclasses
 import sys
 import warnings
 from pathlib import Path
@@ -38,11 +39,16 @@ def tap_face(model):
 
 
 def tap_golden(model) -> dict:
+    """The tap with the model's complex gains (``y``) and with its real gains (``y_real``, the
+    paper's Eq. 3: phases dropped), so a test can tell that the viewer plays the phases."""
     face = tap_face(model)
-    y = render_impact(model.sound, (np.array(face), np.array(TAP["bary"])), impulse_n_s=TAP["impulse_n_s"],
-                      duration_s=TAP["duration_s"], fs=TAP["fs"], contact_time_s=TAP["contact_time_s"],
-                      backend="numpy")
-    return {"face": np.array(face), "bary": np.array(TAP["bary"]), "y": y}
+    at = (np.array(face), np.array(TAP["bary"]))
+
+    def tap(sound):
+        return render_impact(sound, at, impulse_n_s=TAP["impulse_n_s"], duration_s=TAP["duration_s"], fs=TAP["fs"],
+                             contact_time_s=TAP["contact_time_s"], backend="numpy")
+    return {"face": np.array(face), "bary": np.array(TAP["bary"]), "y": tap(model.sound),
+            "y_real": tap(dataclasses.replace(model.sound, phases=None))}
 
 
 def poke_path(model, st) -> np.ndarray:

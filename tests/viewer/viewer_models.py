@@ -117,9 +117,12 @@ def make_sound(mesh: MultiresMesh, rng) -> ModalModel:
     k = np.arange(1, N + 1)[:, None] * 12.0
     gains = np.cos(k * v[None, :, 0] + phase[:, :1]) * np.cos(k * v[None, :, 1] + phase[:, 1:2]) \
         * (0.5 + v[None, :, 2] / (2 * RADIUS))
+    # complex residues a·e^{iφ} (format 1.1): φ smooth over the surface, in (−π/2, π/2] as a fit folds it
+    phases = 0.8 * np.sin(k * v[None, :, 2] + phase[:, 2:3])
     return ModalModel(frequencies=f.astype(np.float32), decay_rates=d.astype(np.float32),
-                      gains=(50.0 * gains).astype(np.float32), vertex_ids=np.arange(len(v), dtype=np.uint32),
-                      sample_rate=44100.0, diagnostics={"synthetic": True})
+                      gains=(50.0 * gains).astype(np.float32), phases=phases.astype(np.float32),
+                      vertex_ids=np.arange(len(v), dtype=np.uint32), sample_rate=44100.0,
+                      diagnostics={"synthetic": True})
 
 
 def make_model(name: str = "testball", *, deformation=True, texture=True, sound=True, seed: int = 3,
@@ -142,7 +145,8 @@ def sparse_sound_model() -> BehaviorModel:
     ids = np.random.default_rng(5).permutation(k)
     s = full.sound
     sound = ModalModel(frequencies=s.frequencies, decay_rates=s.decay_rates,
-                       gains=np.ascontiguousarray(s.gains[:, ids]), vertex_ids=ids.astype(np.uint32),
+                       gains=np.ascontiguousarray(s.gains[:, ids]), phases=np.ascontiguousarray(s.phases[:, ids]),
+                       vertex_ids=ids.astype(np.uint32),
                        sample_rate=s.sample_rate, diagnostics=s.diagnostics)
     return BehaviorModel(name="sparse", mesh=full.mesh, sound=sound, provenance=full.provenance)
 

@@ -53,8 +53,9 @@ export class TestApi {
     fs: number): Promise<string> {
     const v = this.viewer;
     if (!v.gainField || !v.model?.sound) throw new Error('no sound in this model');
-    const g = Float32Array.from(v.gainField.at(face[0], face[1], face[2], bary[0], bary[1], bary[2]));
-    const y = await AudioEngine.renderStrikeOffline(v.processorUrl, v.model.sound, g, widthS, impulseNs, durationS, fs);
+    const c = v.contactGains!.at(face[0], face[1], face[2], bary[0], bary[1], bary[2]);
+    const y = await AudioEngine.renderStrikeOffline(v.processorUrl, v.model.sound, Float32Array.from(c.re),
+      c.im ? Float32Array.from(c.im) : null, widthS, impulseNs, durationS, fs);
     return toBase64(y);
   }
 
@@ -93,13 +94,16 @@ export class TestApi {
     const mix = new TextureRenderer(tex, new RngNoise(seed), v.textureRows);   // only its contact() mixing is used
     const P = mix.P;
     const script = {
-      starts: Int32Array.from(starts), gains: new Float32Array(nb * N), a: new Float64Array(nb * P), order: P,
+      starts: Int32Array.from(starts), gains: new Float32Array(nb * N),
+      gainsIm: new Float32Array(v.contactGains!.im ? nb * N : 0), a: new Float64Array(nb * P), order: P,
       mu: new Float64Array(nb), sigma: new Float64Array(nb), speeds: Float64Array.from(speeds), force, step: mix.step,
     };
     for (let b = 0; b < nb; b++) {
       if (starts[b] % 128 !== 0) throw new Error(`scrape block ${b} starts at sample ${starts[b]}; must be a multiple of 128`);
       const f = faces[b], t = texFaces[b], w = bary[b];
-      script.gains.set(v.gainField.at(f[0], f[1], f[2], w[0], w[1], w[2]), b * N);
+      const c = v.contactGains!.at(f[0], f[1], f[2], w[0], w[1], w[2]);
+      script.gains.set(c.re, b * N);
+      if (c.im) script.gainsIm.set(c.im, b * N);
       mix.contact(t[0], t[1], t[2], w[0], w[1], w[2]);
       script.a.set(mix.a, b * P);
       script.mu[b] = mix.mu;

@@ -9,6 +9,7 @@ import { AudioEngine } from './audio/AudioEngine';
 import { BehaviorData } from './model/BehaviorData';
 import { BehaviorPlugin } from './model/BehaviorPlugin';
 import { GainField } from './model/GainField';
+import { ContactGains } from './audio/ContactGains';
 import { VertexGraph } from './model/VertexGraph';
 import { Mode, ModeHandler, SurfaceHit } from './modes/Mode';
 import { PokeMode } from './modes/PokeMode';
@@ -75,6 +76,10 @@ export class Viewer {
   diameter = 1;
   overlays: OverlayColors | null = null;
   gainField: GainField | null = null;
+  /** The contact's complex gains (amplitude and phase; real for a model without phases). */
+  contactGains: ContactGains | null = null;
+  /** Play the model's phases (false: the paper's real gains, Eq. 3; `?gains=real`). */
+  usePhases = true;
   solver: ContactSolver | null = null;
   field: DisplacementField | null = null;
   texture: TextureRenderer | null = null;
@@ -242,6 +247,7 @@ export class Viewer {
     this.frameCamera(bs);
     const g = new VertexGraph(this.modelFaces, V);
     this.gainField = model.sound && model.sound.vertexCount > 0 ? new GainField(model.sound, g) : null;
+    this.contactGains = this.gainField ? new ContactGains(model.sound!, this.gainField, this.usePhases) : null;
     this.solver = model.deformation && model.mesh && model.deformation.freeCount > 0 ? new ContactSolver(model.deformation, model.mesh!) : null;
     this.field = this.solver ? new DisplacementField(model.mesh!, model.deformation!) : null;
     this.textureRows = model.contactTexture ? g.nearestSource(model.contactTexture.vertexIds) : new Int32Array(0);

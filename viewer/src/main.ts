@@ -8,6 +8,7 @@ const panel = document.querySelector<HTMLElement>('#panel')!;
 const params = new URLSearchParams(location.search);
 const viewer = new Viewer(canvas, panel, new URL('modal-synth-processor.js', document.baseURI).href,
   renderOptionsFrom(params, Viewer.softwareGl()));
+viewer.usePhases = params.get('gains') !== 'real';   // ?gains=real: the paper's real-gain model
 const api = new TestApi(viewer);
 (window as unknown as { physcan: TestApi }).physcan = api;
 

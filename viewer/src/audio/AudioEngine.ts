@@ -1,4 +1,5 @@
 import type { SoundData } from '../model/BehaviorData';
+import type { ContactGains } from './ContactGains';
 import { MuEMessage, PROCESSOR_NAME, ScrapeMessage, ScrapeScript, StrikeMessage, SynthOptions } from './SynthMessages';
 
 /**
@@ -20,9 +21,9 @@ export class AudioEngine {
   muEReports = 0;
   /** Called with each μ_e the worklet reports (the rub's friction readout). */
   onMuE: ((muE: number, mu: number) => void) | null = null;
-  private readonly strikeMsg: StrikeMessage = { type: 'strike', gains: new Float32Array(0), widthS: 0, impulseNs: 0 };
+  private readonly strikeMsg: StrikeMessage = { type: 'strike', gains: new Float32Array(0), gainsIm: null, widthS: 0, impulseNs: 0 };
   private readonly scrapeMsg: ScrapeMessage = {
-    type: 'scrape', gains: null, speed: 0, force: 0, a: new Float64Array(32), order: 0, mu: 0, sigma: 0, step: 1e-4,
+    type: 'scrape', gains: null, gainsIm: null, speed: 0, force: 0, a: new Float64Array(32), order: 0, mu: 0, sigma: 0, step: 1e-4,
     report: false,
   };
 
@@ -66,11 +67,12 @@ export class AudioEngine {
     return this.starting;
   }
 
-  /** An impact: contact gains (N,), raised-cosine width τ (s), impulse J (N·s). */
-  strike(gains: Float32Array, widthS: number, impulseNs: number): void {
+  /** An impact: contact gains (ContactGains.at), raised-cosine width τ (s), impulse J (N·s). */
+  strike(gains: ContactGains, widthS: number, impulseNs: number): void {
     if (!this.node) return;
     const m = this.strikeMsg;
-    m.gains = gains;
+    m.gains = gains.re;
+    m.gainsIm = gains.im;
     m.widthS = widthS;
     m.impulseNs = impulseNs;
     this.node.port.postMessage(m);
@@ -83,15 +85,16 @@ export class AudioEngine {
   }
 
   /**
-   * Scraping: gains (or null to keep), speed m/s, normal force N (0 ends the contact), AR a (p,), μ, σ, Δ m;
+   * Scraping: gains (ContactGains.at, or null to keep), speed m/s, normal force N (0 ends the contact), AR a (p,), μ, σ, Δ m;
    * `report`: the worklet answers with the μ_e it is sounding (`onMuE`).
    */
-  scrape(gains: Float32Array | null, speed: number, force: number, a: Float64Array, order: number,
+  scrape(gains: ContactGains | null, speed: number, force: number, a: Float64Array, order: number,
     mu: number, sigma: number, step: number, report = false): void {
     if (!this.node) return;
     const m = this.scrapeMsg;
     m.report = report;
-    m.gains = gains;
+    m.gains = gains ? gains.re : null;
+    m.gainsIm = gains ? gains.im : null;
     m.speed = speed;
     m.force = force;
     m.a.set(a.subarray(0, Math.min(order, 32)));
@@ -125,7 +128,7 @@ export class AudioEngine {
    * Render one strike offline (OfflineAudioContext, the same worklet): (T,) float32 Pa.
    * Used by the browser tests against physcan.sound.synth.render_impact.
    */
-  static async renderStrikeOffline(processorUrl: string, sound: SoundData, gains: Float32Array, widthS: number,
+  static async renderStrikeOffline(processorUrl: string, sound: SoundData, gains: Float32Array, gainsIm: Float32Array | null, widthS: number,
     impulseNs: number, durationS: number, fs: number): Promise<Float32Array> {
     const frames = Math.round(durationS * fs);
     const ctx = new OfflineAudioContext(1, frames, fs);
@@ -133,7 +136,7 @@ export class AudioEngine {
     const opts: SynthOptions = {
       scale: 1, seed: 1,
       model: { type: 'model', frequencies: sound.frequencies, decayRates: sound.decayRates },
-      strike: { type: 'strike', gains, widthS, impulseNs },
+      strike: { type: 'strike', gains, gainsIm, widthS, impulseNs },
     };
     const node = new AudioWorkletNode(ctx, PROCESSOR_NAME, { numberOfInputs: 0, outputChannelCount: [1], processorOptions: opts });
     node.connect(ctx.destination);

@@ -42,12 +42,12 @@ class ModalSynthProcessor extends AudioWorkletProcessor {
         this.pulse.length = 0;
         break;
       case 'strike':
-        this.bank.setGains(m.gains);
+        this.bank.setGains(m.gains, m.gainsIm);
         this.pulse.set(m.widthS, m.impulseNs, sampleRate);
         this.pulsePos = 0;
         break;
       case 'scrape':
-        if (m.gains) this.bank.setGains(m.gains);
+        if (m.gains) this.bank.setGains(m.gains, m.gainsIm);
         this.scrape.speed = m.speed;
         this.scrape.force = m.force;
         this.scrape.setTexture(m.a, m.order, m.mu, m.sigma, m.step);
@@ -82,7 +82,8 @@ class ModalSynthProcessor extends AudioWorkletProcessor {
     const sc = this.script!, ex = this.scrape, N = this.bank.modeCount, P = sc.order;
     while (this.nextBlock < sc.starts.length && sc.starts[this.nextBlock] <= this.frame) {
       const b = this.nextBlock++;
-      this.bank.setGains(sc.gains.subarray(b * N, (b + 1) * N));
+      this.bank.setGains(sc.gains.subarray(b * N, (b + 1) * N),
+        sc.gainsIm.length ? sc.gainsIm.subarray(b * N, (b + 1) * N) : null);
       ex.setTexture(sc.a.subarray(b * P, (b + 1) * P), P, sc.mu[b], sc.sigma[b], sc.step);
       ex.force = sc.force;
     }

@@ -1,8 +1,9 @@
 /** Messages between the main thread and the modal-synth AudioWorklet (processorOptions / port). */
 export interface ModelMessage { type: 'model'; frequencies: Float32Array; decayRates: Float32Array }
-export interface StrikeMessage { type: 'strike'; gains: Float32Array; widthS: number; impulseNs: number }
+/** Contact gains: real parts `gains` (N,) and imaginary parts `gainsIm` (N,), null for real gains (Eq. 3). */
+export interface StrikeMessage { type: 'strike'; gains: Float32Array; gainsIm: Float32Array | null; widthS: number; impulseNs: number }
 export interface ScrapeMessage {
-  type: 'scrape'; gains: Float32Array | null; speed: number; force: number;
+  type: 'scrape'; gains: Float32Array | null; gainsIm: Float32Array | null; speed: number; force: number;
   a: Float64Array; order: number; mu: number; sigma: number; step: number;
   /** Ask the worklet to answer with a {@link MuEMessage} (the μ_e now sounding). */
   report: boolean;
@@ -11,12 +12,13 @@ export interface ScrapeMessage {
 export interface MuEMessage { type: 'muE'; muE: number; mu: number }
 /**
  * A scripted scrape for offline rendering (the Python comparison): contact blocks starting at
- * `starts` (samples, multiples of the 128-frame render quantum), each with its gains (N,),
+ * `starts` (samples, multiples of the 128-frame render quantum), each with its gains (N,) (and
+ * their imaginary parts in `gainsIm`, empty for real gains),
  * AR coefficients (order,), μ and σ, flattened block-major; per-sample speeds (m/s) for the
  * `speeds.length` samples in contact, after which the contact ends; normal force (N), Δ (m).
  */
 export interface ScrapeScript {
-  starts: Int32Array; gains: Float32Array; a: Float64Array; order: number;
+  starts: Int32Array; gains: Float32Array; gainsIm: Float32Array; a: Float64Array; order: number;
   mu: Float64Array; sigma: Float64Array; speeds: Float64Array; force: number; step: number;
 }
 export interface ScaleMessage { type: 'scale'; value: number }

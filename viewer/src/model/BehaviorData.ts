@@ -28,6 +28,8 @@ export interface SoundData {
   /** (N,) Hz */ frequencies: Float32Array;
   /** (N,) 1/s */ decayRates: Float32Array;
   /** (N, K) Pa/(N·s), row-major */ gains: Float32Array;
+  /** (N, K) rad, row-major: phase φ of each complex residue a·e^{iφ} (format 1.1); null: real gains (Eq. 3) */
+  phases: Float32Array | null;
   /** (K,) sampled vertex ids */ vertexIds: Uint32Array;
   modeCount: number;
   vertexCount: number;

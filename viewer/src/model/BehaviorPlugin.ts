@@ -7,7 +7,7 @@ import {
 export const EXTENSION = 'PHYSCAN_behavior';
 
 interface ArrayRef { accessor?: number; shape: number[] }
-type TypedArray = Float32Array | Uint32Array | Uint8Array | Int8Array;
+type TypedArray = Float32Array | Uint32Array | Uint16Array | Uint8Array | Int8Array;
 type Ctor<T> = new (n: number) => T;
 type Json = Record<string, any>;
 
@@ -78,7 +78,8 @@ export class BehaviorPlugin implements GLTFLoaderPlugin {
   /**
    * U (3n × 3n, row-major float32) from a plain reference (format 1.0/1.1) or the compact
    * 1.2 object: stored block columns only, exact or int8 with a scale per `block_rows` rows
-   * of each column, U[r, c] = q / 127 · block_scale[r / block_rows, c]
+   * of each column, U[r, c] = q / 127 · block_scale[r / block_rows, c] (1.3: plus the
+   * near field's int8 residual, `addNearField`)
    * (physcan/modelfile/greens.py; docs/format.md).
    */
   private async greensU(ref: Json): Promise<Float32Array> {
@@ -95,7 +96,9 @@ export class BehaviorPlugin implements GLTFLoaderPlugin {
       }
       return U;
     }
-    if (ref.encoding !== 'int8-block-scaled') throw new Error(`${EXTENSION}: U encoding ${ref.encoding} unknown`);
+    if (ref.encoding !== 'int8-block-scaled' && ref.encoding !== 'int8-near-refined') {
+      throw new Error(`${EXTENSION}: U encoding ${ref.encoding} unknown`);
+    }
     const [q, scale] = await Promise.all([this.array(ref.values, Int8Array), this.array(ref.block_scale, Float32Array)]);
     const blockRows = Number(ref.block_rows);
     for (let r = 0; r < rows; r++) {
@@ -104,7 +107,32 @@ export class BehaviorPlugin implements GLTFLoaderPlugin {
         U[r * cols + 3 * columns[(s / 3) | 0] + (s % 3)] = q[r * k3 + s] * (scale[srow + s] / 127);
       }
     }
+    if (ref.encoding === 'int8-near-refined') await this.addNearField(U, cols, columns, ref.near);
     return U;
+  }
+
+  /**
+   * Format 1.3's near field: for stored column s, the pairs p in offsets[s] … offsets[s+1]
+   * add U[3 rows[p] + a, 3 columns[s] + b] += values[p, 3a + b] / 127 · scale[3s + b]
+   * (physcan/modelfile/greens.py; docs/format.md).
+   */
+  private async addNearField(U: Float32Array, cols: number, columns: Uint32Array, near: Json): Promise<void> {
+    const [offsets, q, scale] = await Promise.all([
+      this.array(near.offsets, Uint32Array), this.array(near.values, Int8Array), this.array(near.scale, Float32Array),
+    ]);
+    const rows = near.rows.accessor === undefined ? new Uint16Array(0)
+      : ((await this.parser.getDependency('accessor', near.rows.accessor)).array as Uint16Array | Uint32Array);
+    if (!(rows instanceof Uint16Array || rows instanceof Uint32Array)) throw new Error(`${EXTENSION}: near.rows not uint16/uint32`);
+    for (let s = 0; s < columns.length; s++) {
+      const c0 = 3 * columns[s];
+      for (let p = offsets[s]; p < offsets[s + 1]; p++) {
+        const r0 = 3 * rows[p];
+        for (let ab = 0; ab < 9; ab++) {
+          const b = ab % 3;
+          U[(r0 + ((ab / 3) | 0)) * cols + c0 + b] += q[9 * p + ab] * (scale[3 * s + b] / 127);
+        }
+      }
+    }
   }
 
   private async readContactTexture(c: Json): Promise<ContactTextureData> {
@@ -118,11 +146,12 @@ export class BehaviorPlugin implements GLTFLoaderPlugin {
   }
 
   private async readSound(s: Json): Promise<SoundData> {
-    const [frequencies, decayRates, gains, vertexIds] = await Promise.all([
+    const [frequencies, decayRates, gains, vertexIds, phases] = await Promise.all([
       this.array(s.frequencies, Float32Array), this.array(s.decay_rates, Float32Array),
       this.array(s.gains, Float32Array), this.array(s.vertex_ids, Uint32Array),
+      s.phases ? this.array(s.phases, Float32Array) : null,
     ]);
-    return { frequencies, decayRates, gains, vertexIds, modeCount: frequencies.length,
+    return { frequencies, decayRates, gains, phases, vertexIds, modeCount: frequencies.length,
       vertexCount: vertexIds.length, sampleRate: Number(s.sample_rate), diagnostics: s.diagnostics ?? {} };
   }
 }

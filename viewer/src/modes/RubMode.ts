@@ -78,7 +78,7 @@ export class RubMode implements ModeHandler {
     this.fn = fn;
     const sounding = !!v.gainField && v.audio.running;
     if (v.gainField) {
-      const g = v.gainField.at(h.i0, h.i1, h.i2, h.b0, h.b1, h.b2);
+      const g = v.contactGains!.at(h.i0, h.i1, h.i2, h.b0, h.b1, h.b2);
       if (tex) {
         if (sounding) tex.contact(h.i0, h.i1, h.i2, h.b0, h.b1, h.b2);
         v.audio.scrape(g, this.speed, fn, tex.a, tex.P, tex.mu, tex.sigma, tex.step, true);
