@@ -161,12 +161,19 @@ def main() -> None:
     ap.add_argument("--scan", default="real,original,1M",
                     help="comma-separated corpus names to scan fully ('real' for every real scan, 'all' for every mesh)")
     ap.add_argument("--only", default=None, help="comma-separated corpus names to run (default: all)")
+    ap.add_argument("--keep", action="store_true",
+                    help="keep the last result's rows for the meshes this run leaves out (--only)")
     ap.add_argument("--no-big", action="store_true", help="leave the 1 M-triangle mesh out")
     args = ap.parse_args()
     work = Path(tempfile.mkdtemp(prefix="physcan-user-meshes-"))
     entries = make_corpus(work / "corpus", big=not args.no_big)
     if args.only:
         entries = [e for e in entries if e["name"] in args.only.split(",")]
+    kept = []
+    if args.keep:           # rows of the last result for meshes this run leaves out
+        import json as _json
+        last = _json.loads((HERE.parent / "results" / "user_meshes.json").read_text()).get("rows", [])
+        kept = [r for r in last if r["name"] not in {e["name"] for e in entries}]
     names = set(args.scan.split(","))
     chosen = {e["name"] for e in entries if args.scan == "all" or e["name"] in names
               or ("real" in names and e.get("kind") == "real")}
@@ -176,7 +183,9 @@ def main() -> None:
     print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for e in entries:
         row = {"name": e["name"], "kind": e.get("kind", "variant"), "what": e.get("what", ""),
-               "faces": e["faces"], "expect": e["expect"], "options": e["options"]}
+               "faces": e["faces"], "expect": e["expect"], "options": e["options"],
+               "measured": {"utc": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
+                            "loadavg_1m": round(os.getloadavg()[0], 2)}}
         if e["name"] in chosen:     # the scan prepares too (its JSON has the preparation)
             row["scan"] = s = scan(e, work / "out")
             _, old, _, _, _ = _run([PYTHON, "-c", _OLD_LOADER, e["path"]])
@@ -188,6 +197,7 @@ def main() -> None:
             p = prepare(e)
         row["prepare"] = p
         rows.append(row)
+        _write(rows + kept, chosen, args, partial=True)      # a killed run keeps what it measured
         prep = p.get("preparation") or {}
         rep = prep.get("repair", {})
         s = row.get("scan", {})
@@ -202,11 +212,19 @@ def main() -> None:
               f"{', '.join(f'{k} {v}' for k, v in s.get('status', {}).items())} | "
               f"{scan_time} | "
               f"{s.get('peak_rss_gb', '')} | {gv_text} |", flush=True)
+    summary = _write(rows + kept, chosen, args, partial=False)
+    print(f"\nreal scans scanned whole (exit 0, valid glTF): {summary['real_scans_whole']}; "
+          f"as expected (scans where it should, refused where it should): {summary['as_expected']}; "
+          f"old loader accepted {summary['old_loader_accepted']}; over 5 min / 4 GB: {summary['over_budget']}; "
+          f"1 M goal: {summary['goal_1M']}")
+
+
+def _summary(rows) -> dict:
     ok = sum((r["prepare"]["outcome"] == "prepared") == (r["expect"] == "scan") for r in rows)
-    real = [r for r in rows if r["kind"] == "real"]
+    real = [r for r in rows if r.get("kind") == "real"]
     real_ok = [r["name"] for r in real if scanned_whole(r)]
     big = [r for r in rows if r["name"] == "1M" and "scan" in r]
-    summary = {
+    return {
         "as_expected": f"{ok}/{len(rows)}",
         "real_scans_whole": f"{len(real_ok)}/{len(real)}",
         "real_scans_not_whole": {r["name"]: (r.get("scan") or {}).get("why") or r["prepare"].get("message", "")
@@ -219,13 +237,17 @@ def main() -> None:
             "peak_rss_gb": big[0]["scan"]["peak_rss_gb"],
             "met": big[0]["scan"]["wall_s"] <= GOAL_S and big[0]["scan"]["peak_rss_gb"] <= GOAL_GB},
     }
-    print(f"\nreal scans scanned whole (exit 0, valid glTF): {summary['real_scans_whole']}; "
-          f"as expected (scans where it should, refused where it should): {summary['as_expected']}; "
-          f"old loader accepted {summary['old_loader_accepted']}; 1 M goal: {summary['goal_1M']}")
-    write_result("user_meshes", {"config": {"scanned": sorted(chosen), "big": not args.no_big,
-                                            "note": "prepare for every mesh; full scan (all modalities) "
-                                                    "only for the listed ones (reduced run)"},
+
+
+def _write(rows, chosen, args, partial: bool) -> dict:
+    summary = _summary(rows)
+    write_result("user_meshes", {"config": {"scanned": sorted(chosen), "big": not args.no_big, "partial": partial,
+                                            "note": "full scan (default modalities) for the scanned meshes, "
+                                                    "prepare only for the others; each row says when it was "
+                                                    "measured and the load then (rows kept from an earlier "
+                                                    "run with --keep may say nothing)"},
                                  "summary": summary, "rows": rows})
+    return summary
 
 
 if __name__ == "__main__":
