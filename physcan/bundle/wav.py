@@ -8,11 +8,14 @@ a truncated WAV up to where it ends, so RIFF files are first checked chunk by ch
 (``check_riff``): a data chunk that runs past the end of the file is refused even when the
 file was cut at a whole sample.
 
-Writing (``encode_wav``) picks the narrowest lossless WAV for the samples it is given:
-16-bit PCM if every sample is a multiple of 2^−15 (what the facility's 16-bit microphone
-writes: byte-identical to the stdlib ``wave`` module), 24-bit PCM for multiples of 2^−23,
-else 32-bit float if float32 holds them exactly, else 64-bit float. A 24-bit or float
-recording therefore keeps its precision through a bundle. The bytes carry no timestamps.
+Writing (``encode_wav``, also through ``soundfile``) picks the narrowest lossless WAV for the
+samples it is given: 16-bit PCM if every sample is a multiple of 2^−15 (what the facility's
+16-bit microphone writes: byte-identical to the stdlib ``wave`` module), 24-bit PCM for
+multiples of 2^−23, else 32-bit float if float32 holds them exactly, else 64-bit float — or
+the subtype asked for (rendered sound: ``physcan.sound.wav``). A 24-bit or float recording
+therefore keeps its precision through a bundle. Integer PCM is ``round(x · 2^(bits−1))``,
+saturated: the scale reading divides by. The bytes carry no timestamps (libsndfile's ``PEAK``
+chunk, which holds one, is dropped). This is physcan's one WAV codec.
 
 Clipping is not judged here: ``physcan.sound.preconditions.clip_extent`` is the one rule
 (import, ``bundle validate`` and ``fit`` all use it); a read refuses only a recording that
@@ -22,14 +25,12 @@ from __future__ import annotations
 
 import io
 import struct
-import wave
 from dataclasses import dataclass
 
 import numpy as np
 
 from physcan.errors import BundleError
 
-FULL_SCALE = 32768.0
 #: libsndfile subtypes read, with the precision each keeps (bits; "f" for floating point)
 PRECISION = {"PCM_16": "16", "PCM_24": "24", "PCM_32": "32", "FLOAT": "32f", "DOUBLE": "64f",
              "VORBIS": "32f", "OPUS": "32f"}
@@ -39,22 +40,18 @@ _ALLOWED = "mono or multichannel WAV (PCM 16/24/32-bit, float 32/64, extensible)
 @dataclass(frozen=True)
 class Audio:
     """samples (T, C) float64 in full-scale units; sample_rate Hz; subtype (libsndfile name,
-    e.g. "PCM_24"); format ("WAV", "FLAC", "OGG", ...)."""
+    e.g. "PCM_24"); format ("WAV", "FLAC", "OGG", ...); comment the file's comment text
+    (WAV: LIST/INFO ICMT), "" if none."""
 
     samples: np.ndarray
     sample_rate: int
     subtype: str
     format: str
+    comment: str = ""
 
     @property
     def precision(self) -> str:
         return PRECISION.get(self.subtype, self.subtype)
-
-
-def quantize(samples: np.ndarray) -> np.ndarray:
-    """float samples (T,) in [−1, 1] → int16 (T,) = round(32768·x), saturated."""
-    x = np.round(np.asarray(samples, dtype=np.float64) * FULL_SCALE)
-    return np.clip(x, -32768, 32767).astype("<i2")
 
 
 def to_precision(samples: np.ndarray, precision: str) -> np.ndarray:
@@ -118,7 +115,7 @@ def read_audio(source, name: str | None = None) -> Audio:
     check_riff(data, name)
     try:
         with sf.SoundFile(io.BytesIO(data)) as f:
-            subtype, fmt, fs = f.subtype, f.format, f.samplerate
+            subtype, fmt, fs, comment = f.subtype, f.format, f.samplerate, f.comment or ""
             x = f.read(dtype="float64", always_2d=True)
     except (sf.LibsndfileError, RuntimeError, TypeError) as exc:
         raise BundleError(name, "(format)", str(exc), _ALLOWED,
@@ -129,41 +126,54 @@ def read_audio(source, name: str | None = None) -> Audio:
                           "export as 16- or 24-bit PCM or 32-bit float")
     if len(x) == 0:
         raise BundleError(name, "frames", 0, "a non-empty recording")
-    return Audio(samples=x, sample_rate=int(fs), subtype=subtype, format=fmt)
+    return Audio(samples=x, sample_rate=int(fs), subtype=subtype, format=fmt, comment=comment)
 
 
-def _lossless_kind(x: np.ndarray) -> str:
+def _lossless_subtype(x: np.ndarray) -> str:
     for bits in (16, 24):
         q = x * float(1 << (bits - 1))
         if np.all(q == np.round(q)) and np.all(np.abs(q) <= 1 << (bits - 1)):
-            return str(bits)
-    return "32f" if np.all(x.astype(np.float32) == x) else "64f"
+            return f"PCM_{bits}"
+    return "FLOAT" if np.all(x.astype(np.float32) == x) else "DOUBLE"
 
 
-def encode_wav(samples: np.ndarray, sample_rate: float) -> bytes:
-    """float samples (T,) in [−1, 1] → mono WAV bytes at integer ``sample_rate`` Hz, in the
-    narrowest lossless encoding (module docstring)."""
-    x = np.asarray(samples, dtype=np.float64)
-    kind = _lossless_kind(x)
-    if kind in ("16", "24"):
-        buf = io.BytesIO()
-        with wave.open(buf, "wb") as w:
-            w.setnchannels(1)
-            w.setsampwidth(int(kind) // 8)
-            w.setframerate(int(sample_rate))
-            if kind == "16":
-                w.writeframes(quantize(x).tobytes())
-            else:
-                v = np.clip(np.round(x * (1 << 23)), -(1 << 23), (1 << 23) - 1).astype("<i4")
-                w.writeframes(v.view(np.uint8).reshape(-1, 4)[:, :3].tobytes())
-        return buf.getvalue()
-    dt, width = ("<f4", 4) if kind == "32f" else ("<f8", 8)
-    pcm = x.astype(dt).tobytes()
-    fs = int(sample_rate)
-    fmt = struct.pack("<4sIHHIIHHH", b"fmt ", 18, 3, 1, fs, fs * width, width, 8 * width, 0)
-    fact = struct.pack("<4sII", b"fact", 4, len(x))
-    body = b"WAVE" + fmt + fact + struct.pack("<4sI", b"data", len(pcm)) + pcm + b"\0" * (len(pcm) % 2)
-    return b"RIFF" + struct.pack("<I", len(body)) + body
+def _without_peak_chunk(data: bytes) -> bytes:
+    """RIFF/WAVE bytes without libsndfile's PEAK chunk (it stores the time of writing)."""
+    out, pos = [data[:12]], 12
+    while pos + 8 <= len(data):
+        size = struct.unpack("<I", data[pos + 4:pos + 8])[0]
+        end = pos + 8 + size + (size % 2)
+        if data[pos:pos + 4] != b"PEAK":
+            out.append(data[pos:end])
+        pos = end
+    body = b"".join(out)
+    return body[:4] + struct.pack("<I", len(body) - 8) + body[8:]
+
+
+def encode_wav(samples: np.ndarray, sample_rate: float, *, subtype: str | None = None,
+               comment: str | None = None) -> bytes:
+    """float samples (T,) in [−1, 1] → mono WAV bytes at integer ``sample_rate`` Hz: the
+    narrowest lossless encoding (module docstring), or ``subtype`` ("PCM_16", "PCM_24",
+    "PCM_32", "FLOAT", "DOUBLE"); ``comment`` goes into the LIST/INFO ICMT chunk.
+
+    Raises
+    ------
+    ValueError
+        An unknown subtype.
+    """
+    import soundfile as sf
+    x = np.asarray(samples, dtype=np.float64).ravel()
+    kind = subtype or _lossless_subtype(x)
+    if kind not in PRECISION or kind in ("VORBIS", "OPUS"):
+        raise ValueError(f"subtype={subtype!r}; allowed: PCM_16, PCM_24, PCM_32, FLOAT, DOUBLE")
+    if kind.startswith("PCM"):          # round onto the grid here: libsndfile's own rounding of ±1 differs
+        x = to_precision(x, PRECISION[kind])
+    buf = io.BytesIO()
+    with sf.SoundFile(buf, "w", int(sample_rate), 1, subtype=kind, format="WAV") as f:
+        if comment:
+            f.comment = comment
+        f.write(x)
+    return _without_peak_chunk(buf.getvalue())
 
 
 def decode_wav(data: bytes, name: str, sample_rate: float) -> np.ndarray:

@@ -2,44 +2,32 @@
 
 A rendered signal is sound pressure in Pa. It is stored normalised: sample = p / G with
 G = ``pa_per_full_scale`` (Pa at digital full scale ±1). By default G puts the peak at
-−1 dBFS (G = max|p| / 10^(−1/20)); the gain is written into the file as a RIFF
-``LIST/INFO`` ``ICMT`` comment ``physcan pa_per_full_scale=<G>`` (any player ignores it) and
-returned, so ``read_wav`` recovers Pa. Written with plain RIFF chunks (no soundfile needed);
-the file appears atomically (temporary sibling, then ``os.replace``).
+−1 dBFS (G = max|p| / 10^(−1/20)); the gain is written into the file as its comment (WAV
+``LIST/INFO`` ``ICMT``: ``physcan pa_per_full_scale=<G>``; any player ignores it) and
+returned, so ``read_rendered_wav`` recovers Pa. Encoding and decoding are physcan's one WAV
+codec, ``physcan.bundle.wav`` (libsndfile; integer PCM scaled by 2^(bits−1)); the file
+appears atomically (``physcan.atomic``).
 """
 from __future__ import annotations
 
-import os
 import re
-import struct
-import tempfile
-from pathlib import Path
 
 import numpy as np
 
+from physcan.atomic import write_bytes_atomic
+from physcan.bundle.wav import encode_wav, read_audio
+
 #: Peak level of a normalised file, dBFS (headroom for resampling players).
 PEAK_DBFS = -1.0
-FORMATS = ("pcm16", "float32")
-_TAG = re.compile(rb"physcan pa_per_full_scale=([0-9eE+\-.]+)")
+#: Rendered formats → libsndfile subtypes.
+FORMATS = {"pcm16": "PCM_16", "float32": "FLOAT"}
+_TAG = re.compile(r"physcan pa_per_full_scale=([0-9eE+\-.]+)")
 
 
-def _chunk(tag: bytes, data: bytes) -> bytes:
-    pad = b"\0" if len(data) % 2 else b""
-    return tag + struct.pack("<I", len(data)) + data + pad
-
-
-def encode_rendered_wav(samples: np.ndarray, fs: int, fmt: str, comment: str) -> bytes:
-    """Normalised samples (T,) in [−1, 1] → WAV bytes (mono, ``fmt`` "pcm16" | "float32")."""
-    x = np.asarray(samples, dtype=np.float64)
-    if fmt == "pcm16":
-        data = np.clip(np.round(x * 32767.0), -32768, 32767).astype("<i2").tobytes()
-        fmt_chunk = struct.pack("<HHIIHH", 1, 1, fs, fs * 2, 2, 16)
-    else:
-        data = x.astype("<f4").tobytes()
-        fmt_chunk = struct.pack("<HHIIHHH", 3, 1, fs, fs * 4, 4, 32, 0)
-    info = _chunk(b"LIST", b"INFO" + _chunk(b"ICMT", comment.encode("ascii") + b"\0"))
-    body = b"WAVE" + _chunk(b"fmt ", fmt_chunk) + info + _chunk(b"data", data)
-    return b"RIFF" + struct.pack("<I", len(body)) + body
+def full_scale_for(pressure_pa: np.ndarray) -> float:
+    """G (Pa at full scale) that puts the peak of ``pressure_pa`` at ``PEAK_DBFS``; 1 for silence."""
+    peak = float(np.max(np.abs(np.asarray(pressure_pa, dtype=np.float64)), initial=0.0))
+    return peak / 10 ** (PEAK_DBFS / 20) if peak > 0 else 1.0
 
 
 def write_rendered_wav(path, pressure_pa: np.ndarray, fs: float, *, fmt: str = "pcm16",
@@ -51,8 +39,7 @@ def write_rendered_wav(path, pressure_pa: np.ndarray, fs: float, *, fmt: str = "
     pressure_pa : (T,) float, Pa
     fs : Hz, an integer rate
     fmt : "pcm16" (default) or "float32"
-    pa_per_full_scale : G, or None for peak normalisation to ``PEAK_DBFS``; a silent signal
-        gets G = 1
+    pa_per_full_scale : G, or None for peak normalisation to ``PEAK_DBFS`` (``full_scale_for``)
 
     Raises
     ------
@@ -66,51 +53,29 @@ def write_rendered_wav(path, pressure_pa: np.ndarray, fs: float, *, fmt: str = "
         raise ValueError(f"fs={fs!r} Hz; a WAV stores a positive integer rate")
     if not np.all(np.isfinite(p)):
         raise ValueError("pressure contains NaN or inf; nothing written")
-    peak = float(np.max(np.abs(p), initial=0.0))
     if pa_per_full_scale is None:
-        G = peak / 10 ** (PEAK_DBFS / 20) if peak > 0 else 1.0
+        G = full_scale_for(p)
     else:
         G = float(pa_per_full_scale)
         if not (np.isfinite(G) and G > 0):
             raise ValueError(f"pa_per_full_scale={pa_per_full_scale!r} Pa; must be > 0")
-    data = encode_rendered_wav(p / G, int(fs), fmt, f"physcan pa_per_full_scale={G!r}")
-    target = Path(path).absolute()
-    target.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            fh.write(data)
-        os.replace(tmp, target)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.remove(tmp)
-        raise
+    write_bytes_atomic(path, encode_wav(p / G, int(fs), subtype=FORMATS[fmt],
+                                        comment=f"physcan pa_per_full_scale={G!r}"))
     return G
 
 
 def read_rendered_wav(path) -> tuple[np.ndarray, int, float | None]:
-    """A mono WAV written by ``write_rendered_wav`` (or any 16-bit PCM / float32 WAV):
-    (samples (T,) float64 in full-scale units, fs Hz, G Pa per full scale or None)."""
-    raw = Path(path).read_bytes()
-    if raw[:4] != b"RIFF" or raw[8:12] != b"WAVE":
-        raise ValueError(f"{path}: not a RIFF/WAVE file")
-    pos, fmt, data, G = 12, None, None, None
-    while pos + 8 <= len(raw):
-        tag, size = raw[pos:pos + 4], struct.unpack("<I", raw[pos + 4:pos + 8])[0]
-        body = raw[pos + 8:pos + 8 + size]
-        if tag == b"fmt ":
-            fmt = struct.unpack("<HHIIHH", body[:16])
-        elif tag == b"data":
-            data = body
-        elif tag == b"LIST":
-            m = _TAG.search(body)
-            G = float(m.group(1)) if m else G
-        pos += 8 + size + (size % 2)
-    if fmt is None or data is None:
-        raise ValueError(f"{path}: WAV without fmt or data chunk")
-    code, ch, fs, _, _, bits = fmt
-    if ch != 1 or (code, bits) not in ((1, 16), (3, 32)):
-        raise ValueError(f"{path}: {ch} channels, format {code}, {bits} bits; expected mono "
-                         "16-bit PCM or 32-bit float")
-    x = (np.frombuffer(data, "<i2") / 32767.0) if code == 1 else np.frombuffer(data, "<f4").astype(np.float64)
-    return x, int(fs), G
+    """A mono WAV written by ``write_rendered_wav`` (or any mono audio file libsndfile reads):
+    (samples (T,) float64 in full-scale units, fs Hz, G Pa per full scale or None).
+
+    Raises
+    ------
+    BundleError
+        Unreadable, truncated or not mono, naming the file.
+    """
+    from physcan.errors import BundleError
+    a = read_audio(path)
+    if a.samples.shape[1] != 1:
+        raise BundleError(str(path), "channels", a.samples.shape[1], "1 (mono)")
+    m = _TAG.search(a.comment)
+    return a.samples[:, 0], a.sample_rate, float(m.group(1)) if m else None
