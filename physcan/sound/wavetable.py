@@ -67,8 +67,9 @@ def make_wavetable(samples, sample_rate: float, *, reference_speed_m_s: float = 
 
 
 def read_wavetable(path, **reference) -> WaveTable:
-    """A wave-table from a mono WAV file (16-bit PCM or float32; full scale = 1 N unless the
-    file carries physcan's Pa-per-full-scale tag); ``reference`` as in ``make_wavetable``."""
+    """A wave-table from a mono audio file (any that libsndfile reads: WAV PCM or float, FLAC,
+    OGG; full scale = 1 N unless the file carries physcan's Pa-per-full-scale tag);
+    ``reference`` as in ``make_wavetable``."""
     from .wav import read_rendered_wav
     x, fs, G = read_rendered_wav(path)
     return make_wavetable(x * (G or 1.0), fs, **reference)
