@@ -11,11 +11,11 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).parent))
 import make_viewer_golden as mg  # noqa: E402
+from test_viewer_browser import TAP_REL_TOL  # noqa: E402  (the offline tap's tolerance)
 
 #: Scrape: the same excitation to float64 rounding (ScrapeExciter is a port of scrape_block);
 #: Python casts it to float32 and synthesises in complex64 blocks, the worklet in float64 per sample.
 SCRAPE_REL_TOL = 1e-5    # max |y_ts − y_py| / max |y_py|
-TAP_REL_TOL = 1e-4       # as test_viewer_browser.py: float64 per sample against complex64 blocks
 
 
 def test_scrape_offline_matches_python_renderer(full_viewer):
@@ -42,19 +42,13 @@ def test_scrape_offline_matches_python_renderer(full_viewer):
     assert np.abs(y2 - ref).max() / peak > 100 * SCRAPE_REL_TOL
 
 
-def test_tap_plays_the_models_phases_not_the_real_gains(full_viewer):
-    """The test model stores complex gains (format 1.1): the worklet's offline tap equals the
-    Python tap with phases and differs, far beyond the tolerance, from the real-gain tap (Eq. 3)."""
+def test_tap_golden_tells_the_phases_from_the_real_gains():
+    """The test model stores complex gains (format 1.1). test_viewer_browser's offline tap must
+    match the golden ``y`` to TAP_REL_TOL; the real-gain tap ``y_real`` (Eq. 3, phases dropped)
+    is more than 100× that away, so a viewer that ignored the phases would fail it."""
     g = np.load(mg.GOLDEN / "viewer_tap.npz")
-    b64 = full_viewer.page.evaluate(
-        "([f, b, J, w, T, fs]) => physcan.tapOffline(f, b, J, w, T, fs)",
-        [g["face"].tolist(), g["bary"].tolist(), mg.TAP["impulse_n_s"], mg.TAP["contact_time_s"],
-         mg.TAP["duration_s"], mg.TAP["fs"]])
-    y = np.frombuffer(base64.b64decode(b64), dtype=np.float32).astype(np.float64)
-    ref, real = g["y"].astype(np.float64), g["y_real"].astype(np.float64)
-    peak = np.abs(ref).max()
-    assert np.abs(y - ref).max() <= TAP_REL_TOL * peak
-    assert np.abs(y - real).max() > 100 * TAP_REL_TOL * peak, "the viewer played the real gains"
+    y, real = g["y"].astype(np.float64), g["y_real"].astype(np.float64)
+    assert np.abs(y - real).max() > 100 * TAP_REL_TOL * np.abs(y).max()
 
 
 # -- live audio: a real AudioContext (autoplay allowed by the launch flags; headless renders to a fake sink) --
