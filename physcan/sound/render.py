@@ -262,22 +262,10 @@ def render_wavetable_scrape(model, path_csv_or_array, path, table, *, normal_for
     interpolated barycentrically per ``BLOCK`` samples, as for ``render_scrape_wav`` (the
     same loop, another exciter).
 
-    Parameters
-    ----------
-    path_csv_or_array : (T, 4) [t, x, y, z] (s, m), or a CSV of those columns
-    path : output WAV (written atomically, peak at −1 dBFS)
-    table : ``WaveTable`` (``make_wavetable`` / ``read_wavetable``)
-    normal_force : N; tail_s : s of ringing after the contact ends
-
-    Returns
-    -------
-    (T_a,) float32 sound pressure, Pa: the path's duration plus ``tail_s`` at ``fs``.
-
-    Raises
-    ------
-    ValueError
-        No sound part, a table that is not a ``WaveTable``, a bad path, a point off the mesh,
-        normal_force ≤ 0, or fs ≤ 2 f_max.
+    ``table`` is a ``WaveTable`` (``make_wavetable`` / ``read_wavetable``); the path, the WAV
+    written, ``normal_force`` (N), ``tail_s`` and the returned (T_a,) float32 pressure (Pa) are
+    as for ``render_scrape_wav``. Raises ValueError as that does (a contact texture is optional
+    here), and for a table that is not a ``WaveTable`` or fs ≤ 2 f_max.
     """
     from .wavetable import WaveTable, init_wavetable, wavetable_block
     _sound(model)
