@@ -21,12 +21,8 @@ export class ModalBank {
 
   constructor(maxModes: number) {
     this.maxModes = maxModes;
-    this.pr = new Float64Array(maxModes);
-    this.pi = new Float64Array(maxModes);
-    this.zr = new Float64Array(maxModes);
-    this.zi = new Float64Array(maxModes);
-    this.gr = new Float64Array(maxModes);
-    this.gi = new Float64Array(maxModes);
+    // poles p, states z and gains a, real and imaginary parts, one slot per mode
+    [this.pr, this.pi, this.zr, this.zi, this.gr, this.gi] = Array.from({ length: 6 }, () => new Float64Array(maxModes));
   }
 
   /** Load modes (Hz, 1/s) for sample rate fs (Hz); silences the bank. Extra modes are dropped. */
