@@ -141,7 +141,8 @@ def fit(bundle: Path = typer.Argument(..., help="scan bundle directory or .zip")
                 model = fit_bundle(records, stage=stage, texture=texture,
                                    bundle_id={"name": Path(bundle).name, "sha256": bundle_hash(bundle)},
                                    fit_options={"sound": {"max_modes": max_modes or None}})
-            write_model(model, out)
+            from .modelfile.greens import PRODUCT_ENCODING
+            write_model(model, out, u_encoding=PRODUCT_ENCODING)   # int8 + near field (docs/format.md)
     except USER_ERRORS as err:
         _fail(err)
     from .fit_status import fit_status, format_status

@@ -266,6 +266,7 @@ def scan_object(obj, out_dir, *, seed: int = 0, modalities=None, levels: int = D
     """
     from .bundle import bundle_hash, read_bundle, write_bundle
     from .modelfile import write_model
+    from .modelfile.greens import PRODUCT_ENCODING
     from .outdir import claim_output
     out_dir = Path(out_dir)
     # Checked, locked and cleaned of killed runs' leftovers before acquiring (physcan.outdir).
@@ -280,7 +281,7 @@ def scan_object(obj, out_dir, *, seed: int = 0, modalities=None, levels: int = D
         model = fit_bundle(on_disk, stage=stage, texture=texture,
                            bundle_id={"name": bundle_path.name, "sha256": bundle_hash(bundle_path)})
         t2 = time.perf_counter()
-        model_path = write_model(model, out_dir / f"{obj.name}.glb")
+        model_path = write_model(model, out_dir / f"{obj.name}.glb", u_encoding=PRODUCT_ENCODING)
     return ScanResult(model_path=Path(model_path), bundle_path=Path(bundle_path), model=model,
                       seconds={"acquire": round(t1 - t0, 2), "fit": round(t2 - t1, 2)},
                       failed=failed_modalities(on_disk))

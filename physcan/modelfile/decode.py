@@ -54,6 +54,14 @@ class BinReader:
         self.f.seek(self.bin_offset + start)
         return self.f.read(length)
 
+    def component_dtype(self, ref: dict):
+        """The dtype of the accessor ``ref`` points to (None: no accessor or an unknown type)."""
+        i = ref.get("accessor") if isinstance(ref, dict) else None
+        items = self.gltf.get("accessors", [])
+        if not isinstance(i, int) or isinstance(i, bool) or not 0 <= i < len(items) or not isinstance(items[i], dict):
+            return None
+        return DTYPE_OF_COMPONENT.get(items[i].get("componentType"))
+
     def array(self, ref: dict, field: str, dtype: np.dtype, normalized: bool = False) -> np.ndarray:
         """The array that extension reference ``ref`` (``{"accessor", "shape"}``) points to;
         ``normalized``: the accessor must be a normalized integer one (raw integers returned)."""

@@ -13,7 +13,7 @@ import numpy as np
 
 from .fields import ARRAY_FIELDS, COMPONENT_TYPE, EXTENSION, SCALAR_FIELDS, TYPE_OF_WIDTH, VERSION
 from .glb import align4
-from .greens import encode_greens_U
+from .greens import NEAR_RADIUS_EDGES, encode_greens_U
 from .metadata import to_json
 
 ARRAY_BUFFER, ELEMENT_ARRAY_BUFFER = 34962, 34963
@@ -149,13 +149,24 @@ def _material_and_mesh(model, chunk, attrs, indices, ext, textured) -> dict:
     return out
 
 
-def _behavior(obj, behavior: str, chunk: BinaryChunk, file: str, u_encoding: str = "float32") -> dict:
+def _near_geometry(model) -> tuple[np.ndarray, float]:
+    """(free-vertex positions (n, 3) m, near radius m) of the deformation's level, for the
+    int8-near-refined U (``greens.NEAR_RADIUS_EDGES`` mean edges)."""
+    g, mesh = model.deformation, model.mesh
+    v, f = mesh.level(g.level)
+    v = np.asarray(v, dtype=np.float64)
+    edge = float(np.linalg.norm(v[f[:, 0]] - v[f[:, 1]], axis=1).mean()) if len(f) else 0.0
+    return v[np.asarray(g.free_ids, dtype=np.int64)], NEAR_RADIUS_EDGES * edge
+
+
+def _behavior(obj, behavior: str, chunk: BinaryChunk, file: str, u_encoding: str = "float32",
+              near=None) -> dict:
     out = {}
     for name, kind in SCALAR_FIELDS[behavior]:
         out[name] = kind(getattr(obj, name))
     for name, _, _ in ARRAY_FIELDS[behavior]:
         if behavior == "deformation" and name == "U":   # compact: no zero columns (greens.py)
-            out[name] = encode_greens_U(obj.U, chunk, u_encoding)
+            out[name] = encode_greens_U(obj.U, chunk, u_encoding, near)
         elif getattr(obj, name) is not None:         # an optional array left out (fields.OPTIONAL_ARRAYS)
             out[name] = chunk.ref(getattr(obj, name))
     out["diagnostics"] = to_json(obj.diagnostics, file, f"{behavior}.diagnostics")
@@ -177,7 +188,8 @@ def encode_model(model, file: str, generator: str, u_encoding: str = "float32") 
     for behavior in ARRAY_FIELDS:
         part = getattr(model, behavior)
         if part is not None:
-            ext[behavior] = _behavior(part, behavior, chunk, file, u_encoding)
+            near = _near_geometry(model) if behavior == "deformation" and u_encoding == "int8-near-refined" else None
+            ext[behavior] = _behavior(part, behavior, chunk, file, u_encoding, near)
     ext["provenance"] = to_json(model.provenance, file, "provenance")
     gltf = {
         "asset": {"version": "2.0", "generator": generator},

@@ -1,4 +1,4 @@
-"""The field table of the ``PHYSCAN_behavior`` extension, version 1.1 (docs/format.md).
+"""The field table of the ``PHYSCAN_behavior`` extension, version 1.3 (docs/format.md).
 
 One place says, for every behavior, which dataclass attributes are arrays (and their
 dtype and number of dimensions) and which are JSON scalars. The writer, the reader and
@@ -12,9 +12,9 @@ import numpy as np
 #: Name of the vendor extension on the glTF root object.
 EXTENSION = "PHYSCAN_behavior"
 #: Versions this reader understands (readers reject any other; see docs/format.md).
-VERSION = "1.2"
+VERSION = "1.3"
 #: 1.0 files have no sound phases (the paper's real gains); they read as phases = None
-SUPPORTED_VERSIONS = ("1.0", "1.1", "1.2")
+SUPPORTED_VERSIONS = ("1.0", "1.1", "1.2", "1.3")
 
 F32, U32, U8 = np.dtype(np.float32), np.dtype(np.uint32), np.dtype(np.uint8)
 

@@ -33,11 +33,14 @@ def write_model(model: BehaviorModel, path, *, u_encoding: str = "float32") -> P
         nothing is cast.
     path : str or os.PathLike
         Target file; its directory must exist. Conventionally ends in ``.glb``.
-    u_encoding : {"float32", "int8-block-scaled"}
-        How the Green's function U is stored (``physcan.modelfile.greens``): exactly, or
-        as int8 with every entry within 1/254 of the largest magnitude in its 24-row block
-        of its column (~30 % of the bytes; what ``physcan scan`` and ``physcan fit``
-        write). All-zero block columns are never stored.
+    u_encoding : {"float32", "int8-block-scaled", "int8-near-refined"}
+        How the Green's function U is stored (``physcan.modelfile.greens``): exactly (the
+        default: every array reads back bit-identical); as int8 with every entry within
+        1/254 of the largest magnitude in its 24-row block of its column; or
+        ``"int8-near-refined"`` (``greens.PRODUCT_ENCODING``, what ``physcan scan`` and
+        ``physcan fit`` write): int8 per 96 rows plus an int8 residual of every pair of
+        free vertices within 4.5 mean edges, so the viewer's probe force stays within
+        0.1 % (docs/format.md). All-zero block columns are never stored.
 
     Returns
     -------
@@ -52,7 +55,7 @@ def write_model(model: BehaviorModel, path, *, u_encoding: str = "float32") -> P
     Notes
     -----
     Layout: docs/format.md. The Green's function U takes up to 36·n² bytes (float32), 9·n²
-    (int8).
+    (int8) plus ~11 bytes per near pair (int8-near-refined, ~120 pairs per vertex).
     """
     path = Path(path)
     file = str(path)

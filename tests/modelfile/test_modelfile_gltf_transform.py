@@ -47,6 +47,7 @@ def _behavior_arrays(model):
 def test_five_gltf_transform_commands_keep_the_behavior(tmp_path):
     model = make_model(texture=True)
     src = write_model(model, tmp_path / "m.glb")
+    _near_refined_survives(model, tmp_path)
     path = src
     for command in COMMANDS:
         path = _gltf_transform(command, path, tmp_path / f"{command}.glb")
@@ -71,3 +72,12 @@ def test_prune_without_the_extension_drops_the_behavior(tmp_path):
     run = subprocess.run([sys.executable, "-m", "physcan.cli", "info", str(out)], capture_output=True, text=True,
                          timeout=120)
     assert run.returncode == 2 and "PHYSCAN_behavior" in run.stderr
+
+
+def _near_refined_survives(model, tmp_path):
+    """The compact U of format 1.3 (int8 blocks plus the near field, what scan and fit write)
+    keeps every accessor through prune and dedup, the two that drop or merge accessors."""
+    src = write_model(model, tmp_path / "near.glb", u_encoding="int8-near-refined")
+    want = read_model(src).deformation.U
+    path = _gltf_transform("dedup", _gltf_transform("prune", src, tmp_path / "near-prune.glb"), tmp_path / "near-dedup.glb")
+    assert read_model(path).deformation.U.tobytes() == want.tobytes()

@@ -108,10 +108,88 @@ def test_an_unknown_encoding_is_refused(tmp_path):
 
 
 @pytest.mark.skipif(shutil.which("node") is None, reason="Node.js is not installed")
-def test_the_khronos_validator_accepts_the_int8_layout(tmp_path):
+def test_the_khronos_validator_accepts_the_int8_layouts(tmp_path, one_edge_near_field):
     from physcan.modelfile.gltf_validator import run_gltf_validator
     model = make_model()
     U = model.deformation.U.copy()
     U[:, :3] = 0.0
-    issues = run_gltf_validator(write_model(_with_U(model, U), tmp_path / "m.glb", u_encoding=INT8))["issues"]
-    assert issues["numErrors"] == 0 and issues["numWarnings"] == 0, issues["messages"]
+    for encoding in (INT8, NEAR):
+        issues = run_gltf_validator(write_model(_with_U(model, U), tmp_path / f"{encoding}.glb",
+                                                u_encoding=encoding))["issues"]
+        assert issues["numErrors"] == 0 and issues["numWarnings"] == 0, (encoding, issues["messages"])
+
+
+NEAR = "int8-near-refined"
+
+
+def _stiff_spot_model(seed=1):
+    """make_model's octahedron with a smooth U whose vertex 3 is stiff (its own response 100×
+    smaller) while a far vertex in the same row block answers strongly: int8 with one scale
+    per block then rounds U_33 coarsely."""
+    base = make_model()
+    n = len(base.deformation.free_ids)
+    U = _smooth_U(n, seed).astype(np.float64)
+    U[9:12, 9:12] *= 0.01
+    return _with_U(base, U.astype(np.float32)), n
+
+
+@pytest.fixture
+def one_edge_near_field(monkeypatch):
+    """The octahedron is 4.5 edges across: a near field of one mean edge leaves pairs out."""
+    import physcan.modelfile.encode as encode
+    monkeypatch.setattr(encode, "NEAR_RADIUS_EDGES", 1.0)
+
+
+def test_near_refined_keeps_every_near_pair_within_its_stated_error(tmp_path, one_edge_near_field):
+    from physcan.modelfile.encode import _near_geometry
+    model, n = _stiff_spot_model()
+    path = write_model(model, tmp_path / "near.glb", u_encoding=NEAR)
+    ext = _extension(path)["deformation"]["U"]
+    assert ext["encoding"] == NEAR and ext["block_rows"] == 96 and _extension(path)["version"] == "1.3"
+    X, radius = _near_geometry(model)
+    assert ext["near"]["radius_m"] == pytest.approx(radius)
+    U, back = model.deformation.U.astype(np.float64), read_model(path).deformation.U.astype(np.float64)
+    near = np.kron(np.linalg.norm(X[:, None] - X[None], axis=2) <= radius, np.ones((3, 3), bool))
+    assert near.any() and not near.all()
+    err = np.abs(back - U)
+    assert err[near].max() <= ext["near_max_abs_error"] * (1 + 1e-5)
+    assert err[~near].max() <= ext["max_abs_error"] * (1 + 1e-5)
+    assert ext["near_max_abs_error"] < ext["max_abs_error"] / 50
+
+
+def test_near_refined_keeps_a_stiff_spot_s_compliance_where_int8_does_not(tmp_path, one_edge_near_field):
+    model, n = _stiff_spot_model()
+    U = model.deformation.U.astype(np.float64)
+    rel = {}
+    for encoding in (INT8, NEAR):
+        back = read_model(write_model(model, tmp_path / f"{encoding}.glb", u_encoding=encoding))
+        B = back.deformation.U.astype(np.float64)
+        rel[encoding] = np.abs(B[9:12, 9:12] - U[9:12, 9:12]).max() / np.abs(U[9:12, 9:12]).max()
+    assert rel[INT8] > 0.01 and rel[NEAR] < 1e-3, rel
+
+
+def test_near_refined_files_are_refused_when_a_pair_is_broken(tmp_path):
+    from physcan.errors import ModelFileError
+    model, _ = _stiff_spot_model()
+    path = write_model(model, tmp_path / "near.glb", u_encoding=NEAR)
+    data = bytearray(path.read_bytes())
+    n = struct.unpack("<I", data[12:16])[0]
+    gltf = json.loads(data[20:20 + n])
+    near = gltf["extensions"]["PHYSCAN_behavior"]["deformation"]["U"]["near"]
+    near["offsets"]["shape"] = [near["offsets"]["shape"][0] - 1]
+    text = json.dumps(gltf).encode()
+    text += b" " * (-len(text) % 4)
+    body = data[20 + n:]
+    out = bytearray(struct.pack("<III", 0x46546C67, 2, 20 + len(text) + len(body)))
+    out += struct.pack("<II", len(text), 0x4E4F534A) + text + body
+    bad = tmp_path / "bad.glb"
+    bad.write_bytes(bytes(out))
+    with pytest.raises(ModelFileError, match="near.offsets"):
+        read_model(bad)
+
+
+def test_near_refined_needs_the_geometry():
+    from physcan.modelfile.encode import BinaryChunk
+    from physcan.modelfile.greens import encode_greens_U
+    with pytest.raises(ValueError, match="needs near="):
+        encode_greens_U(_smooth_U(10), BinaryChunk(), NEAR)
