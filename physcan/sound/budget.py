@@ -9,6 +9,21 @@ mode is chosen for the error it removes, not for its amplitude alone: of two mod
 explain the same part of the signal (a close pair, a pole split in two) only the better is
 taken before the rest of the spectrum is served.
 
+``select_for_resynthesis`` (what ``fit_recordings`` uses) runs the same greedy on a
+weighted error that is closer to how a ring-out is heard and scored (log-spectral
+distance, LSD, averages frames over a 60 dB decay and weights every bin alike), instead of
+plain L2, which spends the budget on the loud first milliseconds:
+- in time, the recordings are multiplied by e^{αt} (and the poles shifted by +α, so the
+  columns stay damped exponentials), α = ``TIME_FLATTEN`` × the broadband amplitude decay
+  rate of the recordings' energy-decay curve over its first 30 dB;
+- in frequency, each mode's error reduction is weighted by S(f_n)^−``SPECTRAL_FLATTEN``,
+  S the recordings' log-smoothed power spectrum (a half-whitening).
+The gains are then fitted on the unweighted recordings, by least squares over every kept
+mode jointly. Measured on benchmarks/sound_real (six recordings; four have more candidates
+than the budget of 100): median LSD 4.77 → 4.55 dB, median EDC error 0.96 → 0.66 dB (clave
+9.90 → 10.13 / 2.21 → 0.39, cowbell 3.79 → 3.60 / 1.13 → 1.10, sangban 5.75 → 5.50 /
+0.78 → 0.86, Paiste 12.94 → 12.90 / 0.32 → 0.20 dB LSD / EDC).
+
 Everything runs on the (2N, 2N) Gram matrix of the columns, which is a geometric sum in
 closed form, Σ_m e^{(s_i+s_j)(t0+m/fs)} = e^{(s_i+s_j)t0} expm1(T x)/expm1(x),
 x = (s_i+s_j)/fs (and the same with s̄_j), and on the (2N, K) correlations with the data:
@@ -17,9 +32,15 @@ O(T N K + N² + budget · N · budget) instead of a (T, 2N) least-squares proble
 from __future__ import annotations
 
 import numpy as np
+from scipy.ndimage import uniform_filter1d
+from scipy.signal import welch
 
 #: Default budget of ``fit_sound`` / ``physcan fit --max-modes``: a tap model stays compact
 DEFAULT_MAX_MODES = 100
+#: Fraction (in dB) of the recordings' broadband decay undone before selection
+TIME_FLATTEN = 0.5
+#: Exponent of the spectral whitening of each mode's error reduction (0: none, 1: full)
+SPECTRAL_FLATTEN = 0.5
 
 
 def _geometric(x: np.ndarray, t0: float, fs: float, T: int) -> np.ndarray:
@@ -42,7 +63,7 @@ def mode_gram(poles: np.ndarray, t0: float, fs: float, T: int) -> np.ndarray:
 
 
 def select_modes(Y: np.ndarray, t: np.ndarray, poles: np.ndarray, max_modes: int, *,
-                 with_residual: bool = False):
+                 with_residual: bool = False, weights: np.ndarray | None = None):
     """Indices (≤ max_modes,) into ``poles`` of the modes chosen, in the order chosen (and,
     with ``with_residual``, the squared residual Pa² of Y fitted by the chosen modes).
 
@@ -90,6 +111,8 @@ def select_modes(Y: np.ndarray, t: np.ndarray, poles: np.ndarray, max_modes: int
         r = Rb[pair]                                              # (N, 2, K)
         sol = np.linalg.solve(Gp[free], r[free])
         gain[free] = np.einsum("nik,nik->n", r[free], sol)
+        if weights is not None:
+            gain[free] *= weights[free]
         j = int(np.argmax(gain))
         if not np.isfinite(gain[j]) or gain[j] <= 0:
             break
@@ -102,3 +125,29 @@ def select_modes(Y: np.ndarray, t: np.ndarray, poles: np.ndarray, max_modes: int
         Z = np.vstack([Z, Zn])
     idx = np.array(chosen, dtype=np.int64)
     return (idx, max(float(np.sum(Y ** 2) - np.sum(Z ** 2)), 0.0)) if with_residual else idx
+
+
+def broadband_decay_rate(Y: np.ndarray, fs: float, drop_db: float = 30.0) -> float:
+    """Amplitude decay rate (1/s) at which the mean energy-decay curve (Schroeder) of the
+    recordings Y (K, T) falls its first ``drop_db`` dB (0 if it never does)."""
+    e = np.cumsum(np.sum(np.atleast_2d(Y) ** 2, axis=0)[::-1])[::-1]
+    edc = 10 * np.log10(np.maximum(e / max(e[0], 1e-300), 1e-300))
+    k = int(np.searchsorted(-edc, drop_db))
+    return 0.0 if k >= len(edc) or k == 0 else drop_db * np.log(10) / 20 / (k / fs)
+
+
+def select_for_resynthesis(Y: np.ndarray, t: np.ndarray, poles: np.ndarray, max_modes: int) -> np.ndarray:
+    """``select_modes`` on the time- and spectrum-flattened error described in the module
+    docstring: indices (≤ max_modes,) into ``poles``. Y (K, T) Pa, t (T,) s evenly spaced,
+    poles (N,) complex 1/s."""
+    Y = np.atleast_2d(np.asarray(Y, dtype=np.float64))
+    t = np.asarray(t, dtype=np.float64)
+    poles = np.asarray(poles, dtype=np.complex128)
+    fs = (len(t) - 1) / (t[-1] - t[0])
+    alpha = TIME_FLATTEN * broadband_decay_rate(Y, fs)
+    f, P = welch(Y, fs, nperseg=min(2048, Y.shape[1]))
+    P = np.mean(P, axis=0)
+    smooth = np.exp(uniform_filter1d(np.log(P + 1e-30 * max(P.max(), 1e-300)), 9))
+    w = np.interp(poles.imag / (2 * np.pi), f, smooth) ** -SPECTRAL_FLATTEN
+    # e^{αt} relative to t[0]: the same weighting whatever the model's time origin
+    return select_modes(Y * np.exp(alpha * (t - t[0])), t, poles + alpha, max_modes, weights=w / w.max())

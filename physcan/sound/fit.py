@@ -22,7 +22,7 @@ from scipy.signal import welch
 from ..bundle.calibration import calibrate_audio
 from ..bundle.findings import raise_first_error, warnings_of
 from ..errors import BundleError
-from .budget import DEFAULT_MAX_MODES, select_modes
+from .budget import DEFAULT_MAX_MODES, select_for_resynthesis, select_modes
 from .gains import amplitudes_to_gains, amplitudes_to_residues, fit_amplitudes, modal_snr
 from .model import ModalModel
 from .paper import paper_poles
@@ -132,8 +132,8 @@ def fit_recordings(Y: np.ndarray, fs: float, *, trigger_index: int = 0, backgrou
     poles = poles[keep]
     if max_modes is not None and len(poles) > max_modes:
         diag = {**diag, "budget": {"max_modes": int(max_modes), "candidates": int(len(poles))}}
-        sel, resid_energy = select_modes(Yv, t, poles, max_modes, with_residual=True)
-        poles, misfit = poles[sel], resid_energy / noise_energy
+        poles = poles[select_for_resynthesis(Yv, t, poles, max_modes)]
+        misfit = select_modes(Yv, t, poles, len(poles), with_residual=True)[1] / noise_energy
     elif poles.size:                                           # the kept modes' misfit, cheaply
         misfit = select_modes(Yv, t, poles, len(poles), with_residual=True)[1] / noise_energy
     do_refine = (method == "pencil" if refine is None else refine) and poles.size
@@ -156,7 +156,7 @@ def fit_recordings(Y: np.ndarray, fs: float, *, trigger_index: int = 0, backgrou
             snr = modal_snr(c, poles, noise_psd, duration_s=Yv.shape[1] / fs)
             poles = poles[np.max(snr, axis=0) >= 10 ** (snr_min_db / 10)]
             if max_modes is not None and len(poles) > max_modes:
-                poles = poles[select_modes(Yv, t, poles, max_modes)]
+                poles = poles[select_for_resynthesis(Yv, t, poles, max_modes)]
         diag = {**diag, **rdiag, **sdiag}
     c, resid = fit_amplitudes(Yv, t, poles, lines)
     extra, phases = {}, None

@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from physcan.sound.budget import mode_gram, select_modes
+from physcan.sound.budget import broadband_decay_rate, mode_gram, select_for_resynthesis, select_modes
 
 FS = 8000.0
 
@@ -32,6 +32,26 @@ def test_budget_keeps_the_modes_that_explain_the_signal_not_their_duplicates():
     pick = select_modes(Y, t, cand, 5)
     assert sorted(pick.tolist()) == [0, 1, 2, 3, 4]
     assert pick[0] == 0                                   # the most energy first
+
+
+def test_broadband_decay_rate_of_one_exponential():
+    t = np.arange(8000) / FS
+    y = np.exp(-7.0 * t) * np.sin(2 * np.pi * 440.0 * t)
+    assert broadband_decay_rate(y[None], FS) == pytest.approx(7.0, rel=0.03)
+
+
+def test_flattened_budget_keeps_a_weak_long_mode_plain_l2_drops():
+    """Three loud short modes and one quiet long-ringing one (40 dB below the loudest at the
+    onset, alone after 0.1 s): plain L2 spends a budget of 3 on the loud ones; the flattened
+    error keeps the ring-out, which carries most of the frames a listener (and LSD) hears."""
+    t = np.arange(8000) / FS
+    f = np.array([300.0, 700.0, 1100.0, 1900.0])
+    d = np.array([60.0, 80.0, 100.0, 2.0])
+    a = np.array([1.0, 0.8, 0.6, 0.01])
+    Y = np.sum(a[:, None] * np.exp(-d[:, None] * t) * np.sin(2 * np.pi * f[:, None] * t), axis=0)[None]
+    cand = _poles(f, d)
+    assert 3 not in select_modes(Y, t, cand, 3).tolist()
+    assert 3 in select_for_resynthesis(Y, t, cand, 3).tolist()
 
 
 def test_budget_of_zero_raises():
