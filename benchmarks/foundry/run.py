@@ -12,7 +12,10 @@ database), the status call latency (median, p95, max; measured by the client whi
 workers are busy), and the throughput (jobs / s from the first submission to the last
 finish). Goals: none lost or duplicated; status p95 ≤ 50 ms while the workers are busy.
 
-    python benchmarks/foundry/run.py [--jobs 200] [--setups sqlite:1,sqlite:2,sqlite:4,postgresql:2]
+Then a resumable upload of a ``--upload-mb`` (300) MiB bundle in 8 MiB chunks whose
+connection is cut once mid-chunk, against the disk's sequential write speed (goal ≥ 50 %).
+
+    python benchmarks/foundry/run.py [--jobs 200] [--setups sqlite:1,sqlite:2,sqlite:4,postgresql:2] [--upload-mb 300]
 """
 from __future__ import annotations
 
@@ -128,10 +131,69 @@ def run_setup(database_kind: str, workers: int, n_jobs: int, bundle: Path, pg) -
             "seconds": last - first, "jobs_per_s": len(ids) / (last - first)}
 
 
+def _big_bundle(template: Path, out: Path, megabytes: int) -> Path:
+    """The template bundle plus one stored (uncompressed) file of random bytes: ``megabytes`` MiB."""
+    import zipfile
+    with zipfile.ZipFile(template) as src, zipfile.ZipFile(out, "w", zipfile.ZIP_STORED) as dst:
+        for info in src.infolist():
+            dst.writestr(info, src.read(info))
+        with dst.open("extra/noise.bin", "w", force_zip64=True) as f:
+            for _ in range(megabytes):
+                f.write(os.urandom(2 ** 20))
+    return out
+
+
+def _disk_write_mb_s(folder: Path, size: int) -> float:
+    """Sequential write speed of ``folder``'s disk: ``size`` bytes in 8 MiB writes, then fsync."""
+    block, path = os.urandom(8 * 2 ** 20), folder / "disk-speed.bin"
+    t0 = time.perf_counter()
+    with open(path, "wb") as f:
+        for _ in range(size // len(block)):
+            f.write(block)
+        f.flush()
+        os.fsync(f.fileno())
+    seconds = time.perf_counter() - t0
+    path.unlink()
+    return size / seconds / 2 ** 20
+
+
+def run_upload(bundle: Path, megabytes: int) -> dict:
+    """A ``megabytes`` MiB bundle uploaded in 8 MiB resumable chunks, its connection cut once
+    (a chunk half sent), resumed; throughput against the disk's own write speed."""
+    sys.path.insert(0, str(ROOT / "tests" / "foundry"))
+    from test_foundry_upload import _cut_request
+    with tempfile.TemporaryDirectory(prefix="foundry-upload-") as tmp:
+        data = Path(tmp) / "data"
+        cfg, engine = open_foundry(data, None, max_upload_bytes=2 * megabytes * 2 ** 20)
+        token = add_user(engine, "uploader", quota_bytes=10 * megabytes * 2 ** 20)[1]
+        big = _big_bundle(bundle, Path(tmp) / "big.zip", megabytes)
+        size = big.stat().st_size
+        disk = _disk_write_mb_s(data, size)
+        proc, url = _start_server(data, 0, None)
+        try:
+            with FoundryClient(url, token, timeout_s=300) as c, open(big, "rb") as body:
+                chunk = 8 * 2 ** 20
+                t0 = time.perf_counter()
+                sid = c._call("POST", "/api/uploads/resumable", params={"kind": "bundle", "filename": "big.zip",
+                                                                       "size": size})["id"]
+                first = body.read(chunk)
+                c._call("PATCH", f"/api/uploads/resumable/{sid}", content=first, headers={"Upload-Offset": "0"})
+                _cut_request(url, token, sid, chunk, body.read(chunk // 2), chunk)     # the cut
+                upload = c.upload_resumable(body, size, "bundle", "big.zip", chunk, session_id=sid)
+                seconds = time.perf_counter() - t0
+        finally:
+            proc.send_signal(signal.SIGINT)
+            proc.wait(60)
+        engine.dispose()
+    return {"bytes": size, "seconds": seconds, "upload_mb_s": size / seconds / 2 ** 20, "disk_write_mb_s": disk,
+            "fraction_of_disk": size / seconds / 2 ** 20 / disk, "resumed": upload["size"] == size}
+
+
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     p.add_argument("--jobs", type=int, default=200)
     p.add_argument("--setups", default="sqlite:1,sqlite:2,sqlite:4,postgresql:2")
+    p.add_argument("--upload-mb", type=int, default=300, help="size of the resumable-upload test (0: none)")
     args = p.parse_args()
     from physcan.bundle.template import write_template
     from pg_server import PostgresServer, postgres_bin
@@ -152,6 +214,7 @@ def main() -> None:
                 row["load_1min_before"] = round(load, 2)
                 rows.append(row)
                 print(f"{kind}:{workers} done: {row['jobs_per_s']:.2f} jobs/s", flush=True)
+            upload = run_upload(bundle, args.upload_mb) if args.upload_mb else None
     finally:
         if pg:
             pg.stop()
@@ -162,9 +225,14 @@ def main() -> None:
         print(f"| {r['database']} | {r['workers']} | {r['jobs']} | {r['lost']} | {r['duplicated']} | "
               f"{r['status_median_ms']:.1f} | {r['status_p95_ms']:.1f} | {r['status_max_ms']:.0f} | "
               f"{r['jobs_per_s']:.2f} | {r['load_1min_before']} |")
-    path = write_result("foundry", {"goal": {"lost": 0, "duplicated": 0, "status_p95_ms_max": 50},
+    if upload:
+        print(f"\nresumable upload of {upload['bytes'] / 2 ** 20:.0f} MiB, cut once and resumed: "
+              f"{upload['upload_mb_s']:.0f} MiB/s = {100 * upload['fraction_of_disk']:.0f} % of the disk's "
+              f"{upload['disk_write_mb_s']:.0f} MiB/s (goal ≥ 50 %)")
+    path = write_result("foundry", {"goal": {"lost": 0, "duplicated": 0, "status_p95_ms_max": 50,
+                                             "upload_fraction_of_disk_min": 0.5},
                                     "clients": CLIENTS, "job": "fit of the geometry template bundle",
-                                    "setups": rows})
+                                    "setups": rows, "upload": upload})
     print(f"wrote {path}")
 
 

@@ -9,8 +9,9 @@ migrations; **psycopg 3** for PostgreSQL (binary wheels, the driver SQLAlchemy r
 All four are widely used and actively released.
 
 Authentication: ``Authorization: Bearer TOKEN`` on every API call. The web pages keep the
-token in an HttpOnly, SameSite=Strict cookie, which is accepted for GET/HEAD only, so a
-forged cross-site form cannot change anything. A request for another user's job, upload or
+token in an HttpOnly, SameSite=Strict cookie, which is accepted for GET/HEAD, and for
+other methods only with the ``X-Physcan-Page: 1`` header the pages' script sends (a forged
+cross-site form cannot send it), so a forged request cannot change anything. A request for another user's job, upload or
 model answers 404 exactly as for an id that does not exist (ids cannot be probed).
 A token's user is cached for 5 s (``UserCache``). Rate limit: a token bucket per user (``FoundryConfig.rate_per_s``/``rate_burst``), 429 with
 ``Retry-After`` past it. Every answer has ``X-Content-Type-Options: nosniff``, a
@@ -32,6 +33,7 @@ from .db import make_engine, read_session
 from .users import hash_token, user_for_token
 
 COOKIE = "physcan_token"
+PAGE_HEADER = "x-physcan-page"
 API_CSP = "default-src 'none'; frame-ancestors 'none'; base-uri 'none'; form-action 'none'"
 
 
@@ -102,11 +104,13 @@ class UserCache:
 
 
 def bearer_token(request: Request) -> str | None:
-    """The request's token: the Authorization header, or (GET/HEAD only) the page cookie."""
+    """The request's token: the Authorization header, or the page cookie for GET/HEAD and
+    for a page's own script (``X-Physcan-Page: 1``: a custom header, which a cross-site
+    form cannot send and a cross-site script may not without a CORS grant, never given)."""
     header = request.headers.get("authorization", "")
     if header.lower().startswith("bearer "):
         return header[7:].strip()
-    if request.method in ("GET", "HEAD"):
+    if request.method in ("GET", "HEAD") or request.headers.get(PAGE_HEADER) == "1":
         return request.cookies.get(COOKIE)
     return None
 
@@ -140,6 +144,7 @@ def create_app(cfg: FoundryConfig, engine=None) -> FastAPI:
     """The ASGI application of the foundry ``cfg`` (the database must be migrated:
     ``migrate.upgrade_database``)."""
     from .pages import add_pages
+    from .resumable import router as resumable_router
     from .routes import router
     app = FastAPI(title="physcan model foundry", version=__version__, docs_url=None, redoc_url=None,
                   description="Upload scan bundles and meshes, order virtual scans, and get behavior "
@@ -150,6 +155,7 @@ def create_app(cfg: FoundryConfig, engine=None) -> FastAPI:
     app.state.limiter = RateLimiter(cfg.rate_per_s, cfg.rate_burst)
     app.state.users = UserCache()
     app.include_router(router, prefix="/api", dependencies=[Depends(current_user)])
+    app.include_router(resumable_router, prefix="/api", dependencies=[Depends(current_user)])
     add_pages(app)
 
     app.add_middleware(SecurityHeaders)

@@ -66,6 +66,25 @@ class BlobStore:
         with open(path, "rb") as f:
             return self.put_chunks(iter(lambda: f.read(CHUNK), b""))
 
+    def adopt(self, path) -> tuple[str, int]:
+        """Move the finished file at ``path`` (on the store's file system, e.g. a resumable
+        upload's part file) into the store: hashed, fsynced, renamed; ``(sha256, size)``."""
+        digest, size = hashlib.sha256(), 0
+        with open(path, "rb+") as f:
+            for chunk in iter(lambda: f.read(CHUNK), b""):
+                digest.update(chunk)
+                size += len(chunk)
+            os.fsync(f.fileno())
+        sha256 = digest.hexdigest()
+        target = self.path(sha256)
+        if target.is_file():
+            os.remove(path)
+        else:
+            target.parent.mkdir(exist_ok=True)
+            os.chmod(path, 0o644)
+            os.replace(path, target)
+        return sha256, size
+
     def open_verified(self, sha256: str) -> BinaryIO:
         """The blob opened for reading, after checking that its bytes hash to ``sha256``.
 

@@ -28,6 +28,7 @@ from ..atomic import atomic_path
 from ..errors import PhyscanError
 
 FINAL = ("succeeded", "failed", "cancelled")
+CHUNK_BYTES = 8 * 2 ** 20
 
 
 class FoundryError(PhyscanError):
@@ -98,16 +99,48 @@ class FoundryClient:
     def me(self) -> dict:
         return self._call("GET", "/api/me")
 
-    def upload(self, path, kind: str) -> dict:
-        """Upload a bundle (a zip, or a directory zipped here) or a mesh file; the upload."""
+    def upload(self, path, kind: str, chunk_bytes: int = CHUNK_BYTES) -> dict:
+        """Upload a bundle (a zip, or a directory zipped here) or a mesh file; the upload.
+        A file over ``chunk_bytes`` goes up in chunks that resume after a broken connection
+        (``upload_resumable``)."""
         path = Path(path)
         if not path.exists():
             raise FileNotFoundError(2, "No such file or directory", str(path))
         name = path.name + (".zip" if path.is_dir() else "")
         with zipped(path) as f, open(f, "rb") as body:
+            size = os.fstat(body.fileno()).st_size
+            if size > chunk_bytes:
+                return self.upload_resumable(body, size, kind, name, chunk_bytes)
             return self._call("POST", "/api/uploads", params={"kind": kind, "filename": name}, content=body,
-                              headers={"Content-Type": "application/octet-stream",
-                                       "Content-Length": str(os.fstat(body.fileno()).st_size)})
+                              headers={"Content-Type": "application/octet-stream", "Content-Length": str(size)})
+
+    def upload_resumable(self, body, size: int, kind: str, filename: str, chunk_bytes: int = CHUNK_BYTES,
+                         retries: int = 5, session_id: Optional[str] = None) -> dict:
+        """Send the open file ``body`` (``size`` bytes) as a resumable upload, in chunks of
+        ``chunk_bytes``; after a failed request, ask the server what it holds and go on from
+        there (up to ``retries`` failures in a row). ``session_id`` resumes an upload opened
+        earlier (e.g. by a process that died). The finished upload."""
+        if session_id is None:
+            session_id = self._call("POST", "/api/uploads/resumable",
+                                    params={"kind": kind, "filename": filename, "size": size})["id"]
+        received, failures = self._call("GET", f"/api/uploads/resumable/{session_id}")["received"], 0
+        while True:
+            body.seek(received)
+            chunk = body.read(chunk_bytes)
+            try:
+                answer = self._call("PATCH", f"/api/uploads/resumable/{session_id}", content=chunk,
+                                    headers={"Upload-Offset": str(received),
+                                             "Content-Type": "application/offset+octet-stream"})
+            except FoundryError as err:
+                failures += 1
+                if failures > retries or (err.status and err.status != 409):
+                    raise
+                time.sleep(min(2.0 ** failures * 0.1, 5.0))
+                received = self._call("GET", f"/api/uploads/resumable/{session_id}")["received"]
+                continue
+            failures, received = 0, answer["received"]
+            if "upload" in answer:
+                return answer["upload"]
 
     def submit(self, kind: str, upload_id: Optional[str] = None, options: Optional[dict] = None) -> dict:
         """Queue a job of ``kind`` (fit, scan, virtual); the job."""

@@ -63,6 +63,18 @@ class Upload(Base):
     created_at: Mapped[float] = mapped_column(Float, default=now)
 
 
+class UploadSession(Base):
+    """A resumable upload in progress: ``received`` bytes of ``size`` are in its part file."""
+    __tablename__ = "upload_sessions"
+    id: Mapped[str] = mapped_column(String(32), primary_key=True, default=new_id)
+    owner_id: Mapped[str] = mapped_column(ForeignKey("users.id"), index=True)
+    kind: Mapped[str] = mapped_column(String(16))
+    filename: Mapped[str] = mapped_column(String(255))
+    size: Mapped[int] = mapped_column(BigInteger)
+    received: Mapped[int] = mapped_column(BigInteger, default=0)
+    created_at: Mapped[float] = mapped_column(Float, default=now)
+
+
 class Job(Base):
     """One unit of work. ``lease_token`` fences a claim: only the worker holding the current
     token may renew the lease or finish the job."""

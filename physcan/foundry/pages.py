@@ -67,7 +67,12 @@ def _catalog(s, user) -> str:
                    for j in jobs)
     return (f'<h1>Your models</h1><div class="grid">{cards}</div><h2>Your jobs</h2>'
             f'<table><tr><th>job</th><th>kind</th><th>state</th><th>stage</th><th>submitted</th></tr>{rows}</table>'
-            '<p><small>Thumbnails are placeholders. Submit with <code>physcan foundry submit</code>.</small></p>')
+            '<p><small>Thumbnails are placeholders. Also: <code>physcan foundry submit</code>.</small></p>')
+
+
+UPLOAD_FORM = ('<form id="upload"><label>A scan bundle (.zip) to fit, or a mesh (.ply .obj .stl .off .glb) to scan: '
+               '<input type="file" name="file" accept=".zip,.ply,.obj,.stl,.off,.glb,.gltf" required></label> '
+               '<button>submit</button> <span class="error" id="upload-error"></span></form>')
 
 
 def add_pages(app: FastAPI) -> None:
@@ -79,12 +84,15 @@ def add_pages(app: FastAPI) -> None:
         if user is None:
             return _page("sign in", _login_form())
         with read_session(request.app.state.engine) as s:
-            return _page("models", _catalog(s, user), user)
+            return _page("models", UPLOAD_FORM + _catalog(s, user), user)
 
     @app.post("/login", include_in_schema=False)
     def login(request: Request, token: str = Form(...)):
-        origin = request.headers.get("origin")
-        if origin and origin.split("//", 1)[-1] != request.headers.get("host"):
+        # Login CSRF: browsers say where a form was sent from (Sec-Fetch-Site; Origin is
+        # "null" under our no-referrer policy, so it is checked only when it names a site).
+        origin = request.headers.get("origin", "null")
+        if request.headers.get("sec-fetch-site", "same-origin") not in ("same-origin", "none") or \
+                (origin != "null" and origin.split("//", 1)[-1] != request.headers.get("host")):
             raise HTTPException(403, "cross-site sign-in refused")
         with write_session(request.app.state.engine) as s:
             user = user_for_token(s, token.strip())

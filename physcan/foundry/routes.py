@@ -145,8 +145,13 @@ async def create_upload(request: Request, kind: str = Query(..., description="bu
                                  f"your quota leaves {room} bytes") from None
     finally:
         writer.abort()
+    return await run_in_threadpool(record_upload, state, user, kind, filename, sha256, size)
+
+
+def record_upload(state, user: User, kind: str, filename: str, sha256: str, size: int) -> UploadOut:
+    """Check the stored blob ``sha256`` as a ``kind`` upload (400 if refused) and record it."""
     try:
-        await run_in_threadpool(_check_upload, state.store.path(sha256), kind, filename)
+        _check_upload(state.store.path(sha256), kind, filename)
     except ValueError as err:
         raise HTTPException(400, str(err)) from None
     with write_session(state.engine) as s:

@@ -110,7 +110,8 @@ def test_every_route_denies_another_users_ids(api, bundles):
         conn.execute(text("INSERT INTO models (id, owner_id, job_id, name, sha256, size, summary, created_at) "
                           "SELECT :m, owner_id, id, 'x', :s, 1, '{}', 0 FROM jobs WHERE id = :j"),
                      {"m": "a" * 32, "s": up["sha256"], "j": job["id"]})
-    ids = {"upload_id": up["id"], "job_id": job["id"], "model_id": "a" * 32}
+    session = a.post("/api/uploads/resumable", params={"kind": "bundle", "filename": "r.zip", "size": 10}).json()
+    ids = {"upload_id": up["id"], "job_id": job["id"], "model_id": "a" * 32, "session_id": session["id"]}
     spec = b.get("/openapi.json").json()
     walked = 0
     for path, methods in spec["paths"].items():
@@ -127,7 +128,7 @@ def test_every_route_denies_another_users_ids(api, bundles):
             walked += 1
             r = api["anon"].request(method.upper(), path.replace(f"{{{params[0]}}}", ids[params[0]]))
             assert r.status_code == 401                             # and no token at all
-    assert walked >= 7
+    assert walked >= 9
     for page in (f"/jobs/{job['id']}", "/models/" + "a" * 32):      # the web pages too
         r = api["anon"].get(page, cookies={"physcan_token": api["b_token"]})
         assert r.status_code == 404
@@ -163,6 +164,9 @@ def test_security_headers_and_pages(api):
     r = api["anon"].post("/api/jobs", json={"kind": "virtual", "options": {"object": "pot"}},
                    cookies={"physcan_token": api["a_token"]})
     assert r.status_code == 401
+    r = api["anon"].post("/api/jobs", json={"kind": "virtual", "options": {"object": "pot"}},
+                         cookies={"physcan_token": api["a_token"]}, headers={"X-Physcan-Page": "1"})
+    assert r.status_code == 201                  # the pages' own script sends the header
     viewer = api["anon"].get("/viewer/index.html")
     assert viewer.status_code == 200 and "frame-ancestors 'self'" in viewer.headers["content-security-policy"]
     assert api["anon"].get("/viewer/..%2Fserver.py").status_code == 404

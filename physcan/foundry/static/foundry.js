@@ -19,3 +19,28 @@ if (box) {
     if (['succeeded', 'failed', 'cancelled'].includes(job.state)) events.close();
   };
 }
+
+// The catalog's upload form: the file as the request body, then a fit (bundle) or scan
+// (mesh) job, then its job page. X-Physcan-Page lets the cookie authorise these POSTs.
+const upload = document.querySelector('#upload');
+if (upload) {
+  upload.addEventListener('submit', async (e) => {
+    e.preventDefault();
+    const file = upload.elements.file.files[0];
+    const error = document.querySelector('#upload-error');
+    const bundle = file.name.toLowerCase().endsWith('.zip');
+    const headers = { 'X-Physcan-Page': '1' };
+    try {
+      let r = await fetch(`/api/uploads?kind=${bundle ? 'bundle' : 'mesh'}&filename=${encodeURIComponent(file.name)}`,
+        { method: 'POST', headers: { ...headers, 'Content-Type': 'application/octet-stream' }, body: file });
+      if (!r.ok) throw new Error((await r.json()).detail);
+      const up = await r.json();
+      r = await fetch('/api/jobs', { method: 'POST', headers: { ...headers, 'Content-Type': 'application/json' },
+        body: JSON.stringify({ kind: bundle ? 'fit' : 'scan', upload_id: up.id }) });
+      if (!r.ok) throw new Error((await r.json()).detail);
+      location.href = `/jobs/${(await r.json()).id}`;
+    } catch (err) {
+      error.textContent = String(err instanceof Error ? err.message : err);
+    }
+  });
+}
