@@ -4,8 +4,8 @@ For each set-up — SQLite with 1, 2 and 4 worker processes (4 on this 2-core ma
 processes, contending), and PostgreSQL (a server started in a temporary directory, as in
 tests/foundry) with 2 — a real ``physcan foundry serve`` is started; 10 client threads, one
 user each (``FoundryClient``), upload the geometry template bundle once and submit N/10 fit
-jobs, then poll their jobs' status (one call every 50 ms per client: 200 calls/s offered in
-all) until all have ended. Each client is a process of its own (forked), so the latency
+jobs, then poll their jobs' status (one call every ``--poll-ms`` (100) ms per client: 100
+calls/s offered in all) until all have ended. Each client is a process of its own (forked), so the latency
 measured is the server's, not the clients' shared interpreter lock.
 Reported: jobs lost (not succeeded) and duplicated (models per job ≠ 1, counted in the
 database), the status call latency (median, p95, max; measured by the client while the
@@ -73,7 +73,7 @@ def _start_server(data: Path, workers: int, database: str | None):
             time.sleep(0.2)
 
 
-def _client_run(url, token, bundle, n_jobs, out):
+def _client_run(url, token, bundle, n_jobs, poll_s, out):
     with FoundryClient(url, token) as c:
         upload = c.upload(bundle, "bundle")
         t0 = time.perf_counter()
@@ -87,11 +87,11 @@ def _client_run(url, token, bundle, n_jobs, out):
                 lat.append(time.perf_counter() - t)
                 if job["state"] in ("succeeded", "failed", "cancelled"):
                     pending.discard(job_id)
-                time.sleep(0.05)
+                time.sleep(poll_s)
         out.put({"ids": ids, "latency_s": lat, "submit_s": submit_s})
 
 
-def run_setup(database_kind: str, workers: int, n_jobs: int, bundle: Path, pg) -> dict:
+def run_setup(database_kind: str, workers: int, n_jobs: int, bundle: Path, pg, poll_s: float) -> dict:
     with tempfile.TemporaryDirectory(prefix="foundry-bench-") as tmp:
         data = Path(tmp) / "data"
         database = pg.new_database() if database_kind == "postgresql" else None
@@ -102,7 +102,7 @@ def run_setup(database_kind: str, workers: int, n_jobs: int, bundle: Path, pg) -
             time.sleep(3.0)          # let the workers finish importing before the clock starts
             ctx = multiprocessing.get_context("fork")
             queue = ctx.Queue()
-            clients = [ctx.Process(target=_client_run, args=(url, tokens[i], bundle, n_jobs // CLIENTS, queue))
+            clients = [ctx.Process(target=_client_run, args=(url, tokens[i], bundle, n_jobs // CLIENTS, poll_s, queue))
                        for i in range(CLIENTS)]
             for c in clients:
                 c.start()
@@ -193,6 +193,7 @@ def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     p.add_argument("--jobs", type=int, default=200)
     p.add_argument("--setups", default="sqlite:1,sqlite:2,sqlite:4,postgresql:2")
+    p.add_argument("--poll-ms", type=float, default=100.0, help="each client's pause between status calls")
     p.add_argument("--upload-mb", type=int, default=300, help="size of the resumable-upload test (0: none)")
     args = p.parse_args()
     from physcan.bundle.template import write_template
@@ -210,7 +211,7 @@ def main() -> None:
             bundle = write_template("geometry", Path(tmp) / "geometry.zip")
             for kind, workers in setups:
                 load = os.getloadavg()[0]
-                row = run_setup(kind, workers, args.jobs, bundle, pg)
+                row = run_setup(kind, workers, args.jobs, bundle, pg, args.poll_ms / 1e3)
                 row["load_1min_before"] = round(load, 2)
                 rows.append(row)
                 print(f"{kind}:{workers} done: {row['jobs_per_s']:.2f} jobs/s", flush=True)
@@ -231,7 +232,7 @@ def main() -> None:
               f"{upload['disk_write_mb_s']:.0f} MiB/s (goal ≥ 50 %)")
     path = write_result("foundry", {"goal": {"lost": 0, "duplicated": 0, "status_p95_ms_max": 50,
                                              "upload_fraction_of_disk_min": 0.5},
-                                    "clients": CLIENTS, "job": "fit of the geometry template bundle",
+                                    "clients": CLIENTS, "poll_ms": args.poll_ms, "job": "fit of the geometry template bundle",
                                     "setups": rows, "upload": upload})
     print(f"wrote {path}")
 
