@@ -96,7 +96,8 @@ def _child_cpu_seconds() -> float:
 
 def run_page(browser, url: str, query: str, case: str, canvas, seconds: float) -> dict:
     w, h = canvas
-    page = browser.new_page(viewport={"width": w + PANEL_PX, "height": h})
+    # Playwright's polling wait_for_function uses eval(), which the server's CSP forbids (as tests/viewer/viewer_pages.py)
+    page = browser.new_page(viewport={"width": w + PANEL_PX, "height": h}, bypass_csp=True)
     try:
         page.goto(url + (f"?{query}" if query else ""))
         page.wait_for_function("document.body.dataset.state === 'ready'", timeout=60_000)
