@@ -1,8 +1,8 @@
 """Estimate the modal sound model M = {f, d, A} from ping recordings (paper §7).
 
 ``fit_sound`` reads only the bundle: the calibrated recordings (Pa), the background
-recording, the pinger's nominal pulse and trigger. Repeats at one vertex are averaged
-(their poles are identical), poles are estimated by ``method``:
+recording, the pinger's nominal pulse and trigger. The poles are estimated from the
+repeat-averages per vertex (their poles are identical) by ``method``:
 - ``"pencil"`` (default, see benchmarks/sound_fit): banded matrix pencil, poles shared by
   all vertices (``pencil.py``), then refined on the full-band signal by variable projection
   (Levenberg–Marquardt on the poles, gains eliminated by least squares: no filter leakage)
@@ -10,7 +10,8 @@ recording, the pinger's nominal pulse and trigger. Repeats at one vertex are ave
 - ``"paper"``: peak picking + Steiglitz–McBride trajectories, as in the paper (``paper.py``);
 then the gains by linear least squares on those poles: from the individual strikes, each
 corrected for its own pulse width estimated from the modal phases (``strikes.py``), or,
-without per-strike data, from the averages with the nominal pulse (``gains.py``). The number of modes comes from the data (no mode above the floor: ``fit_sound`` raises):
+without a pulse model (imported taps), from every tap at its own length jointly, one
+strength per tap (``taps.py``), or else from the averages (``gains.py``). The number of modes comes from the data (no mode above the floor: ``fit_sound`` raises):
 only modes whose matched-filter SNR clears ``snr_min_db`` at some vertex are kept, and
 poles at the background's spectral lines (mains hum) are dropped.
 """
@@ -31,6 +32,7 @@ from .preconditions import check_sound, clip_end
 from .pencil import pencil_poles
 from .refine import refine_poles, split_poles
 from .strikes import estimate_pulse_widths, strike_gains, strike_locking
+from .taps import fit_tap_amplitudes
 
 #: A mode must be locked to the strikes (``strikes.strike_locking``; hum gives ≈ 0.5)
 LOCK_MIN = 0.8
@@ -70,7 +72,8 @@ def fit_recordings(Y: np.ndarray, fs: float, *, trigger_index: int = 0, backgrou
                    repeats: int = 1, pulse_width_s: float | None = None, impulse_n_s: float = 1.0,
                    width_jitter: float = 0.0, method: str = "pencil", f_range=(20.0, 20000.0),
                    snr_min_db: float = 15.0, strikes=None, strike_groups=None, refine: bool | None = None,
-                   first_sample: int = 0, max_modes: int | None = None, progress=None) -> dict:
+                   first_sample: int = 0, max_modes: int | None = None, taps=None, tap_rows=None,
+                   free_strength: bool = True, progress=None) -> dict:
     """Fit Eq. 3 to recordings Y (K, T) in Pa (row k: the mean of ``repeats`` pings at vertex k).
 
     Parameters
@@ -87,6 +90,11 @@ def fit_recordings(Y: np.ndarray, fs: float, *, trigger_index: int = 0, backgrou
         split near-degenerate pairs (``refine.py``); None (default): only for "pencil"
     max_modes : a mode budget: keep at most this many modes, chosen for the resynthesis
         error they remove across the vertices (``budget.select_modes``); None: no budget
+    taps, tap_rows : optional individual taps (each (T_r,) Pa at its own length, sample 0 at
+        sample 0 of Y) and (R,) int, the row of Y each belongs to: without a pulse model the
+        gains are then fitted to the taps jointly (``taps.py``: shared residues per vertex,
+        one strength per tap if ``free_strength``), not to the averages Y (which still give
+        the poles)
     first_sample : samples before it are left out of the fit (the clipped head of a
         recording, ``preconditions.clip_end``); the model's t = 0 stays at ``trigger_index``
 
@@ -175,6 +183,10 @@ def fit_recordings(Y: np.ndarray, fs: float, *, trigger_index: int = 0, backgrou
                  "pulse_width_rel_mean": float(np.mean(widths) / pulse_width_s),
                  "pulse_width_rel_std": float(np.std(widths) / pulse_width_s), "pulse_width_fallbacks": int(edge.sum())})
     else:
+        if taps is not None and poles.size:
+            c, alpha = fit_tap_amplitudes([np.asarray(x, dtype=np.float64)[start:] for x in taps], tap_rows,
+                                          Y.shape[0], float(t[0]), fs, poles, lines, free_strength=free_strength)
+            extra.update({"gains_from": "taps fitted jointly", "tap_strengths": [float(a) for a in alpha]})
         A, phases = amplitudes_to_residues(c, poles, pulse_width_s, impulse_n_s)
     band = np.linspace(f_range[0], f_range[1], 64)
     extra["noise_floor_pa2_per_hz_median"] = float(np.median(noise_psd(band)))
@@ -222,6 +234,15 @@ def ping_matrix(bundle, *, skip_holdout: bool = True, with_strikes: bool = False
     return ids, Y, reps, strikes, rows
 
 
+def tap_recordings(bundle, ids) -> tuple[list, np.ndarray]:
+    """Every calibrated non-holdout ping at its own length (list of (T_r,) Pa) and its row
+    in ``ids`` (R,) — the vertex ids of ``ping_matrix``."""
+    row = {int(v): i for i, v in enumerate(ids)}
+    pings = [p for p in bundle.sound.pings if int(p.vertex) in row]
+    return ([calibrate_audio(np.asarray(p.audio, dtype=np.float64), bundle.manifest) for p in pings],
+            np.array([row[int(p.vertex)] for p in pings], dtype=np.int64))
+
+
 def fit_sound(bundle, mesh, *, method: str = "pencil", progress=None, snr_min_db: float = 15.0,
               f_range=(20.0, 20000.0), max_modes: int | None = DEFAULT_MAX_MODES,
               gains: str = "complex") -> ModalModel:
@@ -257,11 +278,13 @@ def fit_sound(bundle, mesh, *, method: str = "pencil", progress=None, snr_min_db
     bg = calibrate_audio(bundle.sound.background, bundle.manifest) if bundle.sound.background is not None \
         and len(bundle.sound.background) else None
     J = float(pinger.get("impulse_n_s", bundle.sound.pings[0].impulse))
+    taps, tap_rows = tap_recordings(bundle, ids)
     res = fit_recordings(Y, fs, trigger_index=trig, background=bg, repeats=int(np.min(reps)),
                          pulse_width_s=pinger.get("pulse_width_s"), impulse_n_s=J,
                          width_jitter=float(pinger.get("width_jitter", 0.1)), method=method,
                          f_range=f_range, snr_min_db=snr_min_db, strikes=strikes, strike_groups=rows,
                          first_sample=clip_end(p.audio for p in bundle.sound.pings), max_modes=max_modes,
+                         taps=taps, tap_rows=tap_rows, free_strength=not pinger.get("impulse_known", True),
                          progress=progress)
     res["diagnostics"]["warnings"] = [f.message() for f in warnings_of(findings)]
     if len(res["frequencies"]) == 0:
