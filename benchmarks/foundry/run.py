@@ -74,6 +74,13 @@ def _start_server(data: Path, workers: int, database: str | None):
 
 
 def _client_run(url, token, bundle, n_jobs, poll_s, out):
+    try:
+        _client_jobs(url, token, bundle, n_jobs, poll_s, out)
+    except Exception as err:       # reported, never a hung benchmark
+        out.put({"error": f"{type(err).__name__}: {err}"})
+
+
+def _client_jobs(url, token, bundle, n_jobs, poll_s, out):
     with FoundryClient(url, token) as c:
         upload = c.upload(bundle, "bundle")
         t0 = time.perf_counter()
@@ -109,6 +116,9 @@ def run_setup(database_kind: str, workers: int, n_jobs: int, bundle: Path, pg, p
             results = [queue.get(timeout=1800) for _ in clients]
             for c in clients:
                 c.join()
+            failed = [r["error"] for r in results if "error" in r]
+            if failed:
+                raise RuntimeError(f"{len(failed)} client(s) failed: {failed[0]}")
         finally:
             proc.send_signal(signal.SIGINT)
             proc.wait(60)

@@ -84,10 +84,17 @@ class FoundryClient:
         self.close()
 
     def _call(self, method: str, url: str, **kw):
-        try:
-            r = self._http.request(method, url, **kw)
-        except httpx.HTTPError as err:
-            raise FoundryError(0, f"{self.server}{url}: {err}") from None
+        # A GET is repeated (twice at most) when the connection broke under it: a kept-alive
+        # connection the server has just closed answers the next request with a reset.
+        for attempt in range(3 if method == "GET" else 1):
+            try:
+                r = self._http.request(method, url, **kw)
+                break
+            except httpx.TransportError as err:
+                if attempt == (2 if method == "GET" else 0):
+                    raise FoundryError(0, f"{self.server}{url}: {err}") from None
+            except httpx.HTTPError as err:
+                raise FoundryError(0, f"{self.server}{url}: {err}") from None
         if r.status_code >= 400:
             try:
                 detail = r.json().get("detail", r.text)

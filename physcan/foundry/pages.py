@@ -18,7 +18,7 @@ from fastapi.responses import FileResponse, HTMLResponse, RedirectResponse
 from sqlalchemy import select
 
 from ..viewer.server import STATIC_DIR as VIEWER_DIR
-from .api import COOKIE, not_found
+from .api import COOKIE
 from .db import Job, Model, loads, read_session, write_session
 from .users import audit, user_for_token
 
@@ -46,6 +46,17 @@ def _page(title: str, body: str, user=None, status: int = 200) -> HTMLResponse:
 def _page_user(request: Request):
     with read_session(request.app.state.engine) as s:
         return user_for_token(s, request.cookies.get(COOKIE))
+
+
+def _owned_row(request: Request, table, ident: str, what: str):
+    """``(user, row)`` for a page about ``ident``: ``(None, None)`` when not signed in; 404
+    when the row is not the user's (``routes.owned``)."""
+    from .routes import owned
+    user = _page_user(request)
+    if user is None:
+        return None, None
+    with read_session(request.app.state.engine) as s:
+        return user, owned(s, table, ident, user, what)
 
 
 def _login_form(message: str = "") -> str:
@@ -112,13 +123,9 @@ def add_pages(app: FastAPI) -> None:
 
     @app.get("/jobs/{job_id}", include_in_schema=False)
     def job_page(job_id: str, request: Request):
-        user = _page_user(request)
+        user, job = _owned_row(request, Job, job_id, "job")
         if user is None:
             return RedirectResponse("/", status_code=303)
-        with read_session(request.app.state.engine) as s:
-            job = s.scalar(select(Job).where(Job.id == job_id, Job.owner_id == user.id))
-        if job is None:
-            raise not_found("job", job_id)
         body = (f'<h1>Job {e(job.id[:8])} · {e(job.kind)}</h1><div data-job="{e(job.id)}" data-state="{e(job.state)}">'
                 f'<progress max="1" value="{job.progress}"></progress><p class="state">{e(job.state)}</p>'
                 f'<p class="stage">{e(job.stage)}</p><p class="error">{e(job.error or "")}</p>'
@@ -127,13 +134,9 @@ def add_pages(app: FastAPI) -> None:
 
     @app.get("/models/{model_id}", include_in_schema=False)
     def model_page(model_id: str, request: Request):
-        user = _page_user(request)
+        user, model = _owned_row(request, Model, model_id, "model")
         if user is None:
             return RedirectResponse("/", status_code=303)
-        with read_session(request.app.state.engine) as s:
-            model = s.scalar(select(Model).where(Model.id == model_id, Model.owner_id == user.id))
-        if model is None:
-            raise not_found("model", model_id)
         src = f"/viewer/index.html?model=/api/models/{model.id}/file"
         body = (f'<h1>{e(model.name)}</h1><iframe class="viewer" src="{e(src)}" title="viewer" allow="autoplay"></iframe>'
                 f'<p><a href="/api/models/{model.id}/file" download="{e(model.name)}.glb">download .glb</a> · '

@@ -8,7 +8,6 @@ absolute names, no symbolic links, zip-bomb limits). A mesh must carry a mesh su
 """
 from __future__ import annotations
 
-import json
 import time
 from pathlib import Path
 from typing import Any, Optional

@@ -91,7 +91,7 @@ def serve(data_dir, *, port: int = 8600, host: str = "127.0.0.1", database_url: 
     print(f"physcan foundry: http://{host}:{port}/  data {Path(cfg.data_dir)}  database "
           f"{cfg.database_url.split('@')[-1]}  workers {workers}", flush=True)
     try:
-        uvicorn.run(create_app(cfg, engine), host=host, port=port, log_level="warning")
+        uvicorn.run(create_app(cfg, engine), host=host, port=port, log_level="warning", timeout_keep_alive=30)
     finally:
         if pool:
             pool.stop()

@@ -3,7 +3,6 @@ tokens, ownership (every route walked as a second user), uploads, limits, audit.
 from __future__ import annotations
 
 import re
-import zipfile
 
 import httpx
 import pytest
