@@ -1,7 +1,28 @@
 """Tetrahedral volume meshes of watertight surfaces, for the FEM truth.
 
-Hand-written because the permissively licensed options do not exist on PyPI: the
-``tetgen`` wheel is MIT but bundles AGPL-3 TetGen, ``pytetwild`` is MPL-2.0, gmsh is GPL.
+Hand-written. Of the options on PyPI, the ``tetgen`` wheel is MIT but bundles AGPL-3
+TetGen and gmsh is GPL. ``pytetwild`` (fTetWild, MPL-2.0; its wheel bundles LGPL GMP) was
+measured against this module on the truth surface of CGAL's hand scan at 20 cm (1,197
+vertices; one thread, load average ~10, issue 17):
+
+=====================  ==============  =========================
+                       this module     pytetwild 0.4.2 (edge h)
+=====================  ==============  =========================
+nodes / tets           3,868 / 19,959  5,054 / 23,134
+min dihedral           0.23°           10.6°
+1st-percentile dihed.  6.4°            26.1°
+wall time              17.5 s          133 s
+surface                the input's     within 0.058 % of the bbox diagonal
+lowest free mode       1,573 Hz        1,501 Hz (−4.6 %; −3 to −5 % for the 8 lowest)
+=====================  ==============  =========================
+
+Both are conforming linear-tet FEM, whose frequencies are upper bounds, so fTetWild's
+lower ones are the nearer (with 30 % more nodes). It is not adopted yet because (1) the
+0.4.1 and 0.4.2 wheels import pyvista (and so VTK, ~150 MB) on ``import pytetwild`` though
+it is declared optional; (2) fTetWild does not keep the input's vertices, so the truth
+surface would have to become the tet mesh's boundary (``surface_node`` is the identity
+today: the demo objects' goldens would move); (3) it took 7.6× the time. With (1) fixed
+upstream, a user mesh could take it (its truth surface replaced by the tet boundary).
 
 Method (a Delaunay approach that relies on the surface being dense enough rather than on
 constrained boundary recovery; Cheng, Dey & Shewchuk, *Delaunay Mesh Generation*, ch. 13):
