@@ -169,3 +169,16 @@ def test_security_headers_and_pages(api):
     viewer = api["anon"].get("/viewer/index.html")
     assert viewer.status_code == 200 and "frame-ancestors 'self'" in viewer.headers["content-security-policy"]
     assert api["anon"].get("/viewer/..%2Fserver.py").status_code == 404
+
+
+def test_rate_limit_token_bucket():
+    """A burst of 3, then 2 requests/s: the 4th request at once waits ~0.5 s (429 in the API)."""
+    import time as _time
+    from physcan.foundry.api import RateLimiter
+    limiter = RateLimiter(rate=2.0, burst=3.0)
+    assert [limiter.wait_s("u") for _ in range(3)] == [0.0, 0.0, 0.0]
+    wait = limiter.wait_s("u")
+    assert 0.4 < wait <= 0.5
+    assert limiter.wait_s("other") == 0.0                     # per user
+    _time.sleep(wait + 0.05)
+    assert limiter.wait_s("u") == 0.0
