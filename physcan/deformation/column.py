@@ -31,16 +31,27 @@ information about that step and nothing else:
    0.25 with 2).
 4. **Per-output noise and shrinkage.** Each output's noise σ_o is its own residual
    variance (m − k degrees of freedom) pooled with the vertex's robust flow-noise level
-   (``PRIOR_DOF`` pseudo-observations). Each output vertex's 3 × k coefficients are then
-   shrunk by the positive-part James–Stein factor max(0, 1 − (d − 2)/T), T the fitted signal
-   energy in its own noise units and d = 3k (James & Stein 1961; Efron & Morris 1973). A
-   self block a hundred noise units strong keeps factor ≈ 1, whatever the far field does;
-   far-field outputs at the noise level go to (near) zero instead of adding noise.
-   ``shrink="hard"`` (keep or zero at the χ²_d 99 % point) and ``"none"`` are kept for
-   comparison; James–Stein measured best on whole columns: on the foam pad's base scan
-   (15 % probed, 2/8 spoiled, one view), median error of the observed entries of probed
-   columns 0.424 against 0.440 (hard) and 0.444 (none). A spatial (surface) prior was not
-   tried.
+   (``PRIOR_DOF`` pseudo-observations). Each group of outputs is then shrunk by the
+   positive-part James–Stein factor max(0, 1 − (d − 2)/T), T the group's fitted signal
+   energy in its own noise units and d = 3k × its outputs (James & Stein 1961; Efron &
+   Morris 1973). A self block a hundred noise units strong keeps factor ≈ 1, whatever the
+   far field does; outputs at the noise level go to (near) zero instead of adding noise.
+   The groups (``fit.py``) are rings of distance from the probed vertex
+   (``distance_rings``): the self vertex, its one- and two-rings, then rings widening by
+   √2 — outputs of like expected size, since a response decays with distance, so a ring
+   whose whole signal is below its noise goes to zero, where per-vertex groups each kept a
+   little noise. T uses 1/σ̂² (ν − 2)/ν, the unbiased inverse of a variance with ν degrees
+   of freedom (without it a pure-noise ring of 15 dof kept a sixth of its noise). On the
+   foam pad, whole probed columns at flow noise ×4 0.520 against 0.656 per vertex (the
+   floor "exact near field, zero beyond" is 0.523), at the base noise 0.233 against 0.253,
+   at ×0.5 0.173 against 0.164 (without the ν correction 0.507 / 0.238 / 0.180; one-edge
+   rings 0.512 / 0.238 / 0.179; vertex then ring factors 0.573 at ×4). Refitting the
+   weak rings (factor < ½) on flow averaged over each vertex's one-ring measured 0.504 at
+   ×4 but 0.185 at ×0.5, averaging every output beyond two edges 0.429 and 0.212: not
+   taken, a smoothness prior that adapts to the SNR is the next step. Per-vertex James–Stein
+   had measured best of the per-vertex rules (base scan, observed entries 0.424 against
+   0.440 for ``shrink="hard"``, keep or zero at the χ²_d 99 % point, and 0.444 for
+   ``"none"``).
 """
 from __future__ import annotations
 
@@ -132,20 +143,24 @@ def _reject_entries(P, Y, X, sigma, rank, sigma_p):
 
 
 def _output_noise(P, Y, X, prior, rank):
-    """σ_o (N,) m: each output's residual variance pooled with its prior (step 4)."""
+    """σ_o (N,) m, each output's residual variance pooled with its prior, and its degrees
+    of freedom ν (N,) (step 4)."""
     E = np.where(np.isfinite(Y), Y - P @ np.nan_to_num(X), 0.0)
-    dof = np.maximum(np.isfinite(Y).sum(0) - rank, 0)
-    return np.sqrt((np.sum(E * E, axis=0) + PRIOR_DOF * prior ** 2) / (dof + PRIOR_DOF))
+    dof = np.maximum(np.isfinite(Y).sum(0) - rank, 0) + PRIOR_DOF
+    return np.sqrt((np.sum(E * E, axis=0) + PRIOR_DOF * prior ** 2) / dof), dof
 
 
-def shrink_blocks(P, Y, X, sigma, rank, groups, method="js"):
-    """X (3, N) with each output group's coefficients shrunk by its own SNR (step 4)."""
+def shrink_blocks(P, Y, X, sigma, rank, groups, method="js", dof=None):
+    """X (3, N) with each output group's coefficients shrunk by its own SNR (step 4).
+    ``dof`` (N,): the degrees of freedom ν of each σ; 1/σ̂² overstates 1/σ² by ν/(ν − 2)
+    on average, which alone kept a sixth of a pure-noise ring (15 dof) — corrected."""
     if method == "none" or rank == 0:
         return X
     obs = np.isfinite(Y)
     F = np.where(obs, P @ np.nan_to_num(X), 0.0)
-    T = np.bincount(groups, weights=np.sum(F * F, axis=0) / sigma ** 2)
-    d = rank * np.bincount(groups)
+    unbiased = 1.0 if dof is None else np.maximum(dof - 2.0, 0.0) / dof
+    T = np.bincount(groups, weights=np.sum(F * F, axis=0) / sigma ** 2 * unbiased)
+    d = rank * np.bincount(groups, weights=np.isfinite(X[0]))      # estimated outputs only
     if method == "js":
         factor = np.maximum(0.0, 1.0 - np.maximum(d - 2, 0) / np.maximum(T, 1e-300))
     elif method == "hard":
@@ -153,6 +168,15 @@ def shrink_blocks(P, Y, X, sigma, rank, groups, method="js"):
     else:
         raise ValueError(f"shrink={method!r}; allowed: 'js', 'hard' or 'none'")
     return X * factor[groups][None]
+
+
+def distance_rings(distance: np.ndarray, edge: float) -> np.ndarray:
+    """Shrinkage group (n,) int of each output vertex at ``distance`` (n,) m from the probed
+    vertex: rings one mean ``edge`` (m) wide out to two edges (the self vertex alone, then
+    the one- and two-rings), then widening by √2 per ring (step 4)."""
+    r = np.floor(np.asarray(distance, dtype=np.float64) / float(edge) + 0.5).astype(np.int64)
+    far = 2 + np.floor(2.0 * np.log2(np.maximum(r, 2) / 2.0)).astype(np.int64)
+    return np.where(r <= 2, r, far)
 
 
 def fit_column(P: np.ndarray, Y: np.ndarray, sigma_p: float, sigma_y=None, *, seed: int = 0,
@@ -167,7 +191,8 @@ def fit_column(P: np.ndarray, Y: np.ndarray, sigma_p: float, sigma_y=None, *, se
     sigma_y : (N,) m, known noise per output (NaN = estimate from the data), e.g. the tip
     robust : probe selection and entry rejection (False: least squares over everything)
     shrink : "js", "hard" or "none" (see module docstring)
-    groups : (N,) int, output → output vertex (default o // 3), the unit of shrinkage
+    groups : (N,) int ≥ 0, the unit of shrinkage of each output (default o // 3: its
+        vertex; ``fit.py`` passes ``distance_rings``)
 
     Returns
     -------
@@ -187,6 +212,6 @@ def fit_column(P: np.ndarray, Y: np.ndarray, sigma_p: float, sigma_y=None, *, se
     n_bad = 0
     if robust:
         X, n_bad = _reject_entries(Pk, Yk, X, prior, rank, sigma_p)
-    sigma = _output_noise(Pk, Yk, X, prior, rank)
-    X = shrink_blocks(Pk, Yk, X, sigma, rank, groups, shrink)
+    sigma, dof = _output_noise(Pk, Yk, X, prior, rank)
+    X = shrink_blocks(Pk, Yk, X, sigma, rank, groups, shrink, dof)
     return {"X": X, "keep": keep, "rank": rank, "rejected": n_bad, "sigma": sigma}

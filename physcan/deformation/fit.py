@@ -2,8 +2,8 @@
 
 Pipeline: calibrated probes → per probed vertex j, P (m, 3) tractions and Y (m, 3n)
 displacements → one block column (``column.py``: rank from the tractions, FAST-LTS probe
-selection on the outputs that carry signal, flow outlier entries dropped, per-output
-James–Stein shrinkage from each output's own noise) → reciprocity fill of hidden blocks
+selection on the outputs that carry signal, flow outlier entries dropped, James–Stein
+shrinkage of rings of distance from the probe, from each output's own noise) → reciprocity fill of hidden blocks
 between measured columns, then Laplace fill of the remaining unobserved rows
 (``laplace.py``) → columns of unprobed vertices from their measured neighbours' shifted
 responses (``unprobed.py``) and of odd vertices by multiresolution inference
@@ -16,7 +16,7 @@ from scipy.spatial import cKDTree
 
 from ..bundle.findings import raise_first_error, warnings_of
 from ..geometry.model import MultiresMesh
-from .column import fit_column
+from .column import distance_rings, fit_column
 from .laplace import laplace_fill
 from .measurements import read_probes
 from .model import GreensFunction
@@ -136,11 +136,15 @@ def fit_deformation(bundle, mesh: MultiresMesh, *, progress=None, symmetrize: bo
     for s in samples:
         by_vertex.setdefault(s.vertex, []).append(s)
     n_spoiled, n_rejected, deficient, trimmed = 0, 0, [], []
+    xf = v[free].astype(np.float64)
+    edge = float(np.mean(np.linalg.norm(v[f[:, 0]].astype(np.float64) - v[f[:, 1]], axis=1)))
     for k, (j, ss) in enumerate(sorted(by_vertex.items())):
         P = np.array([s.force for s in ss]) / areas[j]
         Y = np.stack([s.u[free].reshape(-1) for s in ss])
         sigma_p = float(np.median([s.force_noise / np.sqrt(s.n_hold) for s in ss])) / areas[j]
-        col = fit_column(P, Y, sigma_p, _tip_noise(ss, pos[j], 3 * n), seed=j, robust=robust)
+        rings = distance_rings(np.linalg.norm(xf - xf[pos[j]], axis=1), edge)
+        col = fit_column(P, Y, sigma_p, _tip_noise(ss, pos[j], 3 * n), seed=j, robust=robust,
+                         groups=np.repeat(rings, 3))
         if col["rank"] < 3:
             deficient.append({"vertex": int(j), "rank": int(col["rank"])})
         n_spoiled += int((~col["keep"]).sum())

@@ -3,7 +3,7 @@ hundreds of far-field outputs at the noise level (the foam pad's situation)."""
 import numpy as np
 import pytest
 
-from physcan.deformation.column import fit_column, select_probes, traction_rank
+from physcan.deformation.column import distance_rings, fit_column, select_probes, traction_rank
 from physcan.deformation.lts import lts_subset
 from physcan.deformation.tsvd import tsvd_solve
 
@@ -102,3 +102,27 @@ def test_fit_column_rejects_unknown_shrink():
     P, Y, X, sig = _local(np.random.default_rng(2))
     with pytest.raises(ValueError, match="shrink"):
         fit_column(P, Y, 0.01, sig, shrink="ridge")
+
+
+def test_ring_groups_zero_a_far_field_below_the_noise():
+    """Shrinking a ring of outputs as one group (``distance_rings``) takes a far field whose
+    whole signal is below its noise to near zero — within James–Stein's risk at zero,
+    ≈ √(2/d) of the noise, of "zero beyond" (measured 1.9×; 9.7× before the ν/(ν − 2)
+    correction of 1/σ̂²) — where per-vertex groups each keep a little noise (measured 23×);
+    the self block is untouched."""
+    rng = np.random.default_rng(2)
+    P, Y, X, sig = _local(rng)
+    Y[:, 9:] += 3 * SIG_FLOW * rng.standard_normal((len(P), Y.shape[1] - 9))   # flow noise ×4
+    ring = np.repeat(np.concatenate([[0], [1, 1], np.full(N_FAR, 2)]), 3)
+    vertex = fit_column(P, Y, 0.01, sig)["X"]
+    rings = fit_column(P, Y, 0.01, sig, groups=ring)["X"]
+    far = slice(9, None)
+    zero_beyond = np.linalg.norm(X[:, far])
+    assert np.linalg.norm(rings[:, far] - X[:, far]) <= 2.5 * zero_beyond
+    assert np.linalg.norm(vertex[:, far] - X[:, far]) > 5 * zero_beyond
+    np.testing.assert_allclose(rings[:, :3], vertex[:, :3], rtol=1e-3)
+
+
+def test_distance_rings_are_one_edge_wide_then_widen():
+    d = np.array([0.0, 0.4, 1.0, 2.2, 3.0, 4.0, 6.0, 8.0, 16.0]) * 5e-3
+    assert distance_rings(d, 5e-3).tolist() == [0, 0, 1, 2, 3, 4, 5, 6, 8]
