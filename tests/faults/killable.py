@@ -24,7 +24,7 @@ def fit(out):
     from physcan.atomic import atomic_path
     from physcan.cli import app
 
-    def write_model(model, path):
+    def write_model(model, path, **kw):
         with atomic_path(path) as tmp:
             tmp.write_bytes(b"glTF half a model")
             _stall()
