@@ -37,12 +37,20 @@ def _columns(file: str, arrays: list, widths: list) -> np.ndarray:
     return np.hstack(cols)
 
 
-def _audio(file: str, samples: np.ndarray, rate: float) -> bytes:
+def _audio(file: str, samples: np.ndarray, rate: float, compact: bool = False) -> tuple[str, bytes]:
+    """(file name, bytes) of one recording: lossless FLAC (``.flac``) in format 1.1 when the
+    samples are 16/24-bit PCM (about a third of the WAV's bytes; pings only, their names are
+    in pings.csv and every reader decodes them through libsndfile), else WAV."""
     x = np.asarray(samples, dtype=np.float64)
     if x.ndim != 1 or not np.all(np.isfinite(x)) or np.any(np.abs(x) > 1.0):
         raise BundleError(file, "audio", f"shape {x.shape}, max |x| {np.max(np.abs(x), initial=0):g}",
                           "finite mono samples (T,) in [-1, 1] (full scale of the 16-bit WAV)")
-    return encode_wav(x, rate)
+    if compact:
+        try:
+            return layout.flac_name(file), encode_wav(x, rate, container="FLAC")
+        except ValueError:      # 32-bit or float samples: FLAC holds integer PCM only
+            pass
+    return file, encode_wav(x, rate)
 
 
 def build_manifest(bundle: ScanBundle, check: bool = True) -> dict:
@@ -104,11 +112,11 @@ def encode_bundle(bundle: ScanBundle) -> dict[str, bytes]:
             raise BundleError(layout.MANIFEST, "$.sound.sample_rate_hz", s.sample_rate,
                               "an integer number of Hz (a WAV header stores an integer rate)")
         for p in s.pings:
-            file = layout.ping_file(p.ping_id)
-            files[file] = _audio(file, p.audio, s.sample_rate)
+            file, data = _audio(layout.ping_file(p.ping_id), p.audio, s.sample_rate, compact)
+            files[file] = data
             rows.append([int(p.ping_id), int(p.vertex), int(p.repeat), float(p.impulse), file])
         files[layout.PINGS] = encode_csv(layout.PINGS_COLUMNS, rows)
-        files[layout.BACKGROUND] = _audio(layout.BACKGROUND, s.background, s.sample_rate)
+        files[layout.BACKGROUND] = _audio(layout.BACKGROUND, s.background, s.sample_rate)[1]   # WAV: the schema's name
     _add_extra(extra, files)
     return files
 
@@ -125,7 +133,9 @@ def _convert_scans(manifest: dict, extra: dict, compact: bool) -> dict:
         if compact:
             scan = decode_scan_ply(extra.pop(name), name)
             entry["file"] = layout.compact_name(name)
-            extra[entry["file"]] = encode_compact_scan(scan["points"], scan["confidence"], scan["pixels"])
+            K = manifest.get("instruments", {}).get("range_scanner", {}).get("intrinsics")
+            extra[entry["file"]] = encode_compact_scan(scan["points"], scan["confidence"], scan["pixels"],
+                                                       K if np.shape(K) == (3, 3) else None)
         elif name.endswith(".pcz"):
             scan = decode_compact_scan(extra.pop(name), name)
             entry["file"] = name[:-4] + ".ply"

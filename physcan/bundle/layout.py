@@ -67,6 +67,11 @@ def compact_name(name: str) -> str:
     return name[:-4] + ".pcz" if name.endswith((".ply", ".npy")) else name + ".pcz"
 
 
+def flac_name(name: str) -> str:
+    """The compact (1.1) name of a WAV recording: same stem, ``.flac`` (lossless FLAC)."""
+    return name[:-4] + ".flac" if name.endswith(".wav") else name + ".flac"
+
+
 def rub_path_file(rub_id: int) -> str:
     return f"contact_texture/rub_{rub_id:04d}_path.npy"
 

@@ -151,29 +151,33 @@ def _without_peak_chunk(data: bytes) -> bytes:
 
 
 def encode_wav(samples: np.ndarray, sample_rate: float, *, subtype: str | None = None,
-               comment: str | None = None) -> bytes:
+               comment: str | None = None, container: str = "WAV") -> bytes:
     """float samples (T,) in [−1, 1] → mono WAV bytes at integer ``sample_rate`` Hz: the
     narrowest lossless encoding (module docstring), or ``subtype`` ("PCM_16", "PCM_24",
     "PCM_32", "FLOAT", "DOUBLE"); ``comment`` goes into the LIST/INFO ICMT chunk.
+    ``container="FLAC"``: the same samples losslessly in FLAC (integer PCM 16/24 only; a
+    bundle 1.1's pings, about a third of the WAV bytes).
 
     Raises
     ------
     ValueError
-        An unknown subtype.
+        An unknown subtype or container, or FLAC for samples that need 32-bit or float.
     """
     import soundfile as sf
     x = np.asarray(samples, dtype=np.float64).ravel()
     kind = subtype or _lossless_subtype(x)
     if kind not in PRECISION or kind in ("VORBIS", "OPUS"):
         raise ValueError(f"subtype={subtype!r}; allowed: PCM_16, PCM_24, PCM_32, FLOAT, DOUBLE")
+    if container not in ("WAV", "FLAC") or (container == "FLAC" and kind not in ("PCM_16", "PCM_24")):
+        raise ValueError(f"container={container!r} with subtype {kind}; allowed: WAV, or FLAC with PCM_16/PCM_24")
     if kind.startswith("PCM"):          # round onto the grid here: libsndfile's own rounding of ±1 differs
         x = to_precision(x, PRECISION[kind])
     buf = io.BytesIO()
-    with sf.SoundFile(buf, "w", int(sample_rate), 1, subtype=kind, format="WAV") as f:
+    with sf.SoundFile(buf, "w", int(sample_rate), 1, subtype=kind, format=container) as f:
         if comment:
             f.comment = comment
         f.write(x)
-    return _without_peak_chunk(buf.getvalue())
+    return _without_peak_chunk(buf.getvalue()) if container == "WAV" else buf.getvalue()
 
 
 def decode_wav(data: bytes, name: str, sample_rate: float) -> np.ndarray:
