@@ -204,11 +204,13 @@ def main() -> None:
     p.add_argument("--jobs", type=int, default=200)
     p.add_argument("--setups", default="sqlite:1,sqlite:2,sqlite:4,postgresql:2")
     p.add_argument("--poll-ms", type=float, default=100.0, help="each client's pause between status calls")
+    p.add_argument("--reuse-setups", type=Path, default=None,
+                   help="take the job set-ups' rows from this earlier result (recorded as such) and run only the upload")
     p.add_argument("--upload-mb", type=int, default=300, help="size of the resumable-upload test (0: none)")
     args = p.parse_args()
     from physcan.bundle.template import write_template
     from pg_server import PostgresServer, postgres_bin
-    setups = [(s.split(":")[0], int(s.split(":")[1])) for s in args.setups.split(",")]
+    setups = [(s.split(":")[0], int(s.split(":")[1])) for s in args.setups.split(",") if s]
     pg = None
     if any(kind == "postgresql" for kind, _ in setups):
         bindir = postgres_bin()
@@ -229,6 +231,11 @@ def main() -> None:
     finally:
         if pg:
             pg.stop()
+    reused = None
+    if args.reuse_setups:
+        import json
+        earlier = json.loads(args.reuse_setups.read_text())
+        rows, reused = earlier["setups"], {"from": str(args.reuse_setups), "run": earlier["run"]}
     head = ("| database | workers | jobs | lost | duplicated | status median ms | status p95 ms | status max ms "
             "| jobs/s | load before |")
     print(head + "\n|" + "---|" * 10)
@@ -243,7 +250,7 @@ def main() -> None:
     path = write_result("foundry", {"goal": {"lost": 0, "duplicated": 0, "status_p95_ms_max": 50,
                                              "upload_fraction_of_disk_min": 0.5},
                                     "clients": CLIENTS, "poll_ms": args.poll_ms, "job": "fit of the geometry template bundle",
-                                    "setups": rows, "upload": upload})
+                                    "setups": rows, "setups_reused": reused, "upload": upload})
     print(f"wrote {path}")
 
 

@@ -18,6 +18,10 @@ from fastapi.responses import FileResponse, StreamingResponse
 from pydantic import BaseModel, Field
 from sqlalchemy import select
 
+# Imported with the app, not at the first upload (the mesh module brings trimesh and scipy:
+# ~10 s on a loaded machine, which stalled the first upload's last request).
+from ..bundle.source import BundleSource
+from ..facility.objects.user_mesh import SUFFIXES
 from .api import current_user, not_found
 from .blobs import BlobError, SizeLimitExceeded
 from .db import FINAL_STATES, UPLOAD_KINDS, Audit, Job, Model, Upload, User, loads, read_session, write_session
@@ -106,8 +110,6 @@ def me(request: Request, user: User = Depends(current_user)) -> dict:
 
 
 def _check_upload(path: Path, kind: str, filename: str) -> None:
-    from ..bundle.source import BundleSource
-    from ..facility.objects.user_mesh import SUFFIXES
     if kind == "bundle":
         with BundleSource(path) as src:           # refuses '..', absolute names, links, zip bombs
             if not src.exists("bundle.json"):
