@@ -26,7 +26,7 @@ range-flow noise of 200 µm on the virtual rig); range-scan points 20 µm (``SCA
 σ 5.8 µm against a depth noise of 2.5 mm at 0.8 m, 0.45 mm at the nearest 0.34 m),
 confidence 1e-3, pixels exact; force logs: time 0.1 µs, forces 1e-5 and torques 1e-6 raw
 units (N and N·m at gain 1; the virtual sensor's noise is 5–10 mN and 0.2 mN·m); rub
-samples: time 0.1 µs, positions 1 µm (noise 10 µm), forces 1e-4 and torques 1e-6 raw
+samples: time 0.1 µs, positions 1 µm (noise 10 µm), forces 1e-4 and torques 1e-5 raw
 units. A rig whose noise is within ~30× of a step should keep 1.0's NPY/PLY files.
 """
 from __future__ import annotations
@@ -45,15 +45,17 @@ TIME_STEP_S = 1e-7
 POSITION_STEP_M = 1e-7
 FORCE_STEP = 1e-5              # raw force units (N at gain 1)
 TORQUE_STEP = 1e-6             # raw torque units (N·m at gain 1)
-#: A rub's tip position and force steps (1 µm against the rubber's 10 µm position noise,
-#: 1e-4 raw units against the force sensor's 5–10 mN: σ of the rounding 1/35 and 1/170 of it).
+#: A rub's tip position, force and torque steps (1 µm against the rubber's 10 µm position
+#: noise, 1e-4 and 1e-5 raw units against the sensor's 5–10 mN and 0.2 mN·m: σ of the
+#: rounding 1/35, 1/170 and 1/70 of the noise; the contact-texture fit reads no torque).
 RUB_POSITION_STEP_M = 1e-6
 RUB_FORCE_STEP = 1e-4
+RUB_TORQUE_STEP = 1e-5
 
 #: Steps and row-differencing of the compact force log (t, Fx, Fy, Fz, Tx, Ty, Tz) and rub
 #: samples (t, x, y, z, Fx … Tz, stroke) physcan writes in format 1.1.
 FORCE_LOG = ([TIME_STEP_S] + [FORCE_STEP] * 3 + [TORQUE_STEP] * 3, [True] + [False] * 6)
-RUB_SAMPLES = ([TIME_STEP_S] + [RUB_POSITION_STEP_M] * 3 + [RUB_FORCE_STEP] * 3 + [TORQUE_STEP] * 3 + [1.0],
+RUB_SAMPLES = ([TIME_STEP_S] + [RUB_POSITION_STEP_M] * 3 + [RUB_FORCE_STEP] * 3 + [RUB_TORQUE_STEP] * 3 + [1.0],
                [True] * 4 + [False] * 7)
 
 

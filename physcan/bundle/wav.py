@@ -173,7 +173,8 @@ def encode_wav(samples: np.ndarray, sample_rate: float, *, subtype: str | None =
     if kind.startswith("PCM"):          # round onto the grid here: libsndfile's own rounding of ±1 differs
         x = to_precision(x, PRECISION[kind])
     buf = io.BytesIO()
-    with sf.SoundFile(buf, "w", int(sample_rate), 1, subtype=kind, format=container) as f:
+    level = {"compression_level": 1.0} if container == "FLAC" else {}     # smallest; decoding as fast
+    with sf.SoundFile(buf, "w", int(sample_rate), 1, subtype=kind, format=container, **level) as f:
         if comment:
             f.comment = comment
         f.write(x)

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from physcan.bundle import bundle_hash, read_bundle, write_bundle
-from physcan.bundle.compact import (FLOW_STEP_M, FORCE_STEP, RUB_FORCE_STEP, SCAN_STEP_M, CONFIDENCE_STEP,
+from physcan.bundle.compact import (FLOW_STEP_M, FORCE_STEP, RUB_FORCE_STEP, RUB_TORQUE_STEP, SCAN_STEP_M, CONFIDENCE_STEP,
                                     TIME_STEP_S, TORQUE_STEP, decode_compact, encode_compact)
 from physcan.bundle.ply import decode_scan_ply
 from physcan.errors import BundleError
@@ -39,7 +39,7 @@ def test_flows_read_back_within_half_a_step(bundle, v11_dir):
     for r, s in zip(bundle.contact_texture.rubs, back.contact_texture.rubs):
         np.testing.assert_array_equal(s.stroke, r.stroke)
         assert np.abs(s.force_raw[:, :3] - r.force_raw[:, :3]).max() <= RUB_FORCE_STEP / 2 * (1 + 1e-6)
-        assert np.abs(s.force_raw[:, 3:] - r.force_raw[:, 3:]).max() <= TORQUE_STEP / 2 * (1 + 1e-6)
+        assert np.abs(s.force_raw[:, 3:] - r.force_raw[:, 3:]).max() <= RUB_TORQUE_STEP / 2 * (1 + 1e-6)
 
 
 def test_range_scans_read_back_within_half_a_step(bundle, v11_dir):
