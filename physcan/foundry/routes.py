@@ -100,6 +100,13 @@ def owned(session, table, ident: str, user: User, what: str, lock: bool = False)
     return row
 
 
+def newest_first(request: Request, table, user: User, out) -> list:
+    """``out(row)`` of each of ``user``'s rows of ``table``, newest first."""
+    with read_session(request.app.state.engine) as s:
+        rows = s.scalars(select(table).where(table.owner_id == user.id).order_by(table.created_at.desc()))
+        return [out(r) for r in rows]
+
+
 @router.get("/me")
 def me(request: Request, user: User = Depends(current_user)) -> dict:
     """Who the token belongs to, and their quota (bytes)."""
@@ -167,9 +174,7 @@ def record_upload(state, user: User, kind: str, filename: str, sha256: str, size
 @router.get("/uploads", response_model=list[UploadOut])
 def list_uploads(request: Request, user: User = Depends(current_user)):
     """The user's uploads, newest first."""
-    with read_session(request.app.state.engine) as s:
-        rows = s.scalars(select(Upload).where(Upload.owner_id == user.id).order_by(Upload.created_at.desc()))
-        return [upload_out(u) for u in rows]
+    return newest_first(request, Upload, user, upload_out)
 
 
 @router.get("/uploads/{upload_id}", response_model=UploadOut)
@@ -252,9 +257,7 @@ def job_events(job_id: str, request: Request, user: User = Depends(current_user)
 @router.get("/models", response_model=list[ModelOut])
 def list_models(request: Request, user: User = Depends(current_user)):
     """The user's models, newest first."""
-    with read_session(request.app.state.engine) as s:
-        rows = s.scalars(select(Model).where(Model.owner_id == user.id).order_by(Model.created_at.desc()))
-        return [model_out(m) for m in rows]
+    return newest_first(request, Model, user, model_out)
 
 
 @router.get("/models/{model_id}", response_model=ModelOut)
