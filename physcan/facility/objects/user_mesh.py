@@ -121,20 +121,40 @@ def load_user_object(path, material="plastic", *, units: str | None = None, size
     tv[:, 2] -= tv[:, 2].min()
     tol = fixture_height(tv)
     obj, q = assemble_object(p.stem, tv, tf, mat, make_uniform_maps(mat), max_edge=h, support_tol=tol)
+    obj, orphans = hold_orphan_nodes(obj)
     progress(1.0, f"FEM truth {len(obj.tet_nodes):,} nodes, {len(obj.tets):,} tets "
-                  f"(lattice {h * 1e3:.3g} mm, boundary match {100 * q.boundary_match:.1f} %)")
+                  f"(lattice {h * 1e3:.3g} mm, boundary match {100 * q.boundary_match:.1f} %"
+                  + (f"; {orphans} surface nodes in no tet, held" if orphans else "") + ")")
     extent = np.ptp(tv, axis=0)
     preparation = {"source": p.name, "metres_per_unit": k, "extent_m": [float(x) for x in extent],
                    "repair": report.as_dict(), "repair_summary": report.summary(),
                    "truth_vertices": int(len(tv)), "truth_hausdorff_m": float(decimation),
                    "fem_nodes": int(len(obj.tet_nodes)), "fem_tets": int(len(obj.tets)),
                    "fem_lattice_m": float(h), "fixture_height_m": float(tol),
-                   "fixed_nodes": int(obj.fixed_nodes.sum()),
+                   "fixed_nodes": int(obj.fixed_nodes.sum()), "orphan_nodes": orphans,
                    "modalities": list(measurable_modalities(mat, float(extent.max())))}
     if "deformation" not in preparation["modalities"]:
         progress(1.0, f"deformation left out by default: {mat.name} (E = {mat.young:.3g} Pa) moves "
                       "less than the probe's 50 µm noise under 20 N (--only to force it)")
     return dataclasses.replace(obj, preparation=preparation)
+
+
+def hold_orphan_nodes(obj: VirtualObject) -> tuple[VirtualObject, int]:
+    """``obj`` with its orphan nodes held, and their count.
+
+    The tetrahedralizer keeps every surface vertex as a node, even one that no tet touches
+    (where the surface is locally thinner than the lattice; 3 of 7,898 nodes on CGAL's
+    mannequin scan). Such a node has neither stiffness nor mass, so free it makes the FEM
+    matrices singular ("Factor is exactly singular" in the modal analysis); held, it only
+    removes zero rows and columns — the other nodes' solution is unchanged, and the orphan
+    surface vertex does not move."""
+    from physcan.facility.objects.freeze import freeze
+    used = np.zeros(len(obj.tet_nodes), dtype=bool)
+    used[np.asarray(obj.tets).ravel()] = True
+    orphans = int((~used).sum())
+    if not orphans:
+        return obj, 0
+    return freeze(dataclasses.replace(obj, fixed_nodes=np.asarray(obj.fixed_nodes) | ~used)), orphans
 
 
 def truth_surface(v: np.ndarray, f: np.ndarray, target: int) -> tuple[np.ndarray, np.ndarray]:

@@ -178,3 +178,23 @@ def test_stiff_materials_leave_deformation_out_by_default():
     assert "deformation" not in measurable_modalities(get_material("plastic"), 0.15)
     assert "deformation" not in measurable_modalities(get_material("clay"), 1.0)
     assert measurable_modalities(get_material("soft-toy"), 0.15)[0] == "deformation"
+
+
+def test_a_surface_node_in_no_tet_is_held_and_leaves_the_modes_unchanged():
+    import dataclasses
+
+    from physcan.facility.objects.block import make_block
+    from physcan.facility.objects.user_mesh import hold_orphan_nodes
+    from physcan.facility.truth.modal import modal_analysis
+    block = make_block(size=(0.08, 0.05, 0.04), divisions=(3, 2, 2), material="steel")
+    nodes = np.vstack([[[0.04, 0.025, 0.041]], block.tet_nodes])      # node 0: no tet touches it
+    orphaned = dataclasses.replace(block, tet_nodes=nodes, tets=np.asarray(block.tets) + 1,
+                                   surface_node=np.asarray(block.surface_node) + 1,
+                                   fixed_nodes=np.append(False, block.fixed_nodes))
+    with pytest.raises(RuntimeError, match="singular"):
+        modal_analysis(orphaned, f_max=np.inf, max_modes=4)
+    held, n = hold_orphan_nodes(orphaned)
+    assert n == 1 and held.fixed_nodes[0] and held.fixed_nodes[1:].sum() == block.fixed_nodes.sum()
+    want, _ = modal_analysis(block, f_max=np.inf, max_modes=4)
+    got, _ = modal_analysis(held, f_max=np.inf, max_modes=4)
+    np.testing.assert_allclose(got, want, rtol=1e-9)
