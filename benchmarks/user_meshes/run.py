@@ -168,7 +168,8 @@ def main() -> None:
     work = Path(tempfile.mkdtemp(prefix="physcan-user-meshes-"))
     entries = make_corpus(work / "corpus", big=not args.no_big)
     if args.only:
-        entries = [e for e in entries if e["name"] in args.only.split(",")]
+        order = args.only.split(",")       # in the order given
+        entries = sorted((e for e in entries if e["name"] in order), key=lambda e: order.index(e["name"]))
     kept = []
     if args.keep:           # rows of the last result for meshes this run leaves out
         import json as _json
