@@ -34,7 +34,7 @@ def block_bundle(one_way_rub: bool) -> ScanBundle:
     if one_way_rub:
         rubs[2] = dataclasses.replace(rubs[2], stroke=np.ones_like(rubs[2].stroke))
     inst = copy.deepcopy(inst)
-    inst["probe_position"] = {"rate_hz": 1000.0, "noise_std_m": inst.pop("rubber")["position_noise_m"]}
+    assert inst["probe_position"]["noise_std_m"] > 0       # the facility writes the documented key
     man = {"schema": "physcan-bundle", "schema_version": "1.0", "object": {"name": "block"},
            "units": {"length": "m", "force": "N", "torque": "N*m", "time": "s", "frequency": "Hz",
                      "pressure": "Pa", "mass": "kg", "angle": "rad"},

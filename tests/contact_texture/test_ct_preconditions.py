@@ -27,7 +27,7 @@ def good(block):
     plan = plan_rubs_at(mesh, top, seed=0)
     recs, inst = acquire_rubs(block, mesh, plan, seed=1)
     inst = copy.deepcopy(inst)
-    inst["probe_position"] = {"rate_hz": 1000.0, "noise_std_m": inst.pop("rubber")["position_noise_m"]}
+    assert inst["probe_position"]["noise_std_m"] > 0       # the facility writes the documented key
     man = {"instruments": inst, "plan": {"contact_texture": {"holdout": []}}, "object": {"name": "block"}}
     return mesh, ScanBundle(manifest=man, geometry=None, contact_texture=recs)
 

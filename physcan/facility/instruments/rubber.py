@@ -28,11 +28,15 @@ FORCE_RIPPLE = 0.03            # relative ripple of the normal-force controller
 
 
 def rubber_instruments(sensor: ForceSensor | None = None) -> dict:
-    """The manifest ``instruments`` entries of the rubbing probe."""
+    """The manifest ``instruments`` entries of the rubbing probe: the tip-position noise under
+    its documented key ``probe_position.noise_std_m`` (docs/bundle.md; the older
+    ``rubber.position_noise_m`` is still read, with a warning). A rub's positions share the
+    samples file with its forces, whose ``t`` column is the clock (checked against
+    ``force_sensor.rate_hz``), so no ``probe_position.rate_hz`` is claimed for them."""
     sensor = sensor or ForceSensor()
     return {"force_sensor": sensor.calibration(),
-            "rubber": {"position_noise_m": POSITION_NOISE_M, "sample_rate_hz": sensor.rate_hz,
-                       "tip": "rigid point probe"}}
+            "probe_position": {"noise_std_m": POSITION_NOISE_M},
+            "rubber": {"sample_rate_hz": sensor.rate_hz, "tip": "rigid point probe"}}
 
 
 def _stroke(obj, a, b, n_samples, registration, facing=None):
