@@ -163,10 +163,11 @@ def case_fifty(method):
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="fewer draws, no pot (a smoke run)")
-    ap.add_argument("--draws", type=int, default=30)
+    ap.add_argument("--draws", type=int, default=None, help="noise draws of the 40 dB and pair cases "
+                    "(default 30; 4 with --quick)")
     args = ap.parse_args(argv)
     backend = ensure_harminv()
-    draws = 4 if args.quick else max(30, args.draws)
+    draws = args.draws if args.draws is not None else (4 if args.quick else 30)
     import platform
     import subprocess
     commit = subprocess.run(["git", "-C", str(OUT.parents[2]), "rev-parse", "HEAD"], capture_output=True,
