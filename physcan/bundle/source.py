@@ -8,7 +8,8 @@ member count, each member's uncompressed size, the total, the compression ratio
 (``physcan.limits.ZipLimits``, configurable through ``PHYSCAN_ZIP_*``), and no symbolic
 links. A member whose data does not match its declared size or CRC is a BundleError, never
 more than the declared size in memory. In a bundle directory, a file that resolves (through
-a symbolic link) outside the directory is refused.
+a symbolic link) outside the directory is refused, and the files' sizes on disk are checked
+against the same limits before any file — bundle.json first among them — is read.
 """
 from __future__ import annotations
 
@@ -59,6 +60,29 @@ def check_zip_members(path, infos, limits: ZipLimits | None = None) -> int:
     return total
 
 
+def check_directory_files(path, sizes: dict, limits: ZipLimits | None = None) -> int:
+    """Check a bundle directory's files ``{name: bytes on disk}`` against the zip limits
+    (count, each file's size, the total) before any is read; their total size in bytes.
+
+    Raises
+    ------
+    BundleError
+        Naming the directory, the file and the limit (with its environment variable).
+    """
+    limits = limits or zip_limits()
+    if len(sizes) > limits.max_entries:
+        raise BundleError(str(path), "(files)", len(sizes), f"≤ {limits.max_entries} files (PHYSCAN_ZIP_MAX_ENTRIES)")
+    for name, size in sizes.items():
+        if size > limits.max_entry_bytes:
+            raise BundleError(str(path), f"(file {name}) size", f"{size} bytes",
+                              f"≤ {limits.max_entry_bytes} bytes (PHYSCAN_ZIP_MAX_ENTRY_BYTES)")
+    total = sum(sizes.values())
+    if total > limits.max_total_bytes:
+        raise BundleError(str(path), "(directory) total size", f"{total} bytes",
+                          f"≤ {limits.max_total_bytes} bytes (PHYSCAN_ZIP_MAX_TOTAL_BYTES)")
+    return total
+
+
 def _safe(name: str) -> bool:
     p = PurePosixPath(name)
     return bool(name) and not p.is_absolute() and ".." not in p.parts and "\\" not in name \
@@ -84,6 +108,7 @@ class BundleSource:
                 if root not in p.resolve().parents:
                     raise BundleError(str(self.path), "(file)", name, "files inside the bundle directory",
                                       f"it is a symbolic link to {p.resolve()}, outside the bundle")
+            check_directory_files(self.path, {name: p.stat().st_size for name, p in self._files.items()})
         elif self.path.is_file() and zipfile.is_zipfile(self.path):
             self.kind = "zip"
             try:

@@ -132,3 +132,22 @@ def test_a_symlink_out_of_a_bundle_directory_is_refused(tmp_path):
     os.symlink(tmp_path / "secret.txt", b / "notes.txt")
     with pytest.raises(BundleError, match="symbolic link to .*secret.txt, outside the bundle"):
         BundleSource(b)
+
+
+def test_a_directory_bundle_s_sizes_are_checked_before_bundle_json_is_read(tmp_path, monkeypatch):
+    """The directory form gets the zip's size limits too, on the sizes on disk, before any
+    file is opened: a 2 MiB bundle.json over a 1 MiB limit is refused unread."""
+    d = tmp_path / "big.bundle"
+    d.mkdir()
+    (d / "bundle.json").write_bytes(b" " * (2 << 20))
+    monkeypatch.setenv("PHYSCAN_ZIP_MAX_ENTRY_BYTES", str(1 << 20))
+    opened = []
+    real = type(d).read_bytes
+    monkeypatch.setattr(type(d), "read_bytes", lambda self: opened.append(self.name) or real(self))
+    with pytest.raises(BundleError, match=r"\(file bundle.json\) size.*PHYSCAN_ZIP_MAX_ENTRY_BYTES"):
+        BundleSource(d)
+    assert opened == []
+    monkeypatch.setenv("PHYSCAN_ZIP_MAX_ENTRY_BYTES", str(4 << 20))
+    monkeypatch.setenv("PHYSCAN_ZIP_MAX_TOTAL_BYTES", str(1 << 20))
+    with pytest.raises(BundleError, match=r"total size.*PHYSCAN_ZIP_MAX_TOTAL_BYTES"):
+        BundleSource(d)
