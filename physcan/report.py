@@ -66,6 +66,11 @@ def write_report(model: BehaviorModel, bundle: ScanBundle | None, out_dir, *, pr
         sections.append((name.replace("_", " ").capitalize(), png, ""))
         if progress:
             progress((i + 1) / (len(steps) + 1), name)
+    if model.sound is not None and bundle is not None and bundle.sound is not None:
+        from .sound.figure import figure_mode_budget
+        figure_mode_budget(model, bundle, out_dir / "sound_budget.png")
+        sections.append(("Sound: error against the mode count", "sound_budget.png",
+                         "LSD and EDC error of the first pinged vertex, modes in the budget's order"))
     validation = validate_model(model, bundle) if bundle is not None else None
     missing = [n for n in makers if getattr(model, n) is None]
     parts = [f"<h1>physcan scan report: {html.escape(model.name)}</h1>",

@@ -52,7 +52,7 @@ import wave  # noqa: E402
 from pathlib import Path  # noqa: E402
 
 import numpy as np  # noqa: E402
-from scipy.signal import butter, sosfiltfilt, stft  # noqa: E402
+from scipy.signal import butter, sosfiltfilt  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
@@ -62,6 +62,7 @@ from physcan.bundle import read_bundle  # noqa: E402
 from physcan.bundle.calibration import calibrate_audio  # noqa: E402
 from physcan.bundle.import_sound import import_sound  # noqa: E402
 from physcan.sound.fit import fit_recordings, fit_sound, ping_matrix  # noqa: E402
+from physcan.sound.metrics import edc_error_db, lsd_db  # noqa: E402
 from physcan.sound.model import ModalModel  # noqa: E402
 from physcan.sound.synth import render_impact  # noqa: E402
 
@@ -99,29 +100,6 @@ def _write_background(path: Path, fs: int, seconds: float = 1.0) -> None:
 def _rate(path: Path) -> int:
     import soundfile
     return int(soundfile.info(str(path)).samplerate)
-
-
-def lsd_db(x: np.ndarray, y: np.ndarray, fs: float) -> float:
-    f, _, X = stft(x, fs, nperseg=2048, noverlap=2048 - 512)
-    _, _, Y = stft(y, fs, nperseg=2048, noverlap=2048 - 512)
-    band = (f >= 50) & (f <= 16000)
-    Px, Py = np.abs(X[band]) ** 2, np.abs(Y[band]) ** 2
-    eps = 1e-8 * Px.max()
-    frame_e = Px.sum(axis=0)
-    use = frame_e >= 1e-6 * frame_e.max()
-    d = 10 * np.log10(Px[:, use] + eps) - 10 * np.log10(Py[:, use] + eps)
-    return float(np.mean(np.sqrt(np.mean(d ** 2, axis=0))))
-
-
-def edc_db(y: np.ndarray) -> np.ndarray:
-    e = np.cumsum((y ** 2)[::-1])[::-1]
-    return 10 * np.log10(np.maximum(e / e[0], 1e-30))
-
-
-def edc_error_db(x: np.ndarray, y: np.ndarray) -> float:
-    ex, ey = edc_db(x), edc_db(y)
-    use = ex > -40
-    return float(np.sqrt(np.mean((ex[use] - ey[use]) ** 2)))
 
 
 def octave_edc_error_db(x: np.ndarray, y: np.ndarray, fs: float) -> float:

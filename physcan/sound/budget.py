@@ -138,7 +138,8 @@ def broadband_decay_rate(Y: np.ndarray, fs: float, drop_db: float = 30.0) -> flo
 
 def select_for_resynthesis(Y: np.ndarray, t: np.ndarray, poles: np.ndarray, max_modes: int) -> np.ndarray:
     """``select_modes`` on the time- and spectrum-flattened error described in the module
-    docstring: indices (≤ max_modes,) into ``poles``. Y (K, T) Pa, t (T,) s evenly spaced,
+    docstring: indices (≤ max_modes,) into ``poles``, in the order chosen (also when every
+    mode fits the budget: the first n are then the best n-mode model). Y (K, T) Pa, t (T,) s evenly spaced,
     poles (N,) complex 1/s."""
     Y = np.atleast_2d(np.asarray(Y, dtype=np.float64))
     t = np.asarray(t, dtype=np.float64)
@@ -150,4 +151,5 @@ def select_for_resynthesis(Y: np.ndarray, t: np.ndarray, poles: np.ndarray, max_
     smooth = np.exp(uniform_filter1d(np.log(P + 1e-30 * max(P.max(), 1e-300)), 9))
     w = np.interp(poles.imag / (2 * np.pi), f, smooth) ** -SPECTRAL_FLATTEN
     # e^{αt} relative to t[0]: the same weighting whatever the model's time origin
-    return select_modes(Y * np.exp(alpha * (t - t[0])), t, poles + alpha, max_modes, weights=w / w.max())
+    return select_modes(Y * np.exp(alpha * (t - t[0])), t, poles + alpha, max_modes, weights=w / w.max(),
+                        with_residual=True)[0]

@@ -57,3 +57,59 @@ def figure_sound(model, bundle, path) -> Path:
     plt.close(fig)
     tmp.replace(path)
     return path
+
+
+#: Mode counts of the budget curve (those ≤ the model's size, and the model's size)
+BUDGET_COUNTS = (5, 10, 20, 30, 50, 70, 100, 150, 200)
+
+
+def budget_curve(model, bundle, counts=BUDGET_COUNTS) -> dict:
+    """LSD and EDC error (dB, ``metrics.py``) against the mode count for the model's first
+    pinged vertex: the model's modes in the budget's order (``budget.select_for_resynthesis``
+    on that vertex's recordings), the first n refitted jointly (complex amplitudes by least
+    squares on the recording; n = all is the model's own poles). Returns {"n": [...],
+    "lsd_db": [...], "edc_db": [...], "vertex": id}."""
+    from .budget import select_for_resynthesis
+    from .fit import ping_matrix
+    from .gains import fit_amplitudes
+    from .metrics import edc_error_db, lsd_db
+    m = getattr(model, "sound", model)
+    ids, Y, _ = ping_matrix(bundle)
+    fs = float(bundle.sound.sample_rate)
+    trig = int(bundle.manifest.get("instruments", {}).get("pinger", {}).get("trigger_sample", 0))
+    row = int(np.flatnonzero(np.isin(ids, m.vertex_ids))[0]) if np.isin(ids, m.vertex_ids).any() else 0
+    y = Y[row, trig:]
+    t = np.arange(len(y)) / fs
+    poles = -m.decay_rates.astype(np.float64) + 2j * np.pi * m.frequencies.astype(np.float64)
+    order = select_for_resynthesis(y[None], t, poles, len(poles))
+    ns = sorted({n for n in counts if n < len(order)} | {len(order)})
+    out = {"n": ns, "lsd_db": [], "edc_db": [], "vertex": int(ids[row])}
+    for n in ns:
+        _, resid = fit_amplitudes(y[None], t, poles[order[:n]])
+        out["lsd_db"].append(lsd_db(y, y - resid[0], fs))
+        out["edc_db"].append(edc_error_db(y, y - resid[0]))
+    return out
+
+
+def figure_mode_budget(model, bundle, path) -> Path:
+    """Write the LSD / EDC-error vs mode-count plot (``budget_curve``) to ``path`` (PNG)."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    c = budget_curve(model, bundle)
+    path = Path(path)
+    fig, ax = plt.subplots(figsize=(6.5, 3.8))
+    ax.plot(c["n"], c["lsd_db"], "o-", label="log-spectral distance")
+    ax.plot(c["n"], c["edc_db"], "s-", label="energy-decay-curve error")
+    ax.axhline(2.5, color="C0", ls=":", lw=0.8)
+    ax.axhline(2.0, color="C1", ls=":", lw=0.8)
+    ax.set_xlabel("modes kept (budget order, amplitudes refitted)")
+    ax.set_ylabel("dB")
+    ax.set_title(f"mode budget at vertex {c['vertex']} (goals dotted)")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    tmp = path.with_suffix(".tmp.png")
+    fig.savefig(tmp, dpi=110)
+    plt.close(fig)
+    tmp.replace(path)
+    return path
