@@ -11,6 +11,17 @@ from .peaks import average_power_spectrum
 from .synth import render_impact
 
 
+def _save(fig, path: Path) -> Path:
+    """Write ``fig`` to ``path`` (PNG) through a temporary file, close it, return the path."""
+    import matplotlib.pyplot as plt
+    fig.tight_layout()
+    tmp = path.with_suffix(".tmp.png")
+    fig.savefig(tmp, dpi=110)
+    plt.close(fig)
+    tmp.replace(path)
+    return path
+
+
 def figure_sound(model, bundle, path) -> Path:
     """Write the figure to ``path`` (PNG) and return it; ``bundle`` may be None (model panels only)."""
     import matplotlib
@@ -51,12 +62,7 @@ def figure_sound(model, bundle, path) -> Path:
                      max(np.abs(m.gains).max(), 1e-30) if m.gains.size else 10)
     ax[0, 1].set_yscale("log"); ax[0, 1].set_xlabel("frequency (Hz)"); ax[0, 1].set_ylabel("decay rate (1/s)")
     ax[0, 1].set_title(f"{len(m.frequencies)} modes (size ∝ max gain)")
-    fig.tight_layout()
-    tmp = path.with_suffix(".tmp.png")
-    fig.savefig(tmp, dpi=110)
-    plt.close(fig)
-    tmp.replace(path)
-    return path
+    return _save(fig, path)
 
 
 #: Mode counts of the budget curve (those ≤ the model's size, and the model's size)
@@ -107,9 +113,4 @@ def figure_mode_budget(model, bundle, path) -> Path:
     ax.set_ylabel("dB")
     ax.set_title(f"mode budget at vertex {c['vertex']} (goals dotted)")
     ax.legend(fontsize=8)
-    fig.tight_layout()
-    tmp = path.with_suffix(".tmp.png")
-    fig.savefig(tmp, dpi=110)
-    plt.close(fig)
-    tmp.replace(path)
-    return path
+    return _save(fig, path)
