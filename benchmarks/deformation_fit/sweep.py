@@ -1,8 +1,9 @@
 """Issue 11's sweep on the foam pad (local response; ``facility/objects/foam_block.py``).
 
 Base condition: 15 % of the free vertices probed 8 times, 2 of every 8 probes spoiled, one
-camera, one flow outlier patch per probe, flow noise 0.2 mm. Each row changes one factor:
-fraction probed, flow noise (×0.5 … ×4), spoiled share (0 … 3/8 = 37.5 %). Side by side:
+camera, one flow outlier patch per probe, flow noise 0.2 mm, a 2 cm pad. Each row changes
+one factor: fraction probed (15–100 %), flow noise (×0.5 … ×4), spoiled share (0 … 3/8 =
+37.5 %), response locality (the pad's thickness on the table: 1, 2, 4 cm). Side by side:
 the **oracle** (plain least squares at full rank per output, on only the clean probes) and
 the **floor** "exact near field (≤ 1.5 cm), zero beyond" on whole columns. Errors are
 medians of ‖est − true‖/‖true‖ over probed block columns; near-field errors count only the
@@ -26,10 +27,17 @@ from physcan.facility.objects.foam_block import make_foam_block, make_foam_block
 from physcan.facility.truth.elasticity import true_greens_function  # noqa: E402
 
 BASE = {"probe_fraction": 0.15, "flow_noise": 2e-4, "spoiled_per_vertex": 2}
-FULL = [("base", {}), ("probed 50 %", {"probe_fraction": 0.5}), ("probed 100 %", {"probe_fraction": 1.0}),
-        ("noise ×0.5", {"flow_noise": 1e-4}), ("noise ×4", {"flow_noise": 8e-4}),
-        ("spoiled 0", {"spoiled_per_vertex": 0}), ("spoiled 37 %", {"spoiled_per_vertex": 3})]
-REDUCED = [FULL[i] for i in (0, 1, 3, 4, 5, 6)]
+PAD = ((0.08, 0.06, 0.02), (16, 12, 4))          # size m, divisions: the base pad, 2 cm thick
+FULL = [("base", {}), ("probed 30 %", {"probe_fraction": 0.3}), ("probed 50 %", {"probe_fraction": 0.5}),
+        ("probed 100 %", {"probe_fraction": 1.0}),
+        ("noise ×0.5", {"flow_noise": 1e-4}), ("noise ×2", {"flow_noise": 4e-4}),
+        ("noise ×4", {"flow_noise": 8e-4}),
+        ("spoiled 0", {"spoiled_per_vertex": 0}), ("spoiled 12.5 %", {"spoiled_per_vertex": 1}),
+        ("spoiled 37 %", {"spoiled_per_vertex": 3}),
+        # locality: a pushed-in depth is set (2 mm), so a thinner pad on the table is more local
+        ("pad 1 cm (more local)", {"pad": ((0.08, 0.06, 0.01), (16, 12, 2))}),
+        ("pad 4 cm (less local)", {"pad": ((0.08, 0.06, 0.04), (16, 12, 8))})]
+REDUCED = [FULL[i] for i in (0, 2, 4, 6, 7, 9)]
 
 
 def _trim_rates(g, rec, plan, spoiled):
@@ -39,7 +47,7 @@ def _trim_rates(g, rec, plan, spoiled):
 
 
 def _pokes(g, T, mesh, xyz, cols):
-    top = [c for c in cols if xyz[c, 2] > 0.0199]
+    top = [c for c in cols if xyz[c, 2] > xyz[:, 2].max() - 1e-4]
     if not top:
         return None
     ratio = poke_force(g, mesh, top) / poke_force(T, mesh, top)
@@ -48,8 +56,20 @@ def _pokes(g, T, mesh, xyz, cols):
             "within_50": float(np.mean(np.abs(ratio - 1) <= 0.5)), "worst": float(ratio[np.argmax(np.abs(ratio - 1))])}
 
 
+def _far_below_noise(T, xyz, cols, noise, radius=0.015):
+    """Share of probed columns whose largest response beyond ``radius`` to a 1 N normal push
+    lies below the flow noise (the issue's "far field below the range-flow noise")."""
+    A = T.vertex_areas.astype(np.float64)
+    out = []
+    for c in cols:
+        far = np.repeat(np.linalg.norm(xyz - xyz[c], axis=1) > radius, 3)
+        u = T.U[:, 3 * c + 2].astype(np.float64) / A[c]                  # 1 N along z
+        out.append(float(np.abs(u[far]).max()) if far.any() else 0.0)
+    return float(np.mean(np.array(out) < noise)), float(np.median(out))
+
+
 def run_condition(obj, mesh, T, name, change, seed=0):
-    cfg = {**BASE, **change}
+    cfg = {**BASE, **{k: v for k, v in change.items() if k != "pad"}}
     t0 = time.perf_counter()
     plan, rec, ins, b, spoiled = local_scan(obj, mesh, seed=seed, **cfg)
     t_scan = time.perf_counter() - t0
@@ -61,7 +81,10 @@ def run_condition(obj, mesh, T, name, change, seed=0):
     fit_e, orc_e = gr["fit"], gr["oracle"]
     inferred = np.flatnonzero(g.measured == 1)
     recall, good_trim = _trim_rates(g, rec, plan, spoiled)
-    row = {"condition": name, **cfg, "probes": len(rec.probes), "scan_s": t_scan, "fit_s": t_fit,
+    below, far_med = _far_below_noise(T, xyz, cols, cfg["flow_noise"])
+    row = {"condition": name, **cfg, "pad_size_m": list(change.get("pad", PAD)[0]),
+           "free_vertices": int(len(xyz)), "far_below_noise": below, "far_1N_median_m": far_med,
+           "probes": len(rec.probes), "scan_s": t_scan, "fit_s": t_fit,
            "fit": fit_e, "oracle": orc_e, "self_over_oracle": fit_e["self"] / orc_e["self"],
            "near_over_oracle": fit_e["near"] / orc_e["near"], "recall": recall, "good_trimmed": good_trim,
            "inferred": local_errors(E, TU, inferred, xyz) if len(inferred) else None,
@@ -78,8 +101,8 @@ def print_table(rows) -> None:
     print("\nfoam pad, local response: median relative errors of probed columns (fit / oracle), "
           "floor = exact near field, zero beyond")
     print("| condition | self fit/oracle | near fit/oracle | column fit / floor / oracle | recall | good trimmed "
-          "| inferred self / col | poke probed ≤10 % | poke inferred ≤50 % (median) | fit s |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
+          "| inferred self / col | poke probed ≤10 % (worst) | poke inferred ≤50 % (worst) | far < noise | fit s |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
         fi, o, inf = r["fit"], r["oracle"], r["inferred"] or {}
         pp, pi = r["poke_probed"] or {}, r["poke_inferred"] or {}
@@ -87,26 +110,34 @@ def print_table(rows) -> None:
               f"| {f(fi['near'])}/{f(o['near'])} ({r['near_over_oracle']:.2f}×) "
               f"| {f(fi['column'])} / {f(fi['floor'])} / {f(o['column'])} | {f(r['recall'])} "
               f"| {f(r['good_trimmed'])} | {f(inf.get('self'))} / {f(inf.get('column'))} "
-              f"| {f(pp.get('within_10'))} | {f(pi.get('within_50'))} ({f(pi.get('median_ratio'))}) "
-              f"| {r['fit_s']:.0f} |")
+              f"| {f(pp.get('within_10'))} ({f(pp.get('worst'))}) | {f(pi.get('within_50'))} "
+              f"({f(pi.get('worst'))}) | {f(r['far_below_noise'])} | {r['fit_s']:.0f} |")
     for r in rows:
         if "robust_over_plain" in r:
             print(f"clean data ({r['condition']}): robust column {r['fit']['column']:.3f} vs plain LS "
                   f"{r['plain_column']:.3f} = {r['robust_over_plain']:.3f}× (goal ≤ 1.05)")
 
 
-def run_sweep(reduced: bool = True) -> dict:
-    obj = make_foam_block()
+def _pad(size, divisions):
+    obj = make_foam_block(size=size, divisions=divisions)
     mesh = make_foam_block_mesh(obj)
     t0 = time.perf_counter()
     T = true_greens_function(obj, mesh, 0)
-    t_truth = time.perf_counter() - t0
-    rows = []
+    return obj, mesh, T, time.perf_counter() - t0
+
+
+def run_sweep(reduced: bool = True) -> dict:
+    pads, rows = {}, []
     for name, change in (REDUCED if reduced else FULL):
+        key = change.get("pad", PAD)
+        if key not in pads:
+            pads[key] = _pad(*key)
+        obj, mesh, T, _ = pads[key]
         rows.append(run_condition(obj, mesh, T, name, change))
         print(f"  {name}: fit {rows[-1]['fit_s']:.0f} s", flush=True)
     print_table(rows)
-    return {"object": "foam_block", "free_vertices": int(len(T.free_ids)), "truth_s": t_truth,
-            "reduced": bool(reduced), "base": BASE, "rows": rows,
-            "not_swept": "response locality (one pad thickness, 2 cm); the soft block / tiger "
-                         "runs of run.py are the global-response end"}
+    return {"object": "foam_block", "free_vertices": int(len(pads[PAD][2].free_ids)),
+            "truth_s": pads[PAD][3], "reduced": bool(reduced), "base": BASE, "rows": rows,
+            "locality": "pad thickness on the table (1, 2, 4 cm), flow noise ×0.5–×4; "
+                        "far_below_noise: share of probed columns whose largest response beyond "
+                        "1.5 cm to a 1 N push is below the flow noise"}
