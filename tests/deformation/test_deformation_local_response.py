@@ -47,11 +47,14 @@ def test_unprobed_columns_are_inferred_not_zero(foam_fit, graded):
 
 
 def test_poke_force_at_probed_and_inferred_vertices(foam, foam_fit, foam_truth, graded):
-    """The issue's 3.6× too-stiff poke: a 2 mm push of an 8 mm sphere on the top face."""
+    """The issue's 3.6× too-stiff poke: a 2 mm push of an 8 mm sphere on the top face, at
+    every probed top vertex (the sphere's patch takes in unprobed neighbours: before their
+    shifted columns were calibrated on their reciprocal blocks, one near a corner was
+    1.24×) and at 8 unprobed interior ones."""
     mesh = foam[1]
     top = graded["xyz"][:, 2] > 0.0199
     interior = top & (np.abs(graded["xyz"][:, 0]) < 0.035) & (np.abs(graded["xyz"][:, 1]) < 0.025)
-    probed = [c for c in graded["cols"] if interior[c]][:8]
+    probed = [c for c in graded["cols"] if top[c]]
     unprobed = [c for c in np.flatnonzero(foam_fit.measured == 1) if interior[c]][:8]
     for cols, tol in ((probed, TOL["poke_probed"]), (unprobed, TOL["poke_unprobed"])):
         ratio = poke_force(foam_fit, mesh, cols) / poke_force(foam_truth, mesh, cols)
