@@ -1,0 +1,47 @@
+"""The 40 dB Cramér–Rao case of benchmarks/sound_fit alone, with enough draws to mean something.
+
+Run: ``.venv/bin/python benchmarks/sound_fit/crb_draws.py [--draws 20]``: three modes, one
+recording, 0.1 s, white noise at 40 dB (``run.case_crb``), every method of ``run.METHODS``
+(pencil, paper, harminv) on the same seeded draws; RMS error of f and d over the draws
+divided by the phase-free CRB (``crb.py``), worst mode; prints a table and writes
+benchmarks/results/sound_fit_crb.json (``record.write_result``). Issue 12's goal: ≤ 1.1.
+"""
+from __future__ import annotations
+
+import os
+
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+os.environ.setdefault("OMP_NUM_THREADS", "1")
+
+import argparse  # noqa: E402
+import sys  # noqa: E402
+from pathlib import Path  # noqa: E402
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+from record import write_result  # noqa: E402
+from run import METHODS, case_crb, clean_job, ensure_harminv, fit_recordings, FS  # noqa: E402
+
+
+def main(argv=None) -> dict:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--draws", type=int, default=20)
+    args = ap.parse_args(argv)
+    ensure_harminv()
+    Y = clean_job()[3]
+    for m in METHODS.values():                 # warm-up, not timed
+        fit_recordings(Y, FS, method=m)
+    res = {"draws": args.draws, "snr_db": 40, "goal": "RMS / CRB ≤ 1.1 (issue 12)"}
+    print(f"| method | draws | RMS f / CRB (worst mode) | RMS d / CRB (worst mode) | wall s (all draws) |")
+    print("|---|---|---|---|---|")
+    for name, m in METHODS.items():
+        r = case_crb(m, args.draws)
+        res[name] = r
+        print(f"| {name} | {r['resolved']}/{r['draws']} | {r['f_ratio']:.2f} | {r['d_ratio']:.2f} | {r['time_s']:.1f} |",
+              flush=True)
+    write_result("sound_fit_crb", res)
+    return res
+
+
+if __name__ == "__main__":
+    main()
