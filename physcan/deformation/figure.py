@@ -92,7 +92,7 @@ def figure_deformation(model, bundle, path, *, true_poke=None) -> Path:
     _surface(ax, v, f, None, "gray")
     fixed = np.asarray(gf.fixed_ids, dtype=np.int64)
     for flag, colr, lab in ((2, "gold", "measured (even)"), (1, "darkorange", "inferred (odd)"),
-                            (0, "purple", "filled")):
+                            (0, "purple", "no response")):
         ids = free[gf.measured == flag]
         if len(ids):
             ax.scatter(*v[ids].T, s=10, c=colr, label=lab, depthshade=False)

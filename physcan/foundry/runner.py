@@ -31,12 +31,13 @@ def run_job(kind: str, options: dict, input_path: Path | None, input_name: str, 
     if kind == "fit":
         from ..bundle import bundle_hash, read_bundle
         from ..modelfile import write_model
+        from ..modelfile.greens import PRODUCT_ENCODING
         from ..scan import fit_bundle
         records = read_bundle(input_path)
         model = fit_bundle(records, stage=stage, texture=options["texture"],
                            bundle_id={"name": input_name, "sha256": bundle_hash(input_path)},
                            fit_options={"sound": {"max_modes": options["max_modes"] or None}})
-        model_path = write_model(model, work_dir / "model.glb")
+        model_path = write_model(model, work_dir / "model.glb", u_encoding=PRODUCT_ENCODING)  # as `physcan fit`
         name = Path(input_name).stem
         status = fit_status(model, records)
     elif kind == "scan":

@@ -136,7 +136,7 @@ def check_deformation(file: str, g, mesh) -> None:
     _shape(file, "deformation.U", g.U, (3 * n, 3 * n), "3n × 3n for n free vertices")
     _finite(file, "deformation.U", g.U)
     _shape(file, "deformation.measured", g.measured, (n,), "one flag per free vertex")
-    _range(file, "deformation.measured", g.measured, 0, 2, hint="2 measured, 1 inferred, 0 filled")
+    _range(file, "deformation.measured", g.measured, 0, 2, hint="2 measured, 1 inferred, 0 no response")
 
 
 def check_contact_texture(file: str, c, mesh) -> None:

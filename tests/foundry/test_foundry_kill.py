@@ -29,6 +29,7 @@ def _wait_for(engine, job_id, done, timeout_s=90.0) -> Job:
 def test_sigkill_worker_mid_job(tmp_path, bundles, workers):
     from physcan.bundle import bundle_hash, read_bundle
     from physcan.modelfile import write_model
+    from physcan.modelfile.greens import PRODUCT_ENCODING
     from physcan.scan import fit_bundle
     from physcan.foundry.server import open_foundry
     cfg, engine = open_foundry(tmp_path / "data", lease_s=2.0)
@@ -58,7 +59,7 @@ def test_sigkill_worker_mid_job(tmp_path, bundles, workers):
         data = f.read()
     # The same bytes as fitting the bundle here (the fit is deterministic; no timings in a model).
     local = fit_bundle(read_bundle(bundles["sound"]), bundle_id={"name": "sound.zip", "sha256": bundle_hash(bundles["sound"])})
-    expected = write_model(local, tmp_path / "local.glb").read_bytes()
+    expected = write_model(local, tmp_path / "local.glb", u_encoding=PRODUCT_ENCODING).read_bytes()
     assert hashlib.sha256(expected).hexdigest() == model.sha256 == hashlib.sha256(data).hexdigest()
     assert not list((cfg.blob_dir / "tmp").iterdir())    # no half-written blob
     assert not (cfg.work_dir / job_id).exists()          # the killed run's work directory is gone
