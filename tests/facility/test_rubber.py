@@ -89,3 +89,21 @@ def test_true_roughness_follows_the_surface_under_each_cell():
     mu = true_mu_e(obj, pts, x + 0.01, seed=3)
     left, right = mu[x < -0.001] - 0.1, mu[x > 0.001] - 0.5
     assert np.std(left) < 0.002 and 0.01 < np.std(right) < 0.03
+
+
+def test_a_rub_whose_surface_faces_away_from_the_pressing_axis_is_not_delivered(setup):
+    """The commanded axis is the planned mesh normal; on a mesh whose normals point the wrong
+    way (as on a thin horn of a scanned mesh, where the reconstructed normal misses the surface
+    the tip finds) the probe cannot hold the force along it: no record, the reason reported."""
+    obj, mesh = setup
+    flipped = MultiresMesh(vertices=mesh.vertices, level_faces=(mesh.level_faces[0][:, ::-1].copy(),),
+                           source="simplified-truth")
+    top = np.flatnonzero(obj.surface_vertices[:, 2] > 0.039)[:3]
+    good, inst_good = acquire_rubs(obj, mesh, plan_rubs_at(mesh, top, seed=0), seed=5)
+    assert len(good.rubs) == 3 and "not_delivered" not in inst_good["rubber"]
+    lost, inst = acquire_rubs(obj, flipped, plan_rubs_at(flipped, top, seed=0), seed=5)
+    assert lost.rubs == ()
+    nd = inst["rubber"]["not_delivered"]
+    assert [d["vertex"] for d in nd] == [int(v) for v in top]
+    assert all("contact lost" in d["reason"] for d in nd)
+    json.dumps(inst)

@@ -12,6 +12,14 @@ with n the true surface normal and u_m the true direction of motion (the estimat
 knows the mesh normal, off by up to ~10° on a scanned mesh). Wrenches go through the 6-axis
 ``ForceSensor`` (1 kHz) with the bundle's sign convention (docs/bundle.md: the force the
 probe applies to the object, i.e. −f); probe positions are recorded with encoder noise.
+
+A rub whose true surface turns away from the commanded pressing axis (the planned mesh
+normal) — a thin horn or fin of a scanned mesh, where the reconstructed normal is far from the
+surface the tip finds — cannot be force-controlled: the force along the axis collapses and the
+tip slides off. The probe reports it as not delivered (no record; ``not_delivered`` of the
+instruments entry gives the rub id and why), as a rig that checks its contact would, instead of
+writing a rub with ~0 N along the axis that the bundle check then refuses
+(``contact_texture.preconditions``: median normal force within ×10 of the nominal).
 """
 from __future__ import annotations
 
@@ -25,6 +33,7 @@ from physcan.plan.rubs import PLAN_POINTS as _PLAN_POINTS
 REGISTRATION_STD_M = 3e-4      # per-rub contact-location error, tangential, m
 POSITION_NOISE_M = 1e-5        # encoder noise of the recorded tip position, m
 FORCE_RIPPLE = 0.03            # relative ripple of the normal-force controller
+CONTACT_COS_MIN = 0.25         # median cos(true normal, commanded axis) below this: contact lost
 
 
 def rubber_instruments(sensor: ForceSensor | None = None) -> dict:
@@ -58,13 +67,15 @@ def acquire_rubs(obj, mesh, plan: dict, *, seed: int, progress=None,
 
     Returns
     -------
-    (ContactTextureRecords, instruments) : one RubRecord per planned rub (forward then
+    (ContactTextureRecords, instruments) : one RubRecord per delivered rub (forward then
         reverse stroke; t (T,) s, position (T, 3) m, force_raw (T, 6) raw sensor units,
-        stroke (T,) ±1) and the manifest ``instruments`` entries.
+        stroke (T,) ±1) and the manifest ``instruments`` entries. A planned rub whose true
+        surface turns more than arccos(``CONTACT_COS_MIN``) from its commanded axis is not
+        delivered (module docstring); ``instruments["rubber"]["not_delivered"]`` lists them.
     """
     sensor = sensor or ForceSensor()
     speed, fn0 = float(plan["speed"]), float(plan["normal_force"])
-    rubs = []
+    rubs, lost = [], []
     n_rubs = len(plan["rub_ids"])
     mesh_normals = mesh.vertex_normals(-1)
     for i, (rid, v, path) in enumerate(zip(plan["rub_ids"], plan["vertices"], plan["paths"])):
@@ -76,6 +87,12 @@ def acquire_rubs(obj, mesh, plan: dict, *, seed: int, progress=None,
         d = (b - a) / length
         reg = rng.standard_normal(3) * REGISTRATION_STD_M
         P, N = _stroke(obj, a, b, n_s, reg, mesh_normals[int(v)])
+        along = float(np.median(N @ mesh_normals[int(v)]))
+        if not along >= CONTACT_COS_MIN:
+            lost.append({"rub_id": int(rid), "vertex": int(v), "reason":
+                         f"contact lost: median cos(surface normal, pressing axis) {along:.2f} "
+                         f"< {CONTACT_COS_MIN:g}"})
+            continue   # (progress is reported on the next delivered rub)
         pos = np.concatenate([P, P[::-1]])
         nrm = np.concatenate([N, N[::-1]])
         stroke = np.concatenate([np.ones(n_s, np.int8), -np.ones(n_s, np.int8)])
@@ -96,18 +113,25 @@ def acquire_rubs(obj, mesh, plan: dict, *, seed: int, progress=None,
                               stroke=stroke))
         if progress is not None and (i % 10 == 0 or i == n_rubs - 1):
             progress((i + 1) / max(n_rubs, 1), f"rub {i + 1}/{n_rubs}")
-    return ContactTextureRecords(rubs=tuple(rubs)), rubber_instruments(sensor)
+    inst = rubber_instruments(sensor)
+    if lost:
+        inst["rubber"]["not_delivered"] = lost
+    return ContactTextureRecords(rubs=tuple(rubs)), inst
 
 
 class VirtualRubbingProbe:
     """The facility's rubbing probe on ``obj`` as a :class:`physcan.rig.RubbingProbe`:
-    ``acquire(plan)`` runs :func:`acquire_rubs` with this probe's ``seed`` and ``sensor``."""
+    ``acquire(plan)`` runs :func:`acquire_rubs` with this probe's ``seed`` and ``sensor``;
+    ``not_delivered`` collects the rubs it could not deliver over all its plans."""
 
     def __init__(self, obj, mesh, *, seed: int, sensor: ForceSensor | None = None):
         self.obj, self.mesh, self.seed, self.sensor = obj, mesh, int(seed), sensor
+        self.not_delivered: list[dict] = []
 
     def acquire(self, plan: dict) -> tuple[ContactTextureRecords, dict]:
-        return acquire_rubs(self.obj, self.mesh, plan, seed=self.seed, sensor=self.sensor)
+        recs, inst = acquire_rubs(self.obj, self.mesh, plan, seed=self.seed, sensor=self.sensor)
+        self.not_delivered += inst["rubber"].get("not_delivered", [])
+        return recs, inst
 
 
 def plan_and_acquire_explored(obj, mesh, *, seed: int, budget: int | None = None, progress=None,
@@ -135,4 +159,7 @@ def plan_and_acquire_explored(obj, mesh, *, seed: int, budget: int | None = None
     recs = explore_contact_texture(mesh, rig, seed=seed, budget=budget, progress=progress, **options)
     plan = explored_plan(recs, seed=seed, holdout_fraction=holdout_fraction)
     plan["budget"] = budget
-    return recs, plan, rubber_instruments()
+    inst = rubber_instruments()
+    if rig.not_delivered:
+        inst["rubber"]["not_delivered"] = rig.not_delivered
+    return recs, plan, inst
