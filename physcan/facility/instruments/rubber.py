@@ -77,6 +77,10 @@ def acquire_rubs(obj, mesh, plan: dict, *, seed: int, progress=None,
     speed, fn0 = float(plan["speed"]), float(plan["normal_force"])
     rubs, lost = [], []
     n_rubs = len(plan["rub_ids"])
+
+    def report(i):
+        if progress is not None and (i % 10 == 0 or i == n_rubs - 1):
+            progress((i + 1) / max(n_rubs, 1), f"rub {i + 1}/{n_rubs}")
     mesh_normals = mesh.vertex_normals(-1)
     for i, (rid, v, path) in enumerate(zip(plan["rub_ids"], plan["vertices"], plan["paths"])):
         rng = np.random.default_rng([seed, int(rid), 17])
@@ -92,7 +96,8 @@ def acquire_rubs(obj, mesh, plan: dict, *, seed: int, progress=None,
             lost.append({"rub_id": int(rid), "vertex": int(v), "reason":
                          f"contact lost: median cos(surface normal, pressing axis) {along:.2f} "
                          f"< {CONTACT_COS_MIN:g}"})
-            continue   # (progress is reported on the next delivered rub)
+            report(i)
+            continue
         pos = np.concatenate([P, P[::-1]])
         nrm = np.concatenate([N, N[::-1]])
         stroke = np.concatenate([np.ones(n_s, np.int8), -np.ones(n_s, np.int8)])
@@ -111,8 +116,7 @@ def acquire_rubs(obj, mesh, plan: dict, *, seed: int, progress=None,
         rubs.append(RubRecord(rub_id=int(rid), vertex=int(v), path=path, speed=speed,
                               normal_force=fn0, t=t, position=rec_pos, force_raw=raw,
                               stroke=stroke))
-        if progress is not None and (i % 10 == 0 or i == n_rubs - 1):
-            progress((i + 1) / max(n_rubs, 1), f"rub {i + 1}/{n_rubs}")
+        report(i)
     inst = rubber_instruments(sensor)
     if lost:
         inst["rubber"]["not_delivered"] = lost
