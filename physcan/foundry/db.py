@@ -49,6 +49,7 @@ class User(Base):
     is_admin: Mapped[bool] = mapped_column(Boolean, default=False)
     quota_bytes: Mapped[int] = mapped_column(BigInteger)
     created_at: Mapped[float] = mapped_column(Float, default=now)
+    revoked_at: Mapped[Optional[float]] = mapped_column(Float, nullable=True)
 
 
 class Upload(Base):
@@ -73,6 +74,7 @@ class UploadSession(Base):
     size: Mapped[int] = mapped_column(BigInteger)
     received: Mapped[int] = mapped_column(BigInteger, default=0)
     created_at: Mapped[float] = mapped_column(Float, default=now)
+    updated_at: Mapped[Optional[float]] = mapped_column(Float, nullable=True)
 
 
 class Job(Base):
@@ -112,6 +114,7 @@ class Model(Base):
     size: Mapped[int] = mapped_column(BigInteger)
     summary: Mapped[str] = mapped_column(Text, default="{}")
     created_at: Mapped[float] = mapped_column(Float, default=now)
+    thumbnail_sha256: Mapped[Optional[str]] = mapped_column(String(64), nullable=True)
 
 
 class Audit(Base):
