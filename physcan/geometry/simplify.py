@@ -3,11 +3,18 @@
 The paper simplifies the raw scan mesh with QSlim (Garland & Heckbert, SIGGRAPH 1997).
 Here the same quadric-error edge collapse comes from ``fast-simplification`` (MIT; the
 Fast-Quadric-Mesh-Simplification library). It keeps a closed mesh closed but can break a
-messy one, so the input is first cleaned (duplicate vertices merged, degenerate and
+messy one — and a thin part (a statue's arm) collapses into duplicated faces and pinched
+vertices, because it checks no link condition — so the input is first cleaned (duplicate vertices merged, degenerate and
 duplicate faces dropped, optionally only the largest connected piece kept and small holes
 filled — the paper closes large holes by hand), and every result is checked: watertight
 and winding-consistent (trimesh) and an oriented 2-manifold (manifold3d). Failing
-results are retried with other aggressiveness settings and nearby targets.
+results are retried with other aggressiveness settings and nearby targets; where none is
+valid, libigl's QSlim decimation (``gpytoolbox.decimate``, method "qslim"; MPL-2.0) is used,
+which collapses an edge only where the link condition holds (Dey et al., "Topology
+preserving edge contraction", 1999), so the result keeps the manifold and its genus by
+construction (CGAL's ``man`` statue: every fast-simplification result at 150–1,200 vertices
+was pinched; QSlim's is a closed manifold of genus 0 at 1.6 % Hausdorff of the diagonal).
+fast-simplification stays first because it is what every stored golden was made with.
 """
 from __future__ import annotations
 
@@ -96,10 +103,28 @@ def simplify_surface(
         tried.append(f"agg={agg:g} target={target_faces} faces → {len(sv)} vertices, valid={ok}")
         if ok:
             return _oriented(sv * size + centre, sf)
+    sv, sf = decimate_keeping_topology(unit_v, mesh.faces, 2 * target_vertices - 2 * euler)
+    ok = is_closed_manifold(sv, sf) and len(sv) - _edge_count(sf) + len(sf) == euler
+    tried.append(f"libigl qslim → {len(sv)} vertices, valid={ok}")
+    if ok:
+        return _oriented(sv * size + centre, sf)
     raise ValueError(
-        "fast-simplification gave no watertight manifold of the reference's genus; tried: "
-        + "; ".join(tried)
+        "neither fast-simplification nor libigl's QSlim gave a watertight manifold of the "
+        "reference's genus; tried: " + "; ".join(tried)
     )
+
+
+def decimate_keeping_topology(vertices: np.ndarray, faces: np.ndarray,
+                              target_faces: int) -> tuple[np.ndarray, np.ndarray]:
+    """Quadric edge collapse of a closed manifold (V, 3) / (F, 3) to about ``target_faces``
+    faces that collapses only edges satisfying the link condition, so the result is a
+    manifold of the input's genus (libigl's ``qslim`` through ``gpytoolbox.decimate``; it
+    stops early rather than break the topology). Vertices (V', 3) float64, faces (F', 3) int64."""
+    import gpytoolbox
+    u, g, _, _ = gpytoolbox.decimate(np.asarray(vertices, dtype=np.float64),
+                                     np.asarray(faces, dtype=np.int32),
+                                     num_faces=max(int(target_faces), 8), method="qslim")
+    return _drop_unused(u, g)
 
 
 def clean_surface(vertices: np.ndarray, faces: np.ndarray, keep_largest: bool = True) -> trimesh.Trimesh:

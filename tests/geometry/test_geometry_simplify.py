@@ -44,3 +44,40 @@ def test_rejects_bad_arguments(icosphere):
         simplify_surface(v, f, target_vertices=4)
     with pytest.raises(ValueError, match="faces index"):
         simplify_surface(v[:20], f)
+
+
+def test_where_fast_simplification_pinches_qslim_keeps_the_manifold_and_genus(torus, monkeypatch):
+    # fast-simplification checks no link condition: on a thin part (CGAL's `man` statue) every
+    # result was pinched. Make every one of its results pinched (a duplicated face) and the
+    # link-condition-keeping QSlim must still give the torus at its genus and near its shape.
+    import fast_simplification
+    from physcan.geometry.measure import surface_distance
+    real = fast_simplification.simplify
+
+    def pinched(*args, **kwargs):
+        sv, sf = real(*args, **kwargs)
+        return sv, np.vstack([sf, sf[:1, ::-1]])
+    monkeypatch.setattr(fast_simplification, "simplify", pinched)
+    v, f = torus
+    sv, sf = simplify_surface(v, f, target_vertices=150)
+    assert is_closed_manifold(sv, sf)
+    assert trimesh.Trimesh(sv, sf, process=False).euler_number == 0         # genus 1 kept
+    assert abs(len(sv) - 150) <= COUNT_RTOL * 150
+    diag = np.linalg.norm(np.ptp(v, axis=0))
+    assert surface_distance(sv, sf, v, f, samples=2000)["hausdorff_m"] < 0.03 * diag
+
+
+def test_keeping_topology_decimation_keeps_thin_limbs_attached():
+    import manifold3d
+    from physcan.geometry.simplify import decimate_keeping_topology
+    body = manifold3d.Manifold.sphere(0.05, 48)
+    for a in (0, 60, 120):            # three thin arms through the body: still genus 0
+        body = body + manifold3d.Manifold.cylinder(0.12, 0.003, 0.003, 12).rotate((0, 90, a))
+    mesh = body.to_mesh()
+    v = np.asarray(mesh.vert_properties)[:, :3].astype(np.float64)
+    f = np.asarray(mesh.tri_verts).astype(np.int64)
+    for target in (40, 120):
+        sv, sf = decimate_keeping_topology(v, f, 2 * target - 4)
+        assert is_closed_manifold(sv, sf)
+        assert trimesh.Trimesh(sv, sf, process=False).euler_number == 2
+        assert np.ptp(sv, axis=0).max() > 0.9 * np.ptp(v, axis=0).max()      # arms not eaten
