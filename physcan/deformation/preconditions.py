@@ -18,8 +18,9 @@ and ``physcan bundle validate`` prints. Rules (docs/bundle.md, "Deformation"):
 - range-flow start points lie on the surface: more than ``OFF_SURFACE_ERROR`` of them
   farther than a mean edge length is an E (a frame or unit slip), more than
   ``OFF_SURFACE_WARN`` a W;
-- flow displacements are metres: the 99th percentile of a probe's flow magnitudes more
-  than ``FLOW_RATIO_MAX`` × its tip displacement is an E (mm written as m);
+- flow displacements are metres (``_millimetre_flow``): flow beside the tip, where it
+  carries signal, more than ``FLOW_RATIO_MAX`` × the tip displacement, or a median flow
+  vector longer than the object, is an E (mm written as m);
 - a free vertex needs ≥ 3 flow vectors on its triangles to be observed: vertices that no
   view observes are a W with their share (their rows are filled by reciprocity/Laplace).
 """
@@ -37,7 +38,9 @@ from .windows import probe_windows
 MIN_PROBES = 3            # probes per vertex for a determined 3 × 3 block
 OFF_SURFACE_ERROR = 0.5   # share of flow start points off the surface that is an error
 OFF_SURFACE_WARN = 0.1    # ... a warning
-FLOW_RATIO_MAX = 20.0     # flow magnitude (99th percentile) / tip displacement: not metres
+FLOW_RATIO_MAX = 20.0     # flow beside the tip / tip displacement beyond which it is not metres
+NEAR_FLOWS = 8            # flow vectors nearest the tip's rest position: "beside the tip"
+NEAR_SIGNAL = 3.0         # ... carry signal when their median is this × the median of all flow
 UNUSABLE_LOGS_MAX = 0.5   # share of probes whose force log shows no rest/push/hold that is an error
 
 
@@ -46,6 +49,39 @@ def _mesh_of(bundle, mesh):
         from physcan.geometry.fit import fit_geometry
         mesh = fit_geometry(bundle.geometry)
     return mesh
+
+
+def _millimetre_flow(flows, rest, tip):
+    """(value, allowed) when a probe's flow cannot be metres, else None.
+
+    Flow written in mm is 1000× too large, signal and noise alike, so it shows in one of two
+    ways. Where the flow carries signal (the ``NEAR_FLOWS`` start points nearest the tip's
+    rest position move more than ``NEAR_SIGNAL`` × the median flow), the surface under the
+    tip would move more than ``FLOW_RATIO_MAX`` × the tip itself, which a surface pushed by
+    the tip cannot. Where it is noise (a small stiff object, whose response to the probe is
+    far below the camera's resolution), the typical (median) flow vector would be longer
+    than the object (the diagonal of the start points' box). The median and the near
+    field are both robust to the outlier patches a range-flow camera writes. (The earlier
+    rule, 99th percentile > 20 × the tip, fired on a 4 mm steel block in metres: its
+    tip moves 2.5e-5 m, its flow is 2e-4 m noise.)
+    """
+    if not flows:
+        return None
+    starts = np.concatenate([np.asarray(f.start, dtype=np.float64) for f in flows])
+    mags = np.concatenate([np.linalg.norm(np.asarray(f.displacement, dtype=np.float64), axis=1)
+                           for f in flows])
+    if not len(mags):
+        return None
+    bulk = float(np.median(mags))
+    size = float(np.linalg.norm(np.ptp(starts, axis=0)))
+    if bulk > size:
+        return bulk, f"median flow ≤ the object's size ({size:.3g} m, the start points' box): metres"
+    near = np.argsort(np.linalg.norm(starts - rest, axis=1))[:NEAR_FLOWS]
+    m_near = float(np.median(mags[near]))
+    if m_near > NEAR_SIGNAL * bulk and m_near > FLOW_RATIO_MAX * tip:
+        return m_near, (f"flow beside the tip ≤ {FLOW_RATIO_MAX:g} × the tip displacement "
+                        f"({tip:.3g} m): metres")
+    return None
 
 
 def _probe_findings(pr, k, manifest, name) -> list[Finding]:
@@ -70,16 +106,13 @@ def _probe_findings(pr, k, manifest, name) -> list[Finding]:
                            f"tip samples before {rest_end:.3g} s (rest) and after {hold_start:.3g} s "
                            "(hold), on the force log's clock", "", "deformation.position_windows"))
         return out
-    tip = float(np.linalg.norm(pos[pt >= hold_start].mean(0) - pos[pt < rest_end].mean(0)))
-    if pr.flows and tip > 0:
-        mags = np.concatenate([np.linalg.norm(np.asarray(f.displacement, dtype=np.float64), axis=1)
-                               for f in pr.flows])
-        if len(mags) and np.percentile(mags, 99) > FLOW_RATIO_MAX * tip:
-            out.append(Finding("error", name, f"{at}, flow_files (dx, dy, dz)",
-                               float(f"{np.percentile(mags, 99):.4g}"),
-                               f"≤ {FLOW_RATIO_MAX:g} × the tip displacement ({tip:.3g} m): metres",
-                               "flow displacements written in mm? they must be in m",
-                               "deformation.flow_units"))
+    rest = pos[pt < rest_end].mean(0)
+    tip = float(np.linalg.norm(pos[pt >= hold_start].mean(0) - rest))
+    bad = _millimetre_flow(pr.flows, rest, tip)
+    if bad is not None:
+        out.append(Finding("error", name, f"{at}, flow_files (dx, dy, dz)", float(f"{bad[0]:.4g}"),
+                           bad[1], "flow displacements written in mm? they must be in m",
+                           "deformation.flow_units"))
     return out
 
 

@@ -43,6 +43,46 @@ def test_flow_in_millimetres(scan, mesh):
     assert _codes(_with(scan, _edit(scan, 5, flows=flows)), mesh)["deformation.flow_units"] == "error"
 
 
+def _scaled_flows(probes, factor):
+    return tuple(dataclasses.replace(p, flows=tuple(FlowView(f.view, f.start, f.displacement * factor)
+                                                     for f in p.flows)) for p in probes)
+
+
+def test_flow_in_centimetres_is_caught_beside_the_tip(scan, mesh):
+    """×100: the median flow stays below the object's size, so only the near-tip rule sees it."""
+    probes = _scaled_flows(scan[1].probes[:1], 100.0) + scan[1].probes[1:4]
+    found = [f.field for f in check_deformation(_with(scan, probes), mesh) if f.code == "deformation.flow_units"]
+    assert len(found) == 1 and f"probe_id {int(probes[0].probe_id)}" in found[0]
+
+
+@pytest.fixture(scope="module")
+def steel_scan():
+    """A 4 mm steel block: its tip moves ~2e-5 m, its flow is the camera's 2e-4 m noise."""
+    from physcan.facility.instruments.probe import acquire_probes
+    from physcan.facility.objects.block import make_block, make_block_mesh
+    try:
+        from physcan.plan.probes import plan_probes
+    except ImportError:      # before the planners moved to physcan.plan
+        from physcan.facility.instruments.probe import plan_probes
+    size = (0.004, 0.004, 0.004)
+    obj, mesh = make_block(size=size, divisions=(2, 2, 2), material="steel"), make_block_mesh((2, 2, 2), size)
+    plan = plan_probes(mesh, seed=0, repeats=4, flow_density=8)
+    rec, ins = acquire_probes(obj, mesh, plan, seed=1)
+    return (plan, rec, ins, make_bundle(plan, rec, ins)), mesh
+
+
+def test_small_stiff_block_in_metres_is_not_called_millimetres(steel_scan):
+    scan, mesh = steel_scan
+    assert "deformation.flow_units" not in _codes(scan[3], mesh)
+
+
+def test_small_stiff_block_in_millimetres_is_caught(steel_scan):
+    scan, mesh = steel_scan
+    found = [f for f in check_deformation(_with(scan, _scaled_flows(scan[1].probes, 1000.0)), mesh)
+             if f.code == "deformation.flow_units"]
+    assert len(found) == len(scan[1].probes) and all(f.level == "error" for f in found)
+
+
 def test_start_points_five_cm_off_the_surface(scan, mesh):
     p = scan[1].probes[0]
     flows = tuple(FlowView(f.view, f.start + np.float32(0.05), f.displacement) for f in p.flows)
