@@ -68,10 +68,26 @@ def _plain(x):
     raise TypeError(f"{type(x).__name__} is not JSON serializable")
 
 
+#: bundle.json keeps its first two object levels one key per line (``head`` and ``grep``
+#: show each section and instrument), everything deeper on that key's line without spaces:
+#: the pot's 409 KB of pretty-printed plan paths took 542 KB in all, now 267 KB.
+MANIFEST_OPEN_LEVELS = 2
+
+
+def _compact_json(value, depth: int) -> str:
+    if isinstance(value, dict) and value and depth < MANIFEST_OPEN_LEVELS:
+        pad = " " * (depth + 1)
+        items = [f"{pad}{json.dumps(str(k))}: {_compact_json(value[k], depth + 1)}" for k in sorted(value)]
+        return "{\n" + ",\n".join(items) + "\n" + " " * depth + "}"
+    return json.dumps(value, sort_keys=True, separators=(",", ":"), allow_nan=False, default=_plain)
+
+
 def encode_manifest(manifest: dict) -> bytes:
-    """dict → deterministic bundle.json bytes (sorted keys, 2-space indent, final newline)."""
+    """dict → deterministic bundle.json bytes: sorted keys, the top two object levels one
+    key per line (``MANIFEST_OPEN_LEVELS``), deeper values compact, a final newline.
+    Any JSON reader reads it; the same manifest always gives the same bytes."""
     try:
-        text = json.dumps(manifest, sort_keys=True, indent=2, allow_nan=False, default=_plain)
+        text = _compact_json(manifest, 0)
     except (TypeError, ValueError) as exc:
         raise BundleError(layout.MANIFEST, "(json)", str(exc),
                           "JSON values: finite numbers, strings, lists, dicts") from None

@@ -13,10 +13,11 @@ against the same limits before any file — bundle.json first among them — is 
 """
 from __future__ import annotations
 
+import os
 import stat
 import zipfile
 import zlib
-from pathlib import Path, PurePosixPath
+from pathlib import Path
 
 from physcan.errors import BundleError
 from physcan.bundle import layout
@@ -84,9 +85,36 @@ def check_directory_files(path, sizes: dict, limits: ZipLimits | None = None) ->
 
 
 def _safe(name: str) -> bool:
-    p = PurePosixPath(name)
-    return bool(name) and not p.is_absolute() and ".." not in p.parts and "\\" not in name \
-        and ":" not in name
+    return bool(name) and not name.startswith("/") and "\\" not in name and ":" not in name \
+        and ".." not in name.split("/")
+
+
+def _list_directory(path: Path) -> tuple[dict, dict]:
+    """The files under the bundle directory ``path`` in one walk: ``{name: Path}`` and
+    ``{name: bytes on disk}``. The root is resolved once; only a file that is a symbolic
+    link (known from the directory listing, no system call) is resolved, and refused when
+    it leads outside the root; linked folders are not entered. Every other path is inside
+    the root by construction (issue 13: resolving each of a tiger's 5,600 files one by one
+    took 13 of a 60 s read under the profiler)."""
+    root = path.resolve()
+    files: dict = {}
+    sizes: dict = {}
+    stack = [(path, "")]                   # (folder, its bundle-relative prefix)
+    while stack:
+        folder, prefix = stack.pop()
+        with os.scandir(folder) as it:
+            for entry in it:
+                name = prefix + entry.name
+                if entry.is_dir(follow_symlinks=False):
+                    stack.append((Path(entry.path), name + "/"))
+                elif entry.is_file():
+                    p = Path(entry.path)
+                    if entry.is_symlink() and root not in (real := p.resolve()).parents:
+                        raise BundleError(str(path), "(file)", name, "files inside the bundle directory",
+                                          f"it is a symbolic link to {real}, outside the bundle")
+                    files[name] = p
+                    sizes[name] = entry.stat().st_size
+    return files, sizes
 
 
 class BundleSource:
@@ -100,15 +128,8 @@ class BundleSource:
             self._files = dict(files)
         elif self.path.is_dir():
             self.kind = "directory"
-            self._files = {p.relative_to(self.path).as_posix(): p
-                           for p in self.path.rglob("*") if p.is_file()}
-            self._zip = None
-            root = self.path.resolve()
-            for name, p in self._files.items():
-                if root not in p.resolve().parents:
-                    raise BundleError(str(self.path), "(file)", name, "files inside the bundle directory",
-                                      f"it is a symbolic link to {p.resolve()}, outside the bundle")
-            check_directory_files(self.path, {name: p.stat().st_size for name, p in self._files.items()})
+            self._files, sizes = _list_directory(self.path)
+            check_directory_files(self.path, sizes)
         elif self.path.is_file() and zipfile.is_zipfile(self.path):
             self.kind = "zip"
             try:
