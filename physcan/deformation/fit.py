@@ -15,6 +15,7 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from ..bundle.findings import raise_first_error, warnings_of
+from ..bundle.keys import manifest_key
 from ..geometry.model import MultiresMesh
 from .column import distance_rings, fit_column
 from .laplace import laplace_fill
@@ -117,7 +118,6 @@ def fit_deformation(bundle, mesh: MultiresMesh, *, progress=None, symmetrize: bo
     level = int(rec.level)
     if not 0 <= level < mesh.levels:
         raise ValueError(f"deformation records level={level}; the mesh has levels 0…{mesh.levels - 1}")
-    plan = bundle.manifest.get("plan", {}).get("deformation", {})
     v, f = mesh.level(level)
     nv = len(v)
     fixed = np.unique(np.asarray(rec.fixed_vertices, dtype=np.int64))
@@ -128,7 +128,8 @@ def fit_deformation(bundle, mesh: MultiresMesh, *, progress=None, symmetrize: bo
     findings = check_deformation(bundle, mesh)
     raise_first_error(findings)
     report(0.0, "deformation: reading probes and range-flow")
-    samples = read_probes(bundle, v.astype(np.float64), f, skip=plan.get("holdout", ()))
+    samples = read_probes(bundle, v.astype(np.float64), f,
+                          skip=manifest_key(bundle.manifest, "plan.deformation.holdout"))
     n = len(free)
     U = np.full((3 * n, 3 * n), np.nan)
     have = np.zeros(n, dtype=bool)

@@ -31,6 +31,7 @@ import numpy as np
 from physcan.bundle import layout
 from physcan.bundle.calibration import calibrate_force
 from physcan.bundle.findings import Finding
+from physcan.bundle.keys import manifest_key
 
 from .topology import support_vertices
 from .windows import probe_windows
@@ -177,7 +178,7 @@ def check_deformation(bundle, mesh=None) -> list[Finding]:
     fixed_set = set(fixed.tolist())
     counts: dict[int, int] = {}
     n_unusable = 0
-    holdout = set(int(i) for i in man.get("plan", {}).get("deformation", {}).get("holdout", ()))
+    holdout = set(int(i) for i in manifest_key(man, "plan.deformation.holdout"))
     for k, pr in enumerate(rec.probes):
         if int(pr.vertex) in fixed_set:
             out.append(Finding("error", name, f"line {k + 2} (probe_id {int(pr.probe_id)}), vertex",

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..bundle.keys import manifest_key
 from .measurements import read_probes
 
 
@@ -29,7 +30,7 @@ def validate_deformation(model, bundle) -> dict:
     gf = model.deformation
     if gf is None or bundle.deformation is None:
         raise ValueError("validate_deformation needs model.deformation and bundle.deformation")
-    hold = bundle.manifest.get("plan", {}).get("deformation", {}).get("holdout", [])
+    hold = manifest_key(bundle.manifest, "plan.deformation.holdout")
     mesh = model.mesh
     v, f = mesh.level(gf.level)
     free = np.asarray(gf.free_ids, dtype=np.int64)
