@@ -65,3 +65,12 @@ def probe_position_noise_m(manifest: dict) -> float:
     if sigma is None:
         sigma = manifest_key(manifest, "instruments.rubber.position_noise_m")
     return float(sigma)
+
+
+def pinger_trigger_sample(manifest: dict, sample_rate_hz: float) -> int:
+    """Index of the strike's start in every ping WAV: ``instruments.pinger.trigger_sample``,
+    else ``round(instruments.pinger.trigger_s · sample_rate_hz)`` (``trigger_s`` defaults to 0)."""
+    trig = manifest_key(manifest, "instruments.pinger.trigger_sample")
+    if trig is None:
+        trig = round(float(manifest_key(manifest, "instruments.pinger.trigger_s")) * float(sample_rate_hz))
+    return int(trig)
