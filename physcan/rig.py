@@ -1,24 +1,26 @@
 """Rig protocols: the one shape every measuring instrument has (paper §3).
 
-A rig executes a plan (JSON-serialisable data from ``physcan.plan`` or a facility planner)
-and returns the records a bundle stores plus the manifest ``instruments`` entries that
-calibrate them::
+A rig executes a plan (JSON-serialisable data from a ``physcan.plan`` planner, which reads
+only the mesh) and returns the records a bundle stores plus the manifest ``instruments``
+entries that calibrate them::
 
     records, instruments = rig.acquire(plan)
 
-The virtual facility implements each protocol (``physcan.facility.instruments``); a real
-robot's driver implements the same one class; :class:`ReplayRubbingProbe` serves a recorded
+The virtual facility implements each protocol (``physcan.facility.instruments``:
+``VirtualRangeScanner``, ``VirtualColorCamera``, ``VirtualContactProbe``,
+``VirtualRubbingProbe``, ``VirtualPinger``); a real robot's driver for a new instrument is one
+class implementing the same one method; :class:`ReplayRubbingProbe` serves a recorded
 bundle's rubs, so active exploration can run against recorded data. Estimators take
 records, never a rig's internals, and never import ``physcan.facility`` (a test enforces it).
 
 ==================  ============================================  ===========================
 protocol            plan                                          records
 ==================  ============================================  ===========================
-``RangeScanner``    ``plan["views"]`` poses, intrinsics           list of ``RangeScan``
-``ColorCamera``     list of ``Camera``                            list of ``ColorImage``
-``ContactProbe``    ``plan["probes"]`` vertex, direction, force   ``DeformationRecords``
-``RubbingProbe``    ``plan_rubs_at`` paths, speed, normal force   ``ContactTextureRecords``
-``Pinger``          ``plan["pings"]`` vertex, repeats             ``SoundRecords``
+``RangeScanner``    ``plan_range_scans``: poses, intrinsics       list of ``RangeScan``
+``ColorCamera``     ``cameras_from_plan``: list of ``Camera``     list of ``ColorImage``
+``ContactProbe``    ``plan_probes``: vertex, direction, depth     ``DeformationRecords``
+``RubbingProbe``    ``plan_rubs_at``: paths, speed, normal force  ``ContactTextureRecords``
+``Pinger``          ``plan_pings``: vertices, repeats             ``SoundRecords``
 ==================  ============================================  ===========================
 """
 from __future__ import annotations

@@ -17,42 +17,29 @@ import numpy as np
 
 from . import __version__
 from .bundle.records import ScanBundle, GeometryRecords
+from .modalities import MODALITIES
 from .modelfile.behavior import BehaviorModel
 from .progress import null_progress
-
-MODALITIES = ("deformation", "contact_texture", "sound")
 
 #: Where the geometric model comes from (see ``acquire_bundle``).
 GEOMETRY_SOURCES = ("simplified-truth", "reconstructed")
 
-#: The demo objects' geometry is reconstructed from range scans and colour images (paper §4;
-#: at 2.5 mm range noise, level 3: RMS 0.56 mm and Hausdorff 4.5 mm on the tiger, 0.36 and
-#: 3.6 mm on the pot, whose cavity free-space carving opens: benchmarks/geometry). A user
-#: mesh is its own truth, so it gets a simplified copy of itself unless
-#: ``geometry="reconstructed"`` is asked for.
-OBJECT_GEOMETRY = {"tiger": "reconstructed", "pot": "reconstructed"}
-
 #: Default mesh settings (levels above the base mesh, base vertex count).
 DEFAULTS = {"levels": 2, "base_vertices": 150}
 
-#: What each demo object is scanned for (paper §5–7): the soft tiger deforms but sounds
-#: dull (its modes sit at 20–100 Hz with Q ≈ 2, under the room noise); the clay pot rings
-#: but is too stiff for the probe to deform measurably (nm under a few N). Any other
-#: object gets every modality. ``--only`` overrides.
-OBJECT_MODALITIES = {"tiger": ("deformation", "contact_texture"),
-                     "pot": ("contact_texture", "sound")}
-
-
 def default_geometry(obj) -> str:
-    """Where ``obj``'s geometric model comes from when the caller does not choose."""
-    return OBJECT_GEOMETRY.get(obj.name, "simplified-truth")
+    """Where ``obj``'s geometric model comes from when the caller does not choose: as the
+    object declares (``VirtualObject.scan_geometry``: the demo tiger and pot are
+    reconstructed from range scans; a user mesh, its own truth, gets a simplified copy)."""
+    return getattr(obj, "scan_geometry", "simplified-truth")
 
 
 def default_modalities(obj) -> tuple:
-    """The modalities scanned for ``obj`` when the caller does not choose (a user mesh: those
-    its material and size make measurable, ``user_mesh.measurable_modalities``)."""
-    prep = getattr(obj, "preparation", None) or {}
-    return OBJECT_MODALITIES.get(obj.name, tuple(prep.get("modalities", MODALITIES)))
+    """The modalities scanned for ``obj`` when the caller does not choose: as the object
+    declares (``VirtualObject.scan_modalities``: the tiger's and pot's ``SCAN_DEFAULTS``, a
+    user mesh those its material and size make measurable,
+    ``user_mesh.measurable_modalities``), else every one."""
+    return tuple(getattr(obj, "scan_modalities", None) or MODALITIES)
 
 
 def stage_seed(seed: int, stage: str) -> int:
@@ -61,12 +48,12 @@ def stage_seed(seed: int, stage: str) -> int:
     return int.from_bytes(digest[:4], "little")
 
 
-def _plan_and_acquire(plan_fn, acquire_fn):
-    """Wrap a plan function and an instrument into one ``(obj, mesh, seed, options, progress)
-    -> (records, plan, instruments)`` step."""
+def _plan_and_acquire(plan_fn, rig_class):
+    """Wrap a planner (``physcan.plan``) and a virtual rig (a ``physcan.rig`` protocol class)
+    into one ``(obj, mesh, seed, options, progress) -> (records, plan, instruments)`` step."""
     def run(obj, mesh, seed, options, progress):
         plan = plan_fn(mesh, seed=stage_seed(seed, "plan"), **options)
-        records, used = acquire_fn(obj, mesh, plan, seed=seed, progress=progress)
+        records, used = rig_class(obj, mesh, seed=seed, progress=progress).acquire(plan)
         return records, plan, used
     return run
 
@@ -79,16 +66,19 @@ def _acquire_contact_texture(obj, mesh, seed, options, progress):
     from .plan.rubs import plan_rubs
     options = dict(options)
     if options.pop("mode", "active") == "uniform":
-        return _plan_and_acquire(plan_rubs, rubber.acquire_rubs)(obj, mesh, seed, options, progress)
+        return _plan_and_acquire(plan_rubs, rubber.VirtualRubbingProbe)(obj, mesh, seed, options, progress)
     return rubber.plan_and_acquire_explored(obj, mesh, seed=seed, progress=progress, **options)
 
 
 def _acquirers():
-    from .facility.instruments import pinger, probe
+    from .facility.instruments.pinger import VirtualPinger
+    from .facility.instruments.probe import VirtualContactProbe
+    from .plan.pings import plan_pings
+    from .plan.probes import plan_probes
     return {
-        "deformation": _plan_and_acquire(probe.plan_probes, probe.acquire_probes),
+        "deformation": _plan_and_acquire(plan_probes, VirtualContactProbe),
         "contact_texture": _acquire_contact_texture,
-        "sound": _plan_and_acquire(pinger.plan_pings, pinger.acquire_pings),
+        "sound": _plan_and_acquire(plan_pings, VirtualPinger),
     }
 
 
@@ -105,7 +95,7 @@ def build_geometric_model(obj, *, levels: int = DEFAULTS["levels"],
     the true surface (the bundle says so: ``geometry.source = "simplified-truth"``).
 
     The default for a user mesh, which is its own truth; the demo objects are reconstructed
-    from range scans (``OBJECT_GEOMETRY``).
+    from range scans (``VirtualObject.scan_geometry``).
     """
     from .geometry.multires import build_multires
     return build_multires(obj.surface_vertices, obj.surface_faces, base_vertices=base_vertices,

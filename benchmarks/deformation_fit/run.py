@@ -34,7 +34,8 @@ from physcan.deformation.fit import fit_deformation  # noqa: E402
 from physcan.deformation.multires import infer_odd_columns  # noqa: E402
 from physcan.deformation.topology import adjacency  # noqa: E402
 from physcan.deformation.validate import validate_deformation  # noqa: E402
-from physcan.facility.instruments.probe import acquire_probes, plan_probes  # noqa: E402
+from physcan.facility.instruments.probe import acquire_probes  # noqa: E402
+from physcan.plan.probes import plan_probes  # noqa: E402
 from physcan.facility.truth.elasticity import true_greens_function  # noqa: E402
 from physcan.modelfile.behavior import BehaviorModel  # noqa: E402
 

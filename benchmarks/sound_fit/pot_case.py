@@ -25,7 +25,8 @@ import numpy as np
 
 from physcan.bundle.calibration import calibrate_audio
 from physcan.bundle.records import GeometryRecords, ScanBundle
-from physcan.facility.instruments.pinger import acquire_pings, plan_pings
+from physcan.facility.instruments.pinger import acquire_pings
+from physcan.plan.pings import plan_pings
 from physcan.facility.objects.registry import get_object
 from physcan.facility.truth.modal import true_modal_model
 from physcan.scan import build_geometric_model

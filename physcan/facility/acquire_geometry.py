@@ -13,11 +13,12 @@ import time
 
 import numpy as np
 
-from physcan.facility.instruments.camera import cameras_from_plan, capture_images
-from physcan.facility.instruments.range_scanner import acquire_range_scans, plan_range_scans
+from physcan.facility.instruments.camera import capture_images
+from physcan.facility.instruments.range_scanner import acquire_range_scans
 from physcan.geometry.multires import build_multires
 from physcan.geometry.reconstruct import reconstruct_surface
 from physcan.geometry.texture_map import texture_map
+from physcan.plan.range_scans import cameras_from_plan, plan_range_scans
 
 #: Sensor elevations (degrees), 8 turntable stops each: the 5° ring sees under a body
 #: between its legs (the tiger's belly), the 55–85° rings look into an opening from

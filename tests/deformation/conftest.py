@@ -31,7 +31,8 @@ def truth(block, mesh):
 @pytest.fixture(scope="session")
 def scan(block, mesh):
     """(plan, records, instruments, bundle) of a default-ish probe scan of the block."""
-    from physcan.facility.instruments.probe import acquire_probes, plan_probes
+    from physcan.facility.instruments.probe import acquire_probes
+    from physcan.plan.probes import plan_probes
     plan = plan_probes(mesh, seed=0, depth=2e-3, flow_density=8)
     rec, ins = acquire_probes(block, mesh, plan, seed=1)
     return plan, rec, ins, make_bundle(plan, rec, ins)

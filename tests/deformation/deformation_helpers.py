@@ -72,7 +72,8 @@ def local_scan(obj, mesh, *, probe_fraction=0.15, spoiled_per_vertex=2, flow_noi
     """The issue-11 scan of a local-response object: a subset of the free vertices probed
     ``repeats`` times, ``spoiled_per_vertex`` of each vertex's probes spoiled, one camera,
     outlier patches. Returns (plan, records, instruments, bundle, spoiled ids)."""
-    from physcan.facility.instruments.probe import acquire_probes, plan_probes
+    from physcan.facility.instruments.probe import acquire_probes
+    from physcan.plan.probes import plan_probes
     plan = plan_probes(mesh, seed=seed, level=0, probe_level=0, repeats=repeats, depth=2e-3,
                        n_views=1, flow_density=8, probe_fraction=probe_fraction,
                        holdout_fraction=0.05)

@@ -3,7 +3,8 @@ import numpy as np
 import pytest
 
 from physcan.bundle.scan_records import RangeScan
-from physcan.facility.instruments.range_scanner import acquire_range_scans, plan_range_scans
+from physcan.facility.instruments.range_scanner import acquire_range_scans
+from physcan.plan.range_scans import plan_range_scans
 from physcan.facility.objects.block import make_block
 
 SIGMA_REL_TOL = 0.1  # measured σ within 10 % of the configured one

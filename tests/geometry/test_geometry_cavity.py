@@ -9,7 +9,8 @@ import pytest
 import trimesh
 from scipy.interpolate import CubicSpline
 
-from physcan.facility.instruments.range_scanner import acquire_range_scans, plan_range_scans
+from physcan.facility.instruments.range_scanner import acquire_range_scans
+from physcan.plan.range_scans import plan_range_scans
 from physcan.facility.objects.revolve import revolve_profile
 from physcan.geometry.reconstruct import reconstruct_surface
 from physcan.geometry.simplify import is_closed_manifold

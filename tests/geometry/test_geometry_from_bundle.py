@@ -9,8 +9,9 @@ from physcan.bundle import read_bundle, write_bundle
 from physcan.bundle.ply import encode_scan_ply
 from physcan.bundle.records import GeometryRecords, ScanBundle
 from physcan.errors import BundleError
-from physcan.facility.instruments.camera import cameras_from_plan, capture_images
-from physcan.facility.instruments.range_scanner import acquire_range_scans, plan_range_scans
+from physcan.facility.instruments.camera import capture_images
+from physcan.facility.instruments.range_scanner import acquire_range_scans
+from physcan.plan.range_scans import cameras_from_plan, plan_range_scans
 from physcan.facility.objects.user_mesh import load_user_object
 from physcan.geometry.from_bundle import raw_mesh_from_bundle, reconstruct_from_bundle, scans_from_bundle
 from physcan.geometry.measure import surface_distance

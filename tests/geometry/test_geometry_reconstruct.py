@@ -2,7 +2,8 @@
 import numpy as np
 import pytest
 
-from physcan.facility.instruments.range_scanner import acquire_range_scans, plan_range_scans
+from physcan.facility.instruments.range_scanner import acquire_range_scans
+from physcan.plan.range_scans import plan_range_scans
 from physcan.facility.objects.block import make_block
 from physcan.geometry.filter import filter_scan, merge_filtered
 from physcan.geometry.measure import surface_distance

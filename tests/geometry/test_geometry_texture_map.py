@@ -7,8 +7,8 @@ import pytest
 from PIL import Image
 
 from physcan.bundle.scan_records import ColorImage, from_srgb8
-from physcan.facility.instruments.camera import cameras_from_plan, capture_images
-from physcan.facility.instruments.range_scanner import plan_range_scans
+from physcan.facility.instruments.camera import capture_images
+from physcan.plan.range_scans import cameras_from_plan, plan_range_scans
 from physcan.facility.objects.block import make_block
 from physcan.geometry.multires import build_multires
 from physcan.geometry.texture_map import split_corners, texture_map

@@ -11,21 +11,10 @@ from __future__ import annotations
 import numpy as np
 import trimesh
 
-from physcan.bundle.scan_records import Camera, ColorImage, to_srgb8
+from physcan.bundle.scan_records import ColorImage, to_srgb8
 from physcan.pinhole import pixel_rays
 
 from ..objects.virtual_object import VirtualObject
-
-
-def cameras_from_plan(plan: dict, width: int = 320, height: int = 240) -> list:
-    """One camera per range-scan view, mounted with the range sensor (same pose), ``width``×``height`` px."""
-    K = np.asarray(plan["intrinsics"], dtype=np.float64).copy()
-    sx, sy = width / plan["width"], height / plan["height"]
-    K[0] *= sx
-    K[1] *= sy
-    K[0, 2], K[1, 2] = (width - 1) / 2.0, (height - 1) / 2.0
-    return [Camera(i, K, np.linalg.inv(np.asarray(v["pose"], dtype=np.float64)), int(width), int(height))
-            for i, v in enumerate(plan["views"])]
 
 
 def capture_images(obj: VirtualObject, cameras: list, *, seed: int, ambient: float = 0.35,
@@ -56,3 +45,15 @@ def capture_images(obj: VirtualObject, cameras: list, *, seed: int, ambient: flo
         rgb += noise * rng.standard_normal(rgb.shape)
         out.append(ColorImage(int(cam.id), to_srgb8(rgb).reshape(cam.height, cam.width, 3)))
     return out
+
+
+class VirtualColorCamera:
+    """The facility's colour camera on ``obj`` as a :class:`physcan.rig.ColorCamera`:
+    ``acquire(cameras)`` runs :func:`capture_images` with this camera's ``seed`` and lighting
+    keywords (``support_radius_m``, ``ambient``, …)."""
+
+    def __init__(self, obj: VirtualObject, *, seed: int, **options):
+        self.obj, self.seed, self.options = obj, int(seed), options
+
+    def acquire(self, cameras: list) -> list:
+        return capture_images(self.obj, cameras, seed=self.seed, **self.options)

@@ -1,4 +1,5 @@
-"""The pinging solenoid (paper §7 "Measurement", Fig. 9): plan and acquire impulse responses.
+"""The pinging solenoid (paper §7 "Measurement", Fig. 9): acquire impulse responses
+(the plans: ``physcan.plan.pings``).
 
 The robot pings every vertex of one mesh level ``repeats`` times. The solenoid's force is a
 raised-cosine pulse (``physcan.sound.pulse``) of nominal width 0.1 ms and area 1 mN·s; each
@@ -18,52 +19,11 @@ import numpy as np
 
 from ...bundle.records import PingRecord, SoundRecords
 from ...geometry.model import MultiresMesh
+from ...plan.pings import PING_DEFAULTS
 from ...sound.pulse import pulse_integral, pulse_transfer
 from ..objects.virtual_object import VirtualObject
 from ..truth.modal import true_modal_model
 from .microphone import Microphone
-
-_DEFAULTS = {"sample_rate": 44100.0, "duration_s": 0.5, "snr_db": 40.0, "pulse_width_s": 1e-4,
-             "impulse_n_s": 1e-3, "trigger_s": 0.01, "hum_hz": 50.0, "f_max": 20000.0,
-             "max_modes": 60, "boundary": None, "width_jitter": 0.1, "impulse_jitter": 0.03}
-
-
-def plan_pings(mesh: MultiresMesh, *, seed: int = 0, level: int = 0, repeats: int = 3,
-               holdout_fraction: float = 0.1, **options) -> dict:
-    """Which vertices to ping and how (JSON-serialisable; ``manifest["plan"]["sound"]``).
-
-    Parameters
-    ----------
-    mesh : MultiresMesh; level : mesh level whose vertices are pinged
-    repeats : strikes per vertex (≥ 1); holdout_fraction : in [0, 1), share of vertices the
-        fit skips and ``validate_sound`` predicts
-    options : any of sample_rate (Hz), duration_s, snr_db, pulse_width_s, impulse_n_s (N·s),
-        trigger_s, hum_hz (50/60), f_max (Hz), max_modes, boundary, width_jitter, impulse_jitter
-
-    Raises
-    ------
-    ValueError
-        On a level outside the mesh, repeats < 1, a bad holdout fraction or unknown option.
-    """
-    if not -mesh.levels <= level < mesh.levels:
-        raise ValueError(f"level={level!r}; the mesh has levels 0…{mesh.levels - 1}")
-    if int(repeats) < 1:
-        raise ValueError(f"repeats={repeats!r}; must be ≥ 1")
-    if not 0.0 <= holdout_fraction < 1.0:
-        raise ValueError(f"holdout_fraction={holdout_fraction!r}; allowed: [0, 1)")
-    unknown = set(options) - set(_DEFAULTS)
-    if unknown:
-        raise ValueError(f"unknown ping option(s) {sorted(unknown)}; allowed: {sorted(_DEFAULTS)}")
-    opts = {**_DEFAULTS, **options}
-    if not opts["sample_rate"] >= 8000.0:
-        raise ValueError(f"sample_rate={opts['sample_rate']!r} Hz; must be ≥ 8000 Hz (44100 or 48000 typical)")
-    n = mesh.level_vertex_counts[level]
-    rng = np.random.default_rng(seed)
-    n_hold = int(round(holdout_fraction * n)) if n > 1 else 0
-    hold = sorted(int(v) for v in rng.choice(n, size=n_hold, replace=False)) if n_hold else []
-    return {"level": int(level % mesh.levels), "vertices": list(range(n)), "repeats": int(repeats),
-            "holdout": hold, "seed": int(seed), **{k: v for k, v in opts.items()}}
-
 
 def _clean_pings(truth, cols, widths, impulses, t):
     """(R, T) exact pulse responses, Pa: ping r at truth column cols[r]."""
@@ -96,7 +56,7 @@ def acquire_pings(obj: VirtualObject, mesh: MultiresMesh, plan: dict, *, seed: i
         If the plan names unknown vertices; ``outcome.ModalityFailed`` (a ValueError) if the
         object has no modes below ``f_max``.
     """
-    opts = {**_DEFAULTS, **plan}
+    opts = {**PING_DEFAULTS, **plan}
     fs = float(opts["sample_rate"])
     verts = [int(v) for v in plan["vertices"]]
     if progress:
@@ -137,3 +97,14 @@ def acquire_pings(obj: VirtualObject, mesh: MultiresMesh, plan: dict, *, seed: i
                               "width_jitter": float(opts["width_jitter"]),
                               "impulse_jitter": float(opts["impulse_jitter"])}}
     return SoundRecords(sample_rate=fs, pings=tuple(pings), background=background), instruments
+
+
+class VirtualPinger:
+    """The facility's solenoid and microphone on ``obj`` as a :class:`physcan.rig.Pinger`:
+    ``acquire(plan)`` runs :func:`acquire_pings` with this pinger's ``seed`` and ``progress``."""
+
+    def __init__(self, obj: VirtualObject, mesh: MultiresMesh, *, seed: int, progress=None):
+        self.obj, self.mesh, self.seed, self.progress = obj, mesh, int(seed), progress
+
+    def acquire(self, plan: dict) -> tuple[SoundRecords, dict]:
+        return acquire_pings(self.obj, self.mesh, plan, seed=self.seed, progress=self.progress)

@@ -14,30 +14,17 @@ from __future__ import annotations
 import numpy as np
 
 from ...bundle.records import DeformationRecords, ProbeRecord
-from ...deformation.topology import check_level, support_vertices
 from ...geometry.model import MultiresMesh
 from ..objects.virtual_object import VirtualObject
 from ..truth.elasticity import _expand, fem_system, hat_load_matrix
 from ..truth.fem import solve_static
 from .force_sensor import ForceSensor
-from .range_flow import flow_calibration, observe_flow, plan_views, prepare_flow
+from .range_flow import flow_calibration, observe_flow, prepare_flow
 
 REST_S, RAMP_S, HOLD_S = 0.1, 0.2, 0.3     # probe time series, s
 POSITION_RATE_HZ = 100.0
 POSITION_NOISE_M = 5e-5                     # per axis, CMS arm
 LEVER_M = 0.12                              # sensor origin behind the tip, along −d
-
-
-def _cone_directions(normal, m, half_angle, rng):
-    """m unit directions around the inward normal −n, spanning 3-space (a cone)."""
-    n = -np.asarray(normal, dtype=np.float64)
-    t1 = np.cross(n, [1.0, 0.0, 0.0] if abs(n[0]) < 0.9 else [0.0, 1.0, 0.0])
-    t1 /= np.linalg.norm(t1)
-    t2 = np.cross(n, t1)
-    phi = 2 * np.pi * (np.arange(m) + rng.uniform(0, 1)) / m
-    th = half_angle * rng.uniform(0.8, 1.2, m)
-    d = np.cos(th)[:, None] * n + np.sin(th)[:, None] * (np.cos(phi)[:, None] * t1 + np.sin(phi)[:, None] * t2)
-    return d / np.linalg.norm(d, axis=1, keepdims=True)
 
 
 _FIELDS: dict = {}
@@ -61,80 +48,6 @@ def _unit_fields(obj, mesh, level, verts, system, B, areas, report):
     return fields
 
 
-def plan_probes(mesh: MultiresMesh, *, seed: int = 0, level: int = 1, probe_level: int = 0,
-                repeats: int = 8, holdout_fraction: float = 0.1, depth: float | None = None,
-                half_angle_deg: float = 40.0, spoil_rate: float = 0.05, n_views: int = 2,
-                flow_density: float = 3.0, support_tol: float | None = None,
-                probe_fraction: float = 1.0) -> dict:
-    """Which vertices to poke, in which directions, how deep (JSON-serialisable).
-
-    Parameters
-    ----------
-    level : mesh level the Green's function is estimated at
-    probe_level : level whose free vertices are probed (≤ level), ``repeats`` times each
-    holdout_fraction : extra probes, as a fraction of the planned ones, for validation:
-        half at unprobed vertices of ``level``, half in new directions at probed ones
-    depth : m, target tip displacement (default 1 % of the diameter, at most 4 mm)
-    spoil_rate : probability that a (non-holdout) probe slips or makes bad contact (a plan
-        may instead list ``"spoil_ids"``: exactly those probes are spoiled, for benchmarks)
-    flow_density : flow features per level-``level`` triangle
-    probe_fraction : fraction in (0, 1] of the probe level's free vertices probed (a random
-        subset; the rest are left to inference, as a rig short of time would)
-
-    Raises
-    ------
-    ValueError
-        On levels out of range, ``probe_level > level``, ``repeats`` < 4, or fractions
-        outside [0, 1).
-    """
-    level = check_level(mesh, level)
-    probe_level = check_level(mesh, probe_level, "probe_level")
-    if probe_level > level:
-        raise ValueError(f"probe_level={probe_level} > level={level}; probe at or below the model level")
-    if not isinstance(repeats, (int, np.integer)) or repeats < 4:
-        raise ValueError(f"repeats={repeats!r}; allowed: an int ≥ 4 (directions must span 3-space "
-                         "and LTS needs M > 3)")
-    for name, val in (("holdout_fraction", holdout_fraction), ("spoil_rate", spoil_rate)):
-        if not 0 <= val < 1:
-            raise ValueError(f"{name}={val!r}; allowed: [0, 1)")
-    rng = np.random.default_rng(seed)
-    fixed = support_vertices(mesh, level, support_tol)
-    normals = mesh.vertex_normals(level)
-    diam = float(np.linalg.norm(np.ptp(mesh.vertices, axis=0)))
-    depth = float(min(0.01 * diam, 4e-3) if depth is None else depth)
-    if not depth > 0:
-        raise ValueError(f"depth={depth!r} m; must be > 0")
-    ha = np.radians(half_angle_deg)
-    targets = np.setdiff1d(np.arange(mesh.level_vertex_counts[probe_level]), fixed)
-    if not 0 < probe_fraction <= 1:
-        raise ValueError(f"probe_fraction={probe_fraction!r}; allowed: (0, 1]")
-    unprobed = np.zeros(0, dtype=np.int64)
-    if probe_fraction < 1:
-        pick = np.sort(rng.choice(len(targets), max(1, int(round(probe_fraction * len(targets)))),
-                              replace=False))
-        unprobed, targets = np.setdiff1d(targets, targets[pick]), targets[pick]
-    probes = []
-    for j in targets:
-        for d in _cone_directions(normals[j], repeats, ha, rng):
-            probes.append({"id": len(probes), "vertex": int(j), "direction": d.tolist(), "holdout": False})
-    n_hold = int(round(holdout_fraction * len(probes)))
-    odd = np.setdiff1d(np.arange(mesh.level_vertex_counts[probe_level], mesh.level_vertex_counts[level]), fixed)
-    odd = np.union1d(odd, unprobed)
-    for k in range(n_hold):
-        pool = odd if (k % 2 == 0 and len(odd)) else targets
-        j = int(pool[rng.integers(len(pool))])
-        d = _cone_directions(normals[j], 1, ha * rng.uniform(0, 1), rng)[0]
-        probes.append({"id": len(probes), "vertex": j, "direction": d.tolist(), "holdout": True})
-    faces = mesh.level_faces[level]
-    v = mesh.vertices[: mesh.level_vertex_counts[level]].astype(np.float64)
-    edge = float(np.mean(np.linalg.norm(v[faces[:, 0]] - v[faces[:, 1]], axis=1)))
-    return {"level": level, "probe_level": probe_level, "repeats": int(repeats), "depth_m": depth,
-            "spoil_rate": float(spoil_rate), "fixed_vertices": fixed.tolist(), "probes": probes,
-            "holdout": [p["id"] for p in probes if p["holdout"]], "views": plan_views(mesh, n_views),
-            "flow_features": int(flow_density * len(faces)), "patch_radius_m": 1.5 * edge,
-            "seed": int(seed)}
-
-
 def _ramp(t):
     s = np.clip((t - REST_S) / RAMP_S, 0.0, 1.0)
     return s * s * (3 - 2 * s)
@@ -151,7 +64,7 @@ def acquire_probes(obj: VirtualObject, mesh: MultiresMesh, plan: dict, *, seed: 
                    progress=None, force_sensor: ForceSensor | None = None,
                    flow_noise_std: float = 2e-4, patches_per_view: float = 0.1,
                    max_force: float = 20.0, truth_log: dict | None = None):
-    """Execute ``plan`` (from ``plan_probes``) on the truth.
+    """Execute ``plan`` (from ``physcan.plan.probes.plan_probes``) on the truth.
 
     truth_log : dict, optional
         Filled with ``spoiled`` (probe ids that slipped or made bad contact) for grading;
@@ -215,3 +128,17 @@ def acquire_probes(obj: VirtualObject, mesh: MultiresMesh, plan: dict, *, seed: 
                              "rest_s": REST_S, "ramp_s": RAMP_S, "hold_s": HOLD_S, "lever_m": LEVER_M},
                    "range_flow": flow_calibration(flow_noise_std, plan["views"])}
     return recs, instruments
+
+
+class VirtualContactProbe:
+    """The facility's contact probe and range-flow cameras on ``obj`` as a
+    :class:`physcan.rig.ContactProbe`: ``acquire(plan)`` runs :func:`acquire_probes` with this
+    probe's ``seed``, ``progress`` and further keyword arguments (``force_sensor``, noise
+    settings, ``truth_log``)."""
+
+    def __init__(self, obj: VirtualObject, mesh: MultiresMesh, *, seed: int, progress=None, **options):
+        self.obj, self.mesh, self.seed, self.progress, self.options = obj, mesh, int(seed), progress, options
+
+    def acquire(self, plan: dict) -> tuple[DeformationRecords, dict]:
+        return acquire_probes(self.obj, self.mesh, plan, seed=self.seed, progress=self.progress,
+                              **self.options)

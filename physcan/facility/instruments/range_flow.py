@@ -14,25 +14,8 @@ import numpy as np
 import trimesh
 
 from ...bundle.records import FlowView
-from ...geometry.model import MultiresMesh
 from ..objects.virtual_object import VirtualObject
 from ..truth.elasticity import surface_weights
-
-
-def plan_views(mesh: MultiresMesh, n_views: int = 2, distance_factor: float = 2.5) -> list:
-    """Camera poses [{"position": [3], "target": [3]}] around the front, 30° above, m."""
-    if not isinstance(n_views, (int, np.integer)) or n_views < 1:
-        raise ValueError(f"n_views={n_views!r}; allowed: an int ≥ 1")
-    v = mesh.vertices.astype(np.float64)
-    centre = 0.5 * (v.min(0) + v.max(0))
-    radius = distance_factor * float(np.linalg.norm(v.max(0) - v.min(0)))
-    views = []
-    for k in range(n_views):
-        az = np.radians(-60.0 + 120.0 * (k + 0.5) / n_views) - np.pi / 2
-        el = np.radians(30.0)
-        pos = centre + radius * np.array([np.cos(el) * np.cos(az), np.cos(el) * np.sin(az), np.sin(el)])
-        views.append({"position": pos.tolist(), "target": centre.tolist()})
-    return views
 
 
 @dataclass(frozen=True, eq=False)
@@ -111,4 +94,4 @@ def flow_calibration(noise_std: float, views: list) -> dict:
     return {"noise_std": float(noise_std), "views": views, "model": "trinocular stereo range-flow"}
 
 
-__all__ = ["plan_views", "prepare_flow", "observe_flow", "flow_calibration", "FlowSetup"]
+__all__ = ["prepare_flow", "observe_flow", "flow_calibration", "FlowSetup"]

@@ -128,12 +128,13 @@ class VirtualRubbingProbe:
     ``acquire(plan)`` runs :func:`acquire_rubs` with this probe's ``seed`` and ``sensor``;
     ``not_delivered`` collects the rubs it could not deliver over all its plans."""
 
-    def __init__(self, obj, mesh, *, seed: int, sensor: ForceSensor | None = None):
-        self.obj, self.mesh, self.seed, self.sensor = obj, mesh, int(seed), sensor
+    def __init__(self, obj, mesh, *, seed: int, sensor: ForceSensor | None = None, progress=None):
+        self.obj, self.mesh, self.seed, self.sensor, self.progress = obj, mesh, int(seed), sensor, progress
         self.not_delivered: list[dict] = []
 
     def acquire(self, plan: dict) -> tuple[ContactTextureRecords, dict]:
-        recs, inst = acquire_rubs(self.obj, self.mesh, plan, seed=self.seed, sensor=self.sensor)
+        recs, inst = acquire_rubs(self.obj, self.mesh, plan, seed=self.seed, sensor=self.sensor,
+                                  progress=self.progress)
         self.not_delivered += inst["rubber"].get("not_delivered", [])
         return recs, inst
 

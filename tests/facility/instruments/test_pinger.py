@@ -5,7 +5,8 @@ import numpy as np
 import pytest
 
 from physcan.facility.instruments.microphone import Microphone
-from physcan.facility.instruments.pinger import acquire_pings, plan_pings
+from physcan.facility.instruments.pinger import acquire_pings
+from physcan.plan.pings import plan_pings
 from physcan.facility.objects.block import make_block
 from physcan.geometry.model import MultiresMesh
 

@@ -4,7 +4,8 @@ import numpy as np
 import pytest
 
 from physcan.bundle.calibration import calibrate_force
-from physcan.facility.instruments.probe import acquire_probes, plan_probes
+from physcan.facility.instruments.probe import acquire_probes
+from physcan.plan.probes import plan_probes
 from physcan.facility.objects.block import make_block, make_block_mesh
 
 

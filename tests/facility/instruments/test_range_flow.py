@@ -1,7 +1,8 @@
 import numpy as np
 import pytest
 
-from physcan.facility.instruments.range_flow import observe_flow, plan_views, prepare_flow
+from physcan.facility.instruments.range_flow import observe_flow, prepare_flow
+from physcan.plan.probes import plan_views
 from physcan.facility.objects.block import make_block
 
 
