@@ -39,7 +39,7 @@ def _print_json(obj) -> None:
 
 
 def _modalities(only: Optional[str]):
-    from .scan import MODALITIES
+    from .modalities import MODALITIES
     if only is None:
         return None
     chosen = tuple(m.strip().replace("-", "_") for m in only.split(",") if m.strip())

@@ -26,6 +26,7 @@ from __future__ import annotations
 import numpy as np
 
 from physcan.bundle.keys import manifest_key
+from physcan.modalities import MODALITIES
 
 #: Exit status of ``physcan fit`` for a degraded model (2 is bad input, 0 a whole fit).
 EXIT_DEGRADED = 3
@@ -69,7 +70,7 @@ def fit_status(model, bundle=None) -> dict:
         "warnings": [message, ...]}``.
     """
     out = {}
-    for name in ("deformation", "contact_texture", "sound"):
+    for name in MODALITIES:
         part = getattr(model, name, None)
         if part is None:
             continue

@@ -22,6 +22,7 @@ from physcan.bundle.ply import decode_scan_ply, encode_ply, encode_scan_ply
 from physcan.bundle.records import ScanBundle
 from physcan.bundle.tables import encode_csv, encode_npy
 from physcan.bundle.wav import encode_wav
+from physcan.modalities import MODALITIES
 
 
 def _columns(file: str, arrays: list, widths: list) -> np.ndarray:
@@ -62,7 +63,7 @@ def build_manifest(bundle: ScanBundle, check: bool = True) -> dict:
     geo = bundle.geometry
     m["geometry"] = {**m.get("geometry", {}), "source": geo.source,
                      "levels": [layout.level_file(l) for l in range(len(geo.level_faces))]}
-    for key in ("deformation", "contact_texture", "sound"):
+    for key in MODALITIES:
         m.pop(key, None)
     if bundle.deformation is not None:
         m["deformation"] = {"level": int(bundle.deformation.level),

@@ -15,8 +15,10 @@ import numpy as np
 from physcan.bundle.records import (ContactTextureRecords, DeformationRecords, FlowView,
                                     GeometryRecords, PingRecord, ProbeRecord, RubRecord,
                                     ScanBundle, SoundRecords)
+from physcan.modalities import PARTS
 
-MODALITIES = ("geometry", "deformation", "contact_texture", "sound")
+#: What a template is made for: the geometry alone or with one modality (``physcan.modalities.PARTS``).
+MODALITIES = PARTS
 RADIUS_M = 0.05
 FORCE_NOISE = [0.005, 0.005, 0.005, 2e-4, 2e-4, 2e-4]
 POSITION_NOISE_M = 1e-5

@@ -8,9 +8,10 @@ from pathlib import Path
 from physcan.bundle.findings import Finding
 from physcan.bundle.read import decode_bundle
 from physcan.bundle.source import BundleSource
+from physcan.modalities import PARTS
 
-#: Every part whose fit states its preconditions as ``physcan.<part>.preconditions.check_<part>``.
-PARTS = ("geometry", "deformation", "contact_texture", "sound")
+#: Every part (``physcan.modalities.PARTS``) states its fit's preconditions as
+#: ``physcan.<part>.preconditions.check_<part>``.
 
 
 def bundle_hash(path: str | Path) -> str:

@@ -8,8 +8,9 @@ uploaded mesh, ``virtual`` is ``physcan scan tiger|pot|block`` on the virtual fa
 from __future__ import annotations
 
 from ..errors import PhyscanError
+from ..modalities import MODALITIES
 
-MODALITY_NAMES = ("deformation", "contact_texture", "sound")
+MODALITY_NAMES = MODALITIES
 VIRTUAL_OBJECTS = ("tiger", "pot", "block", "foam_block")
 UNITS = ("mm", "cm", "m", "in")
 

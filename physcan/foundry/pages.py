@@ -17,6 +17,7 @@ from fastapi import FastAPI, Form, HTTPException, Request
 from fastapi.responses import FileResponse, HTMLResponse, RedirectResponse
 from sqlalchemy import select
 
+from ..modalities import MODALITIES
 from ..viewer.server import STATIC_DIR as VIEWER_DIR
 from .api import COOKIE
 from .db import Job, Model, loads, read_session, write_session
@@ -71,7 +72,7 @@ def _catalog(s, user) -> str:
     jobs = s.scalars(select(Job).where(Job.owner_id == user.id).order_by(Job.created_at.desc()).limit(50)).all()
     cards = "".join(
         f'<a class="card" href="/models/{m.id}"><div class="thumb" aria-hidden="true">{e(m.name[:1].upper())}</div>'
-        f'<b>{e(m.name)}</b><br><small>{e(", ".join(k for k in ("deformation", "contact_texture", "sound") if (loads(m.summary) or {}).get(k)) or "geometry")}'
+        f'<b>{e(m.name)}</b><br><small>{e(", ".join(k for k in MODALITIES if (loads(m.summary) or {}).get(k)) or "geometry")}'
         f' · {m.size // 1024} KiB</small></a>' for m in models) or "<p>No models yet.</p>"
     rows = "".join(f'<tr><td><a href="/jobs/{j.id}">{j.id[:8]}</a></td><td>{e(j.kind)}</td><td>{e(j.state)}</td>'
                    f'<td>{e(j.stage)}</td><td>{time.strftime("%Y-%m-%d %H:%M", time.gmtime(j.created_at))} UTC</td></tr>'

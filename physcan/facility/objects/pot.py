@@ -8,6 +8,7 @@ Gap: the paper's "unsampled ornament" knob is not modelled.
 """
 from __future__ import annotations
 
+import dataclasses
 from functools import lru_cache
 
 import numpy as np
@@ -49,6 +50,13 @@ def pot_region(points: np.ndarray) -> np.ndarray:
 POT_MAPS = SurfaceMaps.by_region(pot_region, REGION_NAMES, _MU, _ROUGH, _ALBEDO, roughness_step=1e-4)
 
 
+#: What a scan of the pot measures by default (paper §6–7; ``--only`` overrides): the clay pot
+#: rings but is too stiff for the probe to deform measurably (nm under a few N). Its geometry
+#: is reconstructed from range scans and colour images (§4; at 2.5 mm range noise, level 3:
+#: RMS 0.36 mm, Hausdorff 3.6 mm, free-space carving opening the cavity; benchmarks/geometry).
+SCAN_DEFAULTS = {"scan_modalities": ("contact_texture", "sound"), "scan_geometry": "reconstructed"}
+
+
 def make_pot(resolution: float = 0.004) -> VirtualObject:
     """The clay pot, ~15 cm high, surface edges of ~``resolution`` m (0.002–0.01).
 
@@ -71,4 +79,5 @@ def build_pot(resolution: float):
     """(VirtualObject, TetQuality) of the pot; cached."""
     r, z = pot_profile(resolution)
     v, f = revolve_profile(r, z, resolution)
-    return assemble_object("pot", v, f, get_material("clay"), POT_MAPS)
+    obj, quality = assemble_object("pot", v, f, get_material("clay"), POT_MAPS)
+    return dataclasses.replace(obj, **SCAN_DEFAULTS), quality

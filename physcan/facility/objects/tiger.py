@@ -10,6 +10,7 @@ Surface: orange fur with black stripes and a white belly; fabric μ ≈ 0.55–0
 """
 from __future__ import annotations
 
+import dataclasses
 from functools import lru_cache
 
 import numpy as np
@@ -72,6 +73,13 @@ _ALBEDO = np.array([[0.85, 0.40, 0.06], [0.03, 0.03, 0.03], [0.92, 0.90, 0.85]])
 TIGER_MAPS = SurfaceMaps.by_region(tiger_region, REGION_NAMES, _MU, _ROUGH, _ALBEDO, roughness_step=1e-4)
 
 
+#: What a scan of the tiger measures by default (paper §5–6; ``--only`` overrides): the soft toy
+#: deforms but sounds dull (its modes sit at 20–100 Hz with Q ≈ 2, under the room noise). Its
+#: geometry is reconstructed from range scans and colour images (§4; at 2.5 mm range noise,
+#: level 3: RMS 0.56 mm, Hausdorff 4.5 mm, benchmarks/geometry).
+SCAN_DEFAULTS = {"scan_modalities": ("deformation", "contact_texture"), "scan_geometry": "reconstructed"}
+
+
 def make_tiger(resolution: int = 3000) -> VirtualObject:
     """The toy tiger with about ``resolution`` surface vertices (500–20000).
 
@@ -99,4 +107,5 @@ def build_tiger(resolution: int):
     v, f = drop_unused_vertices(v, f)
     v[:, 2] = np.maximum(v[:, 2], 0.0)
     f = flip_to_delaunay(v, f)
-    return assemble_object("tiger", v, f, get_material("soft-toy"), TIGER_MAPS, stiffness_scale)
+    obj, quality = assemble_object("tiger", v, f, get_material("soft-toy"), TIGER_MAPS, stiffness_scale)
+    return dataclasses.replace(obj, **SCAN_DEFAULTS), quality

@@ -136,7 +136,8 @@ def load_user_object(path, material="plastic", *, units: str | None = None, size
     if "deformation" not in preparation["modalities"]:
         progress(1.0, f"deformation left out by default: {mat.name} (E = {mat.young:.3g} Pa) moves "
                       "less than the probe's 50 µm noise under 20 N (--only to force it)")
-    return dataclasses.replace(obj, preparation=preparation)
+    return dataclasses.replace(obj, preparation=preparation,
+                               scan_modalities=tuple(preparation["modalities"]))
 
 
 def hold_orphan_nodes(obj: VirtualObject) -> tuple[VirtualObject, int]:

@@ -63,6 +63,11 @@ class VirtualObject:
     preparation : dict or None, what was done to a user's mesh to make it this truth (scale,
         repair counts and Hausdorff distances, truth and FEM sizes; ``user_mesh``); recorded
         in a scan's manifest and the model's provenance
+    scan_modalities : tuple or None, what a scan of this object measures when the caller does
+        not choose (``physcan.scan.default_modalities``); None: every modality
+    scan_geometry : where a scan's geometric model comes from when the caller does not choose:
+        "simplified-truth" (a simplified copy of the true surface) or "reconstructed" (from
+        range scans and colour images, paper §4)
     """
 
     name: str
@@ -80,3 +85,5 @@ class VirtualObject:
     material: str
     recipe: dict | None = None
     preparation: dict | None = None
+    scan_modalities: tuple | None = None
+    scan_geometry: str = "simplified-truth"
