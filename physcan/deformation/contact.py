@@ -14,6 +14,13 @@ The contract of ``physcan.realtime``: ``init_contact`` → ``ContactState``; ``c
 allocates no arrays and never raises; ``clear_contact`` lifts the probe off. The
 force (N) is the reaction on the probe, −Σ A_i λ_i n_i. Pin BLAS to one thread around step
 loops (FIELD-NOTES: two threads made the product 10× slower): ``run_haptic`` does.
+A vertex the model has no response at (``measured == 0``: neither probed nor inferred, a
+zero column) would let the probe through the surface (C_ii = 0). The contact there uses
+the column of its **stand-in**, the nearest free vertex with a response
+(``stand_in_of``; the fit names the same vertex in ``diagnostics["stand_in"]``), with the
+two vertices' rows swapped, so the stand-in's self block becomes the vertex's own;
+``ContactArrays.stand_in`` says which vertex each contact borrows from. The viewer's
+``ContactSolver.ts`` applies the same rule.
 Limits: linear elastostatics, valid for displacements under ~15 % of the diameter (§5).
 """
 from __future__ import annotations
@@ -40,7 +47,9 @@ class ContactArrays:
     m/Pa, U_:j n_j, the displacement per unit normal traction (F-order); radius m the probe
     sphere; max_contacts the largest |S|; centroid (3,) m and probe_test (2n, 5) the probe
     geometry as one matrix about it (``_probe_test_matrix``); backend "numpy" or "c" and the
-    loaded kernel. (``radius`` may be changed between runs: it is read per step.)"""
+    loaded kernel; stand_in (n,) int64 the free vertex whose column a contact at i uses (i
+    itself unless the model has no response there, ``stand_in_of``). (``radius`` may be
+    changed between runs: it is read per step.)"""
 
     positions: np.ndarray
     normals: np.ndarray
@@ -54,6 +63,7 @@ class ContactArrays:
     probe_test: np.ndarray
     backend: str = "numpy"
     kernel: object = None
+    stand_in: np.ndarray | None = None
 
 
 @dataclass(eq=False)
@@ -158,6 +168,11 @@ def init_contact(gf: GreensFunction, mesh: MultiresMesh, *, radius: float | None
         raise ValueError(f"max_contacts={max_contacts!r}; allowed: an int ≥ 1")
     Ub = U.reshape(3 * n, n, 3)
     W = np.asfortranarray(np.einsum("rjc,jc->rj", Ub, N))            # U_:j n_j
+    stand_in = stand_in_of(np.asarray(gf.measured), X)
+    for j in np.flatnonzero(stand_in != np.arange(n)):               # no response at j: borrow
+        s = stand_in[j]
+        W[:, j] = Ub[:, s, :] @ N[j]
+        W[3 * j:3 * j + 3, j], W[3 * s:3 * s + 3, j] = W[3 * s:3 * s + 3, j].copy(), W[3 * j:3 * j + 3, j].copy()
     Cn = np.asfortranarray(np.einsum("icj,ic->ij", W.reshape(n, 3, n), N))
     smax = int(min(max_contacts, n))
     X0 = X.mean(axis=0)
@@ -170,7 +185,7 @@ def init_contact(gf: GreensFunction, mesh: MultiresMesh, *, radius: float | None
                           compliance=Cn, compliance_rows=np.asfortranarray(Cn.T), response=W,
                           radius=float(radius), max_contacts=smax, centroid=X0,
                           probe_test=_probe_test_matrix(X - X0, N),
-                          backend="c" if kern is not None else "numpy", kernel=kern)
+                          backend="c" if kern is not None else "numpy", kernel=kern, stand_in=stand_in)
     live = ContactLive(active=np.zeros(smax, dtype=np.int64), in_active=np.zeros(n, dtype=bool),
                        inverse=z(smax, smax), traction=z(smax), force=z(3), displacement=z(3 * n),
                        active_compliance=np.zeros((n, smax), order="F"),
@@ -186,6 +201,20 @@ def init_contact(gf: GreensFunction, mesh: MultiresMesh, *, radius: float | None
         scratch.kernel_view_addr = ctypes.addressof(scratch.kernel_view)
         scratch.probe_xyz_addr = scratch.probe_xyz.ctypes.data
     return st
+
+
+def stand_in_of(measured: np.ndarray, positions: np.ndarray) -> np.ndarray:
+    """(n,) int64: for each free vertex, itself where ``measured`` (n,) > 0, else the nearest
+    (Euclidean, ``positions`` (n, 3) m; the lowest index on a tie) vertex with measured > 0;
+    itself when no vertex has a response. The rule ``ContactSolver.ts`` repeats."""
+    measured = np.asarray(measured)
+    out = np.arange(len(measured), dtype=np.int64)
+    have, miss = np.flatnonzero(measured > 0), np.flatnonzero(measured == 0)
+    if len(have) and len(miss):
+        X = np.asarray(positions, dtype=np.float64)
+        d = ((X[miss, None, :] - X[None, have, :]) ** 2).sum(-1)
+        out[miss] = have[np.argmin(d, axis=1)]
+    return out
 
 
 def clear_contact(st: ContactState) -> None:

@@ -12,12 +12,12 @@ responses (``unprobed.py``) and of odd vertices by multiresolution inference
 from __future__ import annotations
 
 import numpy as np
-from scipy.spatial import cKDTree
 
 from ..bundle.findings import raise_first_error, warnings_of
 from ..bundle.keys import manifest_key
 from ..geometry.model import MultiresMesh
 from .column import distance_rings, fit_column
+from .contact import stand_in_of
 from .laplace import laplace_fill
 from .measurements import read_probes
 from .model import GreensFunction
@@ -61,12 +61,12 @@ def stand_in_vertices(x: np.ndarray, free: np.ndarray, responds: np.ndarray,
                       targets: np.ndarray) -> list:
     """[[level vertex id, nearest level vertex id with a response], …] for the free positions
     ``targets`` (n,) bool, from those that ``responds`` (n,) bool; x (V, 3) m level vertices.
-    Empty when nothing responds. What a contact solver uses instead of a zero column."""
-    src, dst = free[np.flatnonzero(responds)], free[np.flatnonzero(targets)]
-    if not len(src) or not len(dst):
+    Empty when nothing responds. The vertex whose column the contact solver uses instead of
+    a zero one (``contact.stand_in_of``, the same rule)."""
+    if not responds.any():
         return []
-    near = cKDTree(x[src]).query(x[dst])[1]
-    return [[int(k), int(src[i])] for k, i in zip(dst, near)]
+    src = stand_in_of(responds.astype(np.uint8), x[free])
+    return [[int(free[k]), int(free[src[k]])] for k in np.flatnonzero(targets)]
 
 
 def fill_by_reciprocity(U: np.ndarray, have: np.ndarray, areas: np.ndarray) -> int:
@@ -185,8 +185,8 @@ def fit_deformation(bundle, mesh: MultiresMesh, *, progress=None, symmetrize: bo
     if missing.any():
         diag["warnings"].append(
             f"{int(missing.sum())} free vertices have no response (neither probed nor inferred, "
-            f"infer={infer!r}): their columns are zero and measured = 0, so a contact there would "
-            "push back 0 N; diagnostics['stand_in'] names the nearest vertex with a response for "
+            f"infer={infer!r}): their columns are zero and measured = 0; a contact there uses the "
+            "column of the nearest vertex with a response, which diagnostics['stand_in'] names for "
             "each (use infer='shifted' to infer them)")
     U[:, np.repeat(missing, 3)] = 0.0
     if fill:

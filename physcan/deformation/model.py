@@ -23,7 +23,8 @@ class GreensFunction:
     measured : (n,) uint8: 2 = column measured by probing (unobserved rows filled), 1 =
         inferred from measured neighbours (shifted responses or multiresolution), 0 = no
         response: neither probed nor inferred, its column is zero — the fit warns and names
-        the nearest vertex with a response in ``diagnostics["stand_in"]``
+        the nearest vertex with a response in ``diagnostics["stand_in"]``, whose column a
+        contact there uses (``contact.stand_in_of``)
     diagnostics : dict, JSON-serialisable fit figures
     """
 

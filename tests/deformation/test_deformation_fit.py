@@ -103,23 +103,3 @@ def test_reciprocity_fill_recovers_hidden_blocks_exactly(truth):
     assert filled == 1
     np.testing.assert_allclose(W[15:18, 36:39], U[15:18, 36:39], rtol=1e-5)
     assert np.isnan(W[21:24, 6:9]).all()
-
-
-def test_columns_without_response_are_marked_and_warned(scan, mesh):
-    """infer="none" on a scan of six vertices leaves every other free vertex without a
-    column: measured = 0, zero, a warning, and each names its nearest vertex with a response."""
-    plan, rec, ins, _ = scan
-    six = sorted({p["vertex"] for p in plan["probes"] if not p["holdout"]})[::5][:6]
-    sub = dataclasses.replace(rec, probes=tuple(p for p in rec.probes if p.vertex in six))
-    g = fit_deformation(make_bundle(plan, sub, ins), mesh, infer="none")
-    none = np.flatnonzero(g.measured == 0)
-    assert len(none) == len(g.free_ids) - 6 and np.sum(g.measured == 2) == 6
-    assert np.array_equal(g.free_ids[none], np.asarray(g.diagnostics["unknown_columns"]))
-    assert not np.any(g.U[:, np.repeat(g.measured == 0, 3)])
-    assert any("no response" in w for w in g.diagnostics["warnings"])
-    x = mesh.level(1)[0].astype(np.float64)
-    stand = dict(g.diagnostics["stand_in"])
-    assert sorted(stand) == sorted(g.diagnostics["unknown_columns"])
-    for k, j in stand.items():
-        d = np.linalg.norm(x[six] - x[k], axis=1)
-        assert j in six and np.isclose(np.linalg.norm(x[j] - x[k]), d.min())

@@ -13,7 +13,10 @@ import type { DeformationData, MeshData } from '../model/BehaviorData';
  * S, so memory is O(n·smax), not O(n²). Float64 throughout. The real-time contract
  * (physcan/realtime.py): `block` (forces along probe centres, overwritten) and its one-step
  * form `step` never allocate or throw; `clear` lifts the probe off. Valid for displacements
- * under ~15 % of the object's diameter.
+ * under ~15 % of the object's diameter. A vertex without a response (`measured` 0: a zero
+ * column) is contacted through the column of its stand-in, the nearest vertex with a response
+ * (`standIn`), the two vertices' rows swapped — contact.py's `stand_in_of`, so a probe never
+ * passes through the surface there.
  */
 export class ContactSolver {
   readonly n: number;
@@ -32,6 +35,8 @@ export class ContactSolver {
   readonly lam: Float64Array;
   s = 0;
   saturated = false;
+  /** (n,) the free vertex whose column a contact at i uses: i, or its stand-in where measured[i] = 0. */
+  readonly standIn: Int32Array;
   private readonly U: Float32Array;
   private readonly Cdiag: Float64Array;
   private readonly Cinv: Float64Array;
@@ -89,18 +94,45 @@ export class ContactSolver {
     this.r2 = new Float64Array(n); this.b = new Float64Array(n); this.disc = new Float64Array(n);
     this.tlo = new Float64Array(n); this.thi = new Float64Array(n); this.z = new Float64Array(n); this.pen = new Float64Array(n);
     this.inS = new Uint8Array(n);
-    // C_ii = Σ_c N_ic W[3i+c, i], W[r, i] = Σ_d U[r, 3i+d] N_id (contact.py's einsums)
+    this.standIn = ContactSolver.standInOf(def.measured, this.X);
+    // C_ii = Σ_c N_ic W[3i+c, i], W[r, i] = Σ_d U[r, 3i+d] N_id (contact.py's einsums); with a
+    // stand-in k: W[3i+c, i] = Σ_d U[3k+c, 3k+d] N_id (rows of i and k swapped)
     this.Cdiag = new Float64Array(n);
     const N3 = 3 * n;
     for (let i = 0; i < n; i++) {
       let c2 = 0;
+      const k = this.standIn[i];
       for (let c = 0; c < 3; c++) {
-        const row = (3 * i + c) * N3 + 3 * i;
+        const row = (3 * k + c) * N3 + 3 * k;
         const wv = this.U[row] * this.N[3 * i] + this.U[row + 1] * this.N[3 * i + 1] + this.U[row + 2] * this.N[3 * i + 2];
         c2 += wv * this.N[3 * i + c];
       }
       this.Cdiag[i] = c2;
     }
+  }
+
+  /**
+   * (n,) for each free vertex: itself where measured > 0, else the nearest (Euclidean; lowest
+   * index on a tie) vertex with measured > 0; itself when none has a response (contact.py's
+   * `stand_in_of`).
+   */
+  static standInOf(measured: Uint8Array, X: Float64Array): Int32Array {
+    const n = measured.length, out = new Int32Array(n);
+    let any = false;
+    for (let i = 0; i < n; i++) { out[i] = i; if (measured[i] > 0) any = true; }
+    if (!any) return out;
+    for (let i = 0; i < n; i++) {
+      if (measured[i] > 0) continue;
+      let best = -1, bd = Infinity;
+      for (let j = 0; j < n; j++) {
+        if (measured[j] === 0) continue;
+        const dx = X[3 * i] - X[3 * j], dy = X[3 * i + 1] - X[3 * j + 1], dz = X[3 * i + 2] - X[3 * j + 2];
+        const d = dx * dx + dy * dy + dz * dz;
+        if (d < bd) { bd = d; best = j; }
+      }
+      out[i] = best;
+    }
+    return out;
   }
 
   /** Area-weighted unit normals (float64) of a level, as MultiresMesh.vertex_normals. */
@@ -130,10 +162,15 @@ export class ContactSolver {
     const { Cinv, Gn, Gu, w, y, S } = this;
     // Gu[:, s] = W[:, i] = U[:, 3i:3i+3] n_i (needed first: it holds the new column b of C)
     const U = this.U, N = this.N, gu = s * N3, gn = s * n;
-    const n0 = N[3 * i], n1 = N[3 * i + 1], n2 = N[3 * i + 2];
+    const n0 = N[3 * i], n1 = N[3 * i + 1], n2 = N[3 * i + 2], k = this.standIn[i];
     for (let r = 0; r < N3; r++) {
-      const o = r * N3 + 3 * i;
+      const o = r * N3 + 3 * k;
       Gu[gu + r] = U[o] * n0 + U[o + 1] * n1 + U[o + 2] * n2;
+    }
+    if (k !== i) {                            // the stand-in's column: rows of i and k swapped
+      for (let c = 0; c < 3; c++) {
+        const t = Gu[gu + 3 * i + c]; Gu[gu + 3 * i + c] = Gu[gu + 3 * k + c]; Gu[gu + 3 * k + c] = t;
+      }
     }
     let sch = this.Cdiag[i];
     if (s) {
