@@ -23,10 +23,12 @@ SIGGRAPH 2018, from gpytoolbox) is sampled on a grid and its ½ level set extrac
 marching cubes (scikit-image), which is a closed surface by construction; its accuracy is
 the grid step (``grid`` cells along the longest side).
 
-What has no volume of its own is refused, saying so: a flat sheet, or an open sheet whose
-closing would be most of the surface (``MAX_HOLE_SHARE``) — as fan caps, and as the
-winding-number solid (the share of its surface away from the input, or beyond the input's
-area: an open sheet's solid is a thin lens of twice its area). Every change is
+An open sheet whose closing would be most of the surface (``MAX_HOLE_SHARE``) — as fan
+caps, and as the winding-number solid (the share of its surface away from the input, or
+beyond the input's area: an open sheet's solid is a thin lens of twice its area) — is a
+surface scanned from one side only: where it has depth (a bust, a relief) it is closed by
+walls and a flat back behind it (``repair_relief``; the report says the back is invented);
+what has no volume of its own — a flat sheet — is refused, saying so. Every change is
 counted in a ``RepairReport`` together with the sampled Hausdorff distance between the
 input and the repaired surface (``geometry.measure.surface_distance``).
 """
@@ -55,8 +57,11 @@ MAX_HOLE_SHARE = 0.4
 class RepairReport:
     """What ``repair_surface`` changed (counts of the input's elements) and how far it moved.
 
-    ``method`` is "none" (the input was a closed manifold), "patched" (steps 1–5) or
-    "winding-number" (rebuilt from inside/outside); ``hausdorff_m`` is the sampled
+    ``method`` is "none" (the input was a closed manifold), "patched" (steps 1–5),
+    "winding-number" (rebuilt from inside/outside) or "relief-back" (an open sheet scanned
+    from one side, closed by ``back_faces`` walls and a flat back ``back_offset_m`` behind
+    it: ``repair_relief``; ``open_share`` is how much of the closed surface was missing);
+    ``hausdorff_m`` is the sampled
     symmetric Hausdorff distance (m) between input and result and ``hausdorff_fraction``
     the same over the input's bounding-box diagonal; its two directed parts tell surface
     that was added (``repaired_to_input_m``: hole caps, the winding-number grid) from input
@@ -76,6 +81,9 @@ class RepairReport:
     holes_filled: int = 0
     hole_faces: int = 0
     flipped_faces: int = 0
+    back_faces: int = 0
+    back_offset_m: float = 0.0
+    open_share: float = 0.0
     method: str = "none"
     hausdorff_m: float = 0.0
     hausdorff_fraction: float = 0.0
@@ -99,6 +107,10 @@ class RepairReport:
         out = [f"{getattr(self, k):,} {text}" for k, text in names if getattr(self, k)]
         if self.method == "winding-number":
             out.append("solid rebuilt from the generalised winding number")
+        if self.method == "relief-back":
+            out.append(f"open on one side ({100 * self.open_share:.0f} % of the surface missing): "
+                       f"closed by a flat back {self.back_offset_m * 1e3:.3g} mm behind its deepest "
+                       "point — the back is invented, not measured")
         return out
 
     def summary(self) -> str:
@@ -178,10 +190,14 @@ def repair_surface(vertices, faces, *, grid: int = 64, name: str = "mesh", sampl
         # the input too (then it is an open sheet)
         wv, wf, dropped = solid_from_winding_number(cv, cf, grid=grid)
         wshare = _uncovered_share(wv, wf, cv, cf, grid) if len(wf) else 1.0
-        if wshare > MAX_HOLE_SHARE:
-            _refuse_open_sheet(open_share if open_share > MAX_HOLE_SHARE else wshare, name)
-        pv, pf = wv, wf
-        steps, method = {"dropped_parts": dropped}, "winding-number"
+        if wshare <= MAX_HOLE_SHARE:
+            pv, pf = wv, wf
+            steps, method = {"dropped_parts": dropped}, "winding-number"
+        else:
+            # one open sheet: a relief scanned from one side gets a flat back; a flat one is refused
+            pv, pf, steps = _closed_relief(pv, pf, steps, grid,
+                                           open_share if open_share > MAX_HOLE_SHARE else wshare, name)
+            method = "relief-back"
     steps["decimated_faces"] = decimated
     if decimated:
         steps["merged_vertices"] = len(v) - len(mv)
@@ -193,6 +209,29 @@ def repair_surface(vertices, faces, *, grid: int = 64, name: str = "mesh", sampl
     return pv, pf, RepairReport(**counts, **steps, method=method, hausdorff_m=d,
                                 hausdorff_fraction=d / diag if diag > 0 else 0.0,
                                 repaired_to_input_m=added, input_to_repaired_m=left_out)
+
+
+def _closed_relief(pv, pf, steps, grid, share, name):
+    """The patched surface's sheet (its faces before the hole caps) closed by a flat back
+    (``repair_relief``), rebuilt by winding number where the shell may cross itself; the
+    steps with the hole counts and the back's size. Refuses a flat sheet (no depth)."""
+    from physcan.geometry.repair_relief import close_relief, relief_depth
+    sv, sf = drop_unused_vertices(pv, pf[:len(pf) - steps.get("hole_faces", 0)])
+    closed = close_relief(sv, sf)
+    if closed is None:
+        depth, width, _ = relief_depth(sv, sf)
+        raise ValueError(f"{name}: a flat open sheet, not a solid: it encloses no volume (its "
+                         f"holes are {100 * share:.0f} % of the closed surface, and it is "
+                         f"{depth * 1e3:.3g} mm deep across {width * 1e3:.3g} mm, too flat to be a "
+                         "relief closed by a flat back). Scan or model the object all round, or "
+                         "give the sheet a thickness")
+    rv, rf, info = closed
+    if not info["exact"]:       # the shell may cross itself: its inside by winding number
+        rv, rf, _ = solid_from_winding_number(rv, rf, grid=grid)
+    steps = {**steps, "holes_filled": 1 + info["other_holes"], "hole_faces": 0,
+             "back_faces": info["back_faces"], "back_offset_m": info["back_offset_m"],
+             "open_share": float(share)}
+    return rv, rf, steps
 
 
 def _patch(v: np.ndarray, f: np.ndarray):
@@ -430,16 +469,18 @@ def _cap_share(v, f, hole_faces) -> float:
 
 
 def _uncovered_share(v, f, ref_v, ref_f, grid, samples: int = 4000) -> float:
-    """The winding-number solid's analogue of a hole cap's share: the larger of the share of
-    the area of (v, f) lying more than two grid cells from the input (ref_v, ref_f), and
+    """The winding-number solid's analogue of a hole cap's share: the largest of the share of
+    the area of (v, f) lying more than two grid cells from the input (ref_v, ref_f), the
+    share of the input's lying as far from (v, f), and
     the area it has beyond the input's (a thin open sheet becomes a lens of twice its area
     whose far side lies close to it; open pieces that bound a solid together have about
     the solid's area)."""
     used = np.unique(ref_f)
     h = float(np.ptp(ref_v[used], axis=0).max()) / int(grid)
-    d = surface_distance(v, f, ref_v, ref_f, samples=samples, per_point=True)["distances"][0]
+    d = surface_distance(v, f, ref_v, ref_f, samples=samples, per_point=True)["distances"]
     beyond = 1.0 - _areas(ref_v, ref_f).sum() / max(_areas(v, f).sum(), 1e-300)
-    return float(max(np.mean(d > 2.0 * h), beyond))
+    # and the input left out: a nearly flat sheet's winding number is ½ only in blobs
+    return float(max(np.mean(d[0] > 2.0 * h), np.mean(d[1] > 2.0 * h), beyond))
 
 
 def _refuse_open_sheet(share, name):

@@ -149,13 +149,42 @@ def test_a_big_input_is_decimated_before_repair():
     assert r.hausdorff_fraction < HAUSDORFF_GOAL
 
 
-def test_a_curved_open_sheet_is_refused_but_a_bowl_scan_is_closed(sphere):
+def test_a_curved_open_sheet_gets_a_flat_back_and_a_bowl_scan_is_closed(sphere):
     v, f = sphere
     c = trimesh.Trimesh(v, f).triangles_center[:, 2]
-    with pytest.raises(ValueError, match="cap.ply: an open sheet.*holes are"):
-        repair_surface(v, f[c > 0.6 * R], name="cap.ply")           # a small cap
+    rv, rf, r = repair_surface(v, f[c > 0.6 * R], name="cap.ply")   # a small cap: 55 % missing
+    assert r.method == "relief-back" and is_closed_manifold(rv, rf) and r.open_share > 0.4
+    assert r.input_to_repaired_m < 1e-9                             # the front is the input
+    assert "the back is invented" in r.summary()
     rv, rf, r = repair_surface(v, f[c > -0.3 * R])                   # the underside missing
-    assert is_closed_manifold(rv, rf) and r.holes_filled == 1
+    assert is_closed_manifold(rv, rf) and r.holes_filled == 1 and r.method == "patched"
+
+
+def _relief_sheet(n=41, side=0.1, amplitude=0.03):
+    """The top of a relief plaque, z = A cos(πx/L) cos(πy/L) on [−L/2, L/2]², as a grid sheet."""
+    x = np.linspace(-side / 2, side / 2, n)
+    xx, yy = np.meshgrid(x, x, indexing="ij")
+    zz = amplitude * np.cos(np.pi * xx / side) * np.cos(np.pi * yy / side)
+    v = np.stack([xx, yy, zz], -1).reshape(-1, 3)
+    i = np.arange(n * n).reshape(n, n)
+    a, b, c, d = i[:-1, :-1].ravel(), i[1:, :-1].ravel(), i[1:, 1:].ravel(), i[:-1, 1:].ravel()
+    return v, np.vstack([np.stack([a, b, c], 1), np.stack([a, c, d], 1)])
+
+
+def test_a_relief_scanned_from_the_front_is_extruded_to_a_flat_back():
+    # truth: the solid under the relief down to a plane a tenth of its depth below its
+    # lowest point (the rim, z = 0): V = A L² (2/π)² + 0.1 A L²
+    from physcan.geometry.repair_relief import BACK_MARGIN
+    side, amp = 0.1, 0.03
+    v, f = _relief_sheet(side=side, amplitude=amp)
+    rv, rf, r = repair_surface(v, f[:, ::-1], name="relief.ply")     # either orientation
+    assert r.method == "relief-back" and is_closed_manifold(rv, rf)
+    truth = amp * side ** 2 * (2 / np.pi) ** 2 + BACK_MARGIN * amp * side ** 2
+    assert enclosed_volume(rv, rf) == pytest.approx(truth, rel=0.01)
+    assert r.back_offset_m == pytest.approx(BACK_MARGIN * amp)
+    assert rv[:, 2].max() == pytest.approx(amp) and rv[:, 2].min() == pytest.approx(-BACK_MARGIN * amp)
+    with pytest.raises(ValueError, match="flat.ply: a flat open sheet.*encloses no volume"):
+        repair_surface(*_relief_sheet(side=side, amplitude=0.02 * side), name="flat.ply")
 
 
 def test_open_pieces_that_bound_a_solid_together_are_rebuilt_whole(sphere):
