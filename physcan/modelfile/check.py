@@ -200,3 +200,6 @@ def check_model(file: str, model) -> None:
         part = getattr(model, behavior)
         if part is not None:
             fn(file, part, model.mesh)
+    if getattr(model, "display", None) is not None:
+        from .display import check_display
+        check_display(file, model.display, model.mesh)

@@ -162,4 +162,7 @@ def _part(behavior: str, obj: dict, rd: BinReader):
 def decode_model(ext: dict, rd: BinReader) -> BehaviorModel:
     """Build the BehaviorModel from a schema-valid extension object."""
     parts = {b: _part(b, ext[b], rd) for b in ARRAY_FIELDS if b in ext}
+    if "display" in ext:
+        from .display import decode_display
+        parts["display"] = decode_display(ext["display"], rd)
     return BehaviorModel(name=ext["name"], mesh=_mesh(ext, rd), provenance=ext["provenance"], **parts)

@@ -190,6 +190,10 @@ def encode_model(model, file: str, generator: str, u_encoding: str = "float32") 
         if part is not None:
             near = _near_geometry(model) if behavior == "deformation" and u_encoding == "int8-near-refined" else None
             ext[behavior] = _behavior(part, behavior, chunk, file, u_encoding, near)
+    if getattr(model, "display", None) is not None:   # 1.4: the display mesh is the drawn primitive
+        from .display import DISPLAY_EXTENSION_VERSION, encode_display
+        scene, ext["display"] = encode_display(model, chunk, scene)
+        ext["version"] = DISPLAY_EXTENSION_VERSION
     ext["provenance"] = to_json(model.provenance, file, "provenance")
     gltf = {
         "asset": {"version": "2.0", "generator": generator},

@@ -14,7 +14,7 @@ EXTENSION = "PHYSCAN_behavior"
 #: Versions this reader understands (readers reject any other; see docs/format.md).
 VERSION = "1.3"
 #: 1.0 files have no sound phases (the paper's real gains); they read as phases = None
-SUPPORTED_VERSIONS = ("1.0", "1.1", "1.2", "1.3")
+SUPPORTED_VERSIONS = ("1.0", "1.1", "1.2", "1.3", "1.4")   # 1.4: the optional display surface (display.py)
 
 F32, U32, U8 = np.dtype(np.float32), np.dtype(np.uint32), np.dtype(np.uint8)
 
