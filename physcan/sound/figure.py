@@ -7,6 +7,7 @@ from pathlib import Path
 import numpy as np
 
 from ..bundle.calibration import calibrate_audio
+from ..bundle.keys import pinger_trigger_sample
 from .peaks import average_power_spectrum
 from .synth import render_impact
 
@@ -82,7 +83,7 @@ def budget_curve(model, bundle, counts=BUDGET_COUNTS) -> dict:
     m = getattr(model, "sound", model)
     ids, Y, _ = ping_matrix(bundle)
     fs = float(bundle.sound.sample_rate)
-    trig = int(bundle.manifest.get("instruments", {}).get("pinger", {}).get("trigger_sample", 0))
+    trig = pinger_trigger_sample(bundle.manifest, fs)
     row = int(np.flatnonzero(np.isin(ids, m.vertex_ids))[0]) if np.isin(ids, m.vertex_ids).any() else 0
     y = Y[row, trig:]
     t = np.arange(len(y)) / fs

@@ -22,6 +22,7 @@ from scipy.signal import welch
 
 from ..bundle.calibration import calibrate_audio
 from ..bundle.findings import raise_first_error, warnings_of
+from ..bundle.keys import manifest_key, pinger_trigger_sample
 from ..errors import BundleError
 from .budget import DEFAULT_MAX_MODES, select_for_resynthesis, select_modes
 from .gains import amplitudes_to_gains, amplitudes_to_residues, fit_amplitudes, modal_snr
@@ -206,13 +207,13 @@ def ping_matrix(bundle, *, skip_holdout: bool = True, with_strikes: bool = False
     if snd is None:
         raise BundleError("bundle.json", "sound", None, "a bundle with ping recordings")
     man = bundle.manifest
-    mic = man.get("instruments", {}).get("microphone")
-    if mic is None:
+    mic_rate = manifest_key(man, "instruments.microphone.sample_rate_hz", snd.sample_rate)
+    if manifest_key(man, "instruments.microphone") is None:
         raise BundleError("bundle.json", "instruments.microphone", None, "microphone calibration")
-    if abs(float(mic.get("sample_rate_hz", snd.sample_rate)) - float(snd.sample_rate)) > 1e-6:
-        raise BundleError("bundle.json", "instruments.microphone.sample_rate_hz", mic.get("sample_rate_hz"),
+    if abs(float(mic_rate) - float(snd.sample_rate)) > 1e-6:
+        raise BundleError("bundle.json", "instruments.microphone.sample_rate_hz", mic_rate,
                           f"the recordings' rate {snd.sample_rate} Hz")
-    hold = set(man.get("plan", {}).get("sound", {}).get("holdout", [])) if skip_holdout else set()
+    hold = set(manifest_key(man, "plan.sound.holdout")) if skip_holdout else set()
     groups: dict = {}
     for p in snd.pings:
         a = np.asarray(p.audio, dtype=np.float64)
@@ -273,18 +274,19 @@ def fit_sound(bundle, mesh, *, method: str = "pencil", progress=None, snr_min_db
     if mesh is not None and ids.max() >= len(mesh.vertices):
         raise ValueError(f"ping at vertex {ids.max()} but the mesh has {len(mesh.vertices)} vertices")
     fs = float(bundle.sound.sample_rate)
-    pinger = bundle.manifest.get("instruments", {}).get("pinger", {})
-    trig = int(pinger.get("trigger_sample", round(float(pinger.get("trigger_s", 0.0)) * fs)))
+    man = bundle.manifest
+    trig = pinger_trigger_sample(man, fs)
     bg = calibrate_audio(bundle.sound.background, bundle.manifest) if bundle.sound.background is not None \
         and len(bundle.sound.background) else None
-    J = float(pinger.get("impulse_n_s", bundle.sound.pings[0].impulse))
+    J = float(manifest_key(man, "instruments.pinger.impulse_n_s", bundle.sound.pings[0].impulse))
     taps, tap_rows = tap_recordings(bundle, ids)
     res = fit_recordings(Y, fs, trigger_index=trig, background=bg, repeats=int(np.min(reps)),
-                         pulse_width_s=pinger.get("pulse_width_s"), impulse_n_s=J,
-                         width_jitter=float(pinger.get("width_jitter", 0.1)), method=method,
+                         pulse_width_s=manifest_key(man, "instruments.pinger.pulse_width_s"), impulse_n_s=J,
+                         width_jitter=float(manifest_key(man, "instruments.pinger.width_jitter")), method=method,
                          f_range=f_range, snr_min_db=snr_min_db, strikes=strikes, strike_groups=rows,
                          first_sample=clip_end(p.audio for p in bundle.sound.pings), max_modes=max_modes,
-                         taps=taps, tap_rows=tap_rows, free_strength=not pinger.get("impulse_known", True),
+                         taps=taps, tap_rows=tap_rows,
+                         free_strength=not manifest_key(man, "instruments.pinger.impulse_known"),
                          progress=progress)
     res["diagnostics"]["warnings"] = [f.message() for f in warnings_of(findings)]
     if len(res["frequencies"]) == 0:

@@ -18,6 +18,7 @@ import numpy as np
 
 from physcan.bundle import layout
 from physcan.bundle.findings import Finding
+from physcan.bundle.keys import manifest_key, pinger_trigger_sample
 
 #: |x| at or above this (full-scale units) counts as "at the rail"
 CLIP_LEVEL = 1.0 - 2.0 ** -15
@@ -72,18 +73,17 @@ def check_sound(bundle) -> list[Finding]:
         return []
     out: list[Finding] = []
     man = bundle.manifest
-    mic = man.get("instruments", {}).get("microphone")
-    if mic is None:
+    mic_rate = manifest_key(man, "instruments.microphone.sample_rate_hz", snd.sample_rate)
+    if manifest_key(man, "instruments.microphone") is None:
         out.append(Finding("error", layout.MANIFEST, "instruments.microphone", None,
                            "microphone calibration (gain_pa_per_full_scale)", code="sound.no_microphone"))
-    elif abs(float(mic.get("sample_rate_hz", snd.sample_rate)) - float(snd.sample_rate)) > 1e-6:
+    elif abs(float(mic_rate) - float(snd.sample_rate)) > 1e-6:
         out.append(Finding("error", layout.MANIFEST, "instruments.microphone.sample_rate_hz",
-                           mic.get("sample_rate_hz"), f"the recordings' rate {snd.sample_rate} Hz",
+                           mic_rate, f"the recordings' rate {snd.sample_rate} Hz",
                            code="sound.rate_mismatch"))
-    pinger = man.get("instruments", {}).get("pinger", {})
     fs = float(snd.sample_rate)
-    trig = int(pinger.get("trigger_sample", round(float(pinger.get("trigger_s", 0.0)) * fs)))
-    hold = set(man.get("plan", {}).get("sound", {}).get("holdout", []))
+    trig = pinger_trigger_sample(man, fs)
+    hold = set(manifest_key(man, "plan.sound.holdout"))
     fitted = 0
     for p in snd.pings:
         a = np.asarray(p.audio)

@@ -13,6 +13,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..bundle.calibration import calibrate_audio
+from ..bundle.keys import manifest_key, pinger_trigger_sample
 from .fit import _noise_psd_fn
 from .gains import amplitudes_to_gains, fit_amplitudes, modal_snr
 from .peaks import average_power_spectrum
@@ -27,11 +28,11 @@ def validate_sound(model, bundle) -> dict:
     """Held-out prediction errors (JSON-serialisable dict); model: BehaviorModel or ModalModel."""
     m = _modal(model)
     man = bundle.manifest
-    hold = sorted(set(man.get("plan", {}).get("sound", {}).get("holdout", [])))
+    hold = sorted(set(manifest_key(man, "plan.sound.holdout")))
     fs = float(bundle.sound.sample_rate)
-    pinger = man["instruments"].get("pinger", {})
-    trig = int(pinger.get("trigger_sample", 0))
-    w, J = pinger.get("pulse_width_s"), float(pinger.get("impulse_n_s", 1.0))
+    trig = pinger_trigger_sample(man, fs)
+    w = manifest_key(man, "instruments.pinger.pulse_width_s")
+    J = float(manifest_key(man, "instruments.pinger.impulse_n_s", bundle.sound.pings[0].impulse))
     skip = trig + (int(np.ceil(w * 1.1 * fs)) + 1 if w else 0)
     if not hold or m is None or len(m.frequencies) == 0:
         return {"n_holdout": len(hold), "log_spectral_distance_db": None, "mode_level_error_db": None}
