@@ -14,6 +14,7 @@ from dataclasses import replace
 import numpy as np
 from PIL import Image
 
+from physcan.bundle.keys import manifest_key
 from physcan.bundle.read_scans import read_images, read_range_scans
 from physcan.bundle.scan_records import Camera, ColorImage, RangeScan, from_srgb8
 from physcan.geometry.model import MultiresMesh
@@ -86,11 +87,12 @@ def reconstruct_from_bundle(bundle, *, levels: int | None = None, base_vertices:
         raise BundleError("bundle.json", "$.geometry.range_scans", [],
                           "at least one range scan (point-cloud PLY with its pose)",
                           "this bundle carries only its mesh levels: use fit_geometry")
-    plan = (bundle.manifest.get("plan") or {}).get("geometry") or {}
     stored = bundle.geometry.level_faces
-    levels = int(plan.get("levels", len(stored) - 1)) if levels is None else int(levels)
+    if levels is None:
+        levels = manifest_key(bundle.manifest, "plan.geometry.levels", len(stored) - 1)
     if base_vertices is None:
-        base_vertices = int(plan.get("base_vertices", int(np.max(stored[0])) + 1))
+        base_vertices = manifest_key(bundle.manifest, "plan.geometry.base_vertices", int(np.max(stored[0])) + 1)
+    levels, base_vertices = int(levels), int(base_vertices)
     report(0.6, "raw mesh reconstructed")
     mesh = build_multires(*raw, base_vertices=base_vertices, levels=levels, source="reconstructed")
     report(0.8, "multiresolution levels built")

@@ -4,6 +4,7 @@ from __future__ import annotations
 import dataclasses
 from pathlib import Path
 
+from physcan.bundle.keys import manifest_key
 from physcan.facility.objects.block import make_block
 from physcan.facility.objects.foam_block import make_foam_block
 from physcan.facility.objects.pot import make_pot
@@ -42,9 +43,10 @@ def get_object(name_or_path, material=None, **params) -> VirtualObject:
 def truth_from_manifest(manifest: dict) -> VirtualObject | None:
     """The ground truth a virtual scan was made of (its manifest's ``object.truth_recipe``),
     for grading a model in reports and benchmarks; None for real rigs or when absent."""
-    recipe = manifest.get("object", {}).get("truth_recipe")
-    if manifest.get("created_by", {}).get("facility") != "virtual" or not isinstance(recipe, dict):
+    if manifest_key(manifest, "created_by.facility") != "virtual" \
+            or not isinstance(manifest_key(manifest, "object.truth_recipe"), dict):
         return None
-    if recipe.get("object") not in OBJECTS:
+    name = manifest_key(manifest, "object.truth_recipe.object")
+    if name not in OBJECTS:
         return None
-    return get_object(recipe["object"], **dict(recipe.get("params") or {}))
+    return get_object(name, **dict(manifest_key(manifest, "object.truth_recipe.params") or {}))
