@@ -60,10 +60,7 @@ def steel_scan():
     """A 4 mm steel block: its tip moves ~2e-5 m, its flow is the camera's 2e-4 m noise."""
     from physcan.facility.instruments.probe import acquire_probes
     from physcan.facility.objects.block import make_block, make_block_mesh
-    try:
-        from physcan.plan.probes import plan_probes
-    except ImportError:      # before the planners moved to physcan.plan
-        from physcan.facility.instruments.probe import plan_probes
+    from physcan.plan.probes import plan_probes
     size = (0.004, 0.004, 0.004)
     obj, mesh = make_block(size=size, divisions=(2, 2, 2), material="steel"), make_block_mesh((2, 2, 2), size)
     plan = plan_probes(mesh, seed=0, repeats=4, flow_density=8)
