@@ -26,6 +26,10 @@ import trimesh
 from physcan.geometry.fans import has_non_manifold_vertex
 from physcan.geometry.subdivide import unique_edges
 
+#: A result with more vertices than this times the target is refused (the retries ask for
+#: up to 1.6× the target).
+MAX_COUNT_RATIO = 1.7
+
 # Tried in order until one result is a valid closed manifold: (agg, target scale).
 _ATTEMPTS = tuple((agg, s) for s in (1.0, 1.15, 0.87, 1.33, 0.75, 1.6) for agg in (7.0, 5.0, 9.0, 3.0))
 
@@ -46,7 +50,8 @@ def simplify_surface(
         Its triangles, counter-clockwise seen from outside.
     target_vertices : int
         Wanted vertex count (≥ 8); the result is within a few percent of it unless a
-        retry needed another target, or the input has fewer vertices.
+        retry needed another target (never above ``MAX_COUNT_RATIO`` times it), or QSlim
+        stopped early to keep the topology, or the input has fewer vertices.
     keep_largest : bool
         Keep only the largest connected component (drops stray polygons of a raw scan).
 
@@ -99,7 +104,10 @@ def simplify_surface(
             unit_v, mesh.faces, target_count=max(target_faces, 8), agg=agg
         )
         sv, sf = _drop_unused(sv, sf)
-        ok = is_closed_manifold(sv, sf) and len(sv) - _edge_count(sf) + len(sf) == euler
+        # a collapse that stalls far above the target is no base mesh either (CGAL's armadillo
+        # at agg=3: 478 vertices for 150, which tripled every modality's cost)
+        ok = (len(sv) <= MAX_COUNT_RATIO * target_vertices and is_closed_manifold(sv, sf)
+              and len(sv) - _edge_count(sf) + len(sf) == euler)
         tried.append(f"agg={agg:g} target={target_faces} faces → {len(sv)} vertices, valid={ok}")
         if ok:
             return _oriented(sv * size + centre, sf)

@@ -46,18 +46,22 @@ def test_rejects_bad_arguments(icosphere):
         simplify_surface(v[:20], f)
 
 
-def test_where_fast_simplification_pinches_qslim_keeps_the_manifold_and_genus(torus, monkeypatch):
+@pytest.mark.parametrize("failure", ["pinched", "stalled"])
+def test_where_fast_simplification_fails_qslim_keeps_the_manifold_and_genus(torus, monkeypatch, failure):
     # fast-simplification checks no link condition: on a thin part (CGAL's `man` statue) every
-    # result was pinched. Make every one of its results pinched (a duplicated face) and the
-    # link-condition-keeping QSlim must still give the torus at its genus and near its shape.
+    # result was pinched; on CGAL's armadillo its only valid result stalled at 478 vertices
+    # for 150. Make every one of its results fail so and the link-condition-keeping QSlim
+    # must still give the torus at its genus, near the target count and near its shape.
     import fast_simplification
     from physcan.geometry.measure import surface_distance
     real = fast_simplification.simplify
 
-    def pinched(*args, **kwargs):
-        sv, sf = real(*args, **kwargs)
+    def broken(points, triangles, target_count, **kwargs):
+        if failure == "stalled":
+            return real(points, triangles, target_count=4 * target_count, **kwargs)
+        sv, sf = real(points, triangles, target_count=target_count, **kwargs)
         return sv, np.vstack([sf, sf[:1, ::-1]])
-    monkeypatch.setattr(fast_simplification, "simplify", pinched)
+    monkeypatch.setattr(fast_simplification, "simplify", broken)
     v, f = torus
     sv, sf = simplify_surface(v, f, target_vertices=150)
     assert is_closed_manifold(sv, sf)
