@@ -4,8 +4,12 @@
 by a killed server, starts ``workers`` worker processes (``python -m physcan.foundry.worker``,
 each a process of its own, so a crashed or killed worker never takes the server down) and a
 supervisor thread that restarts a worker that exited, then serves the API and the pages with
-uvicorn until interrupted; the workers are then stopped (SIGTERM, SIGKILL after a grace
-period: any job they held is re-run after its lease, ``queue``).
+uvicorn until interrupted. Every worker holds the read end of one *lifeline* pipe whose only
+write end is in ``serve``: when ``serve`` ends — stopped, or killed with SIGKILL, when no code of
+it runs — the kernel closes that end, each worker sees end of file, stops its job process,
+queues its job again and exits (``worker.Worker.watch_lifeline``), so no orphaned worker
+keeps claiming jobs beside a restarted ``serve``'s (a ``PR_SET_PDEATHSIG`` would do this on
+Linux only, and fires when the spawning *thread* ends, which the supervisor's respawns do).
 """
 from __future__ import annotations
 
@@ -36,16 +40,17 @@ class WorkerPool:
     def __init__(self, cfg: FoundryConfig, n: int, log=None):
         self.cfg, self.n, self.log = cfg, n, log
         self.procs: list[subprocess.Popen] = []
+        self._lifeline_r, self._lifeline_w = os.pipe()     # both not inherited, but by pass_fds
         self._stop = threading.Event()
         self._thread = threading.Thread(target=self._supervise, name="foundry-workers", daemon=True)
 
     def _spawn(self, i: int) -> subprocess.Popen:
         cmd = [sys.executable, "-m", "physcan.foundry.worker", "--data", str(self.cfg.data_dir),
-               "--lease", str(self.cfg.lease_s)]
+               "--lease", str(self.cfg.lease_s), "--lifeline-fd", str(self._lifeline_r)]
         # The URL (it may hold a password) goes in the environment, not on the command line.
         env = {**os.environ, "PHYSCAN_FOUNDRY_DATABASE": self.cfg.database_url,
                "OPENBLAS_NUM_THREADS": os.environ.get("OPENBLAS_NUM_THREADS", "1")}
-        return subprocess.Popen(cmd, env=env, stdout=self.log, stderr=self.log)
+        return subprocess.Popen(cmd, env=env, stdout=self.log, stderr=self.log, pass_fds=(self._lifeline_r,))
 
     def start(self) -> "WorkerPool":
         self.procs = [self._spawn(i) for i in range(self.n)]
@@ -59,10 +64,11 @@ class WorkerPool:
                     self.procs[i] = self._spawn(i)
 
     def stop(self, grace_s: float = 10.0) -> None:
+        """Stop the workers: the lifeline closed, each queues its job again and exits (SIGKILL
+        after ``grace_s``)."""
         self._stop.set()
-        for p in self.procs:
-            if p.poll() is None:
-                p.terminate()
+        self._thread.join(5)
+        os.close(self._lifeline_w)
         for p in self.procs:
             try:
                 p.wait(grace_s)

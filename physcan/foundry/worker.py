@@ -14,7 +14,14 @@ Crash semantics (tested in tests/foundry/test_foundry_kill.py):
   fresh work directory; the model row is inserted once (``queue.finish_succeeded``);
 - job process crashed (segfault, out of memory): the run counts as an attempt and the job is
   queued again until ``max_attempts``;
-- bad input (PhyscanError, ValueError, OSError from the fit): failed at once, with the message.
+- bad input (PhyscanError, ValueError, OSError from the fit): failed at once, with the message;
+- its ``serve`` killed (``--lifeline-fd``: the read end of a pipe whose write end only
+  ``serve`` holds; end of file = ``serve`` is gone, however it died): the worker stops its job
+  process at once, queues the job again (fenced: only if the run still owns it) and exits, so a
+  restarted ``serve`` runs it with its own workers and no orphan keeps claiming;
+- the database connection lost (the server restarted, the backend terminated, a network cut):
+  every database call of the worker is retried on a fresh connection (``_retrying``) until
+  the lease it holds would lapse; the job process, which never touches the database, runs on.
 """
 from __future__ import annotations
 
@@ -26,9 +33,12 @@ import re
 import shutil
 import signal
 import socket
+import threading
 import time
 import traceback
 from pathlib import Path
+
+from sqlalchemy.exc import DBAPIError
 
 from .blobs import BlobError, BlobStore
 from .config import FoundryConfig
@@ -94,10 +104,37 @@ class Worker:
         self.engine = make_engine(cfg.database_url)
         self.store = BlobStore(cfg.blob_dir)
         self._stopping = False
+        self._orphaned = False
+        self._proc = None
         self._next_recovery = 0.0
 
     def stop(self, *_):
+        """Stop after the job in hand (SIGTERM, SIGINT)."""
         self._stopping = True
+
+    def watch_lifeline(self, fd: int) -> None:
+        """Stop at once, the job in hand queued again, when ``fd`` (a pipe's read end whose
+        write end the parent holds) reaches end of file: the parent exited, even by SIGKILL."""
+        def watch():
+            while os.read(fd, 1):
+                pass
+            self._orphaned = self._stopping = True
+            proc = self._proc
+            if proc is not None and proc.is_alive():
+                proc.kill()
+        threading.Thread(target=watch, name="foundry-lifeline", daemon=True).start()
+
+    def _retrying(self, call, *args, **kwargs):
+        """``call(self.engine, …)``, retried on a fresh connection while the database is
+        unreachable (a terminated backend, a restarted server), for up to one lease."""
+        deadline = time.monotonic() + self.cfg.lease_s
+        while True:
+            try:
+                return call(self.engine, *args, **kwargs)
+            except DBAPIError as err:
+                if time.monotonic() > deadline or not (err.connection_invalidated or _is_connection_error(err)):
+                    raise
+                time.sleep(min(0.5, self.cfg.lease_s / 20))
 
     def run_forever(self) -> None:
         preload()
@@ -109,9 +146,9 @@ class Worker:
         """Recover lapsed leases (every quarter lease), claim one job and run it; False if
         none was queued."""
         if time.monotonic() >= self._next_recovery:
-            recover_expired(self.engine)
+            self._retrying(recover_expired)
             self._next_recovery = time.monotonic() + self.cfg.lease_s / 4
-        claim = claim_job(self.engine, self.name, self.cfg.lease_s)
+        claim = self._retrying(claim_job, self.name, self.cfg.lease_s)
         if claim is None:
             return False
         self._run_claimed(*claim)
@@ -120,15 +157,13 @@ class Worker:
     def _input(self, job: Job, work: Path):
         if job.upload_id is None:
             return None, ""
-        with read_session(self.engine) as s:
-            upload = s.get(Upload, job.upload_id)
+        upload = self._retrying(_get, Upload, job.upload_id)
         inputs = work / "in"
         inputs.mkdir()
         return self.store.copy_verified(upload.sha256, inputs / safe_filename(upload.filename)), upload.filename
 
     def _run_claimed(self, job_id: str, token: str) -> None:
-        with read_session(self.engine) as s:
-            job = s.get(Job, job_id)
+        job = self._retrying(_get, Job, job_id)
         work = self.cfg.work_dir / job_id
         shutil.rmtree(work, ignore_errors=True)       # a killed run's leftovers
         work.mkdir(parents=True)
@@ -136,18 +171,22 @@ class Worker:
             try:
                 input_path, input_name = self._input(job, work)
             except BlobError as err:
-                finish_unsuccessful(self.engine, job_id, token, str(err), retry=False)
+                self._retrying(finish_unsuccessful, job_id, token, str(err), retry=False)
                 return
             self._supervise(job, token, input_path, input_name, work)
         finally:
             shutil.rmtree(work, ignore_errors=True)
 
     def _supervise(self, job: Job, token: str, input_path, input_name: str, work: Path) -> None:
+        if self._orphaned:                    # the server died while the input was copied
+            self._record(job, token, ("error", "its worker's server stopped", True))
+            return
         ctx = multiprocessing.get_context("fork")
         receiver, sender = ctx.Pipe(duplex=False)
         proc = ctx.Process(target=_job_process, daemon=True,
                            args=(sender, os.getpid(), job.kind, loads(job.options), input_path, input_name, work))
         proc.start()
+        self._proc = proc
         sender.close()
         beat = self.cfg.lease_s / 4
         # The claim set the lease: the first renewal is due a quarter lease from now (a short
@@ -161,7 +200,8 @@ class Worker:
                         msg = receiver.recv()
                     except EOFError:
                         proc.join(5)
-                        outcome = ("error", f"the job process exited with code {proc.exitcode}", True)
+                        outcome = ("error", "its worker's server stopped" if self._orphaned else
+                                   f"the job process exited with code {proc.exitcode}", True)
                         continue
                     if msg[0] == "progress":
                         progress, stage = msg[1], msg[2]
@@ -169,7 +209,7 @@ class Worker:
                     outcome = msg
                 if time.monotonic() >= next_beat:
                     next_beat = time.monotonic() + beat
-                    ours, cancel = renew_lease(self.engine, job.id, token, self.cfg.lease_s, progress, stage)
+                    ours, cancel = self._retrying(renew_lease, job.id, token, self.cfg.lease_s, progress, stage)
                     if not ours:
                         return                       # another run owns the job now
                     if cancel:
@@ -178,18 +218,33 @@ class Worker:
             if proc.is_alive():
                 proc.kill()
             proc.join()
+            self._proc = None
             receiver.close()
         self._record(job, token, outcome)
 
     def _record(self, job: Job, token: str, outcome: tuple) -> None:
+        # Each finish is fenced by the token, so a retry after a commit whose answer was lost
+        # finds the job no longer ours and writes nothing (no second model).
         if outcome[0] == "done":
             _, path, name, summary = outcome
             sha256, size = self.store.put_file(path)
-            finish_succeeded(self.engine, job.id, token, name=name, sha256=sha256, size=size, summary=summary)
+            self._retrying(finish_succeeded, job.id, token, name=name, sha256=sha256, size=size, summary=summary)
         elif outcome[0] == "cancel":
-            finish_unsuccessful(self.engine, job.id, token, "cancelled", retry=False, cancelled=True)
+            self._retrying(finish_unsuccessful, job.id, token, "cancelled", retry=False, cancelled=True)
         else:
-            finish_unsuccessful(self.engine, job.id, token, outcome[1], retry=outcome[2])
+            self._retrying(finish_unsuccessful, job.id, token, outcome[1], retry=outcome[2])
+
+
+def _get(engine, table, key):
+    with read_session(engine) as s:
+        return s.get(table, key)
+
+
+def _is_connection_error(err: DBAPIError) -> bool:
+    """Whether ``err`` says the connection is gone (PostgreSQL SQLSTATE class 08, 57P01-57P03:
+    admin shutdown / terminated backend, crash shutdown, cannot connect now)."""
+    code = getattr(err.orig, "sqlstate", None) or ""
+    return code.startswith("08") or code in ("57P01", "57P02", "57P03")
 
 
 def main(argv=None) -> None:
@@ -199,10 +254,14 @@ def main(argv=None) -> None:
                    help="database URL (default: $PHYSCAN_FOUNDRY_DATABASE, else SQLite in --data)")
     p.add_argument("--lease", type=float, default=30.0, help="job lease in seconds")
     p.add_argument("--name", default=None, help="this worker's name in the jobs table")
+    p.add_argument("--lifeline-fd", type=int, default=None,
+                   help="stop (its job queued again) when this pipe reaches end of file: its parent exited")
     args = p.parse_args(argv)
     worker = Worker(FoundryConfig.from_dir(args.data, args.database, lease_s=args.lease), name=args.name)
     signal.signal(signal.SIGTERM, worker.stop)
     signal.signal(signal.SIGINT, worker.stop)
+    if args.lifeline_fd is not None:
+        worker.watch_lifeline(args.lifeline_fd)
     worker.run_forever()
 
 
