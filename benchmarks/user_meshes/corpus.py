@@ -26,7 +26,9 @@ from it, each with one defect a downloaded or phone-scanned mesh has:
 - ``mm``: the bunny at 15 cm written in millimetres (needs ``--units mm``);
 - ``pinched``: two bunnies touching at one vertex (one non-manifold vertex);
 - ``point-cloud``: the vertices only (a PLY without faces: refused, with its own message);
-- ``open-sheet``: one patch of the surface alone (no volume: refused);
+- ``open-sheet``: one patch of the surface alone (a relief seen from one side: closed by a
+  flat back, ``geometry.repair_relief``);
+- ``flat-sheet``: the same patch pressed flat onto its plane (no volume: refused);
 - ``1M``: the bunny Loop-subdivided 4× with 0.05 % noise, plus a floating debris sphere of
   81,920 triangles: 1,022,464 triangles.
 """
@@ -40,6 +42,8 @@ from pathlib import Path
 
 import numpy as np
 import trimesh
+
+from physcan.geometry.repair_relief import facing_direction
 
 CACHE = Path.home() / ".cache" / "physcan-bench" / "user_meshes"
 
@@ -171,7 +175,10 @@ def make_variants(v: np.ndarray, f: np.ndarray, out: Path, big: bool = True, ste
     pinched = trimesh.Trimesh(np.vstack([v, mirror]), np.vstack([f, f[:, ::-1] + len(v)]))  # merges the tip
     put("pinched", np.asarray(pinched.vertices), np.asarray(pinched.faces))
     put("point-cloud", v, None, expect="refuse")
-    put("open-sheet", v, f[_patch(v, f, top, 0.25 * size)], expect="refuse")
+    patch = f[_patch(v, f, top, 0.25 * size)]
+    put("open-sheet", v, patch)
+    d = facing_direction(v, patch)
+    put("flat-sheet", v - np.outer(v @ d, d), patch, expect="refuse")
     if big:
         bv, bf = v, f
         for _ in range(4):

@@ -61,7 +61,8 @@ import json, sys, trimesh
 m = trimesh.load(sys.argv[1], force="mesh")
 m.merge_vertices(); m.update_faces(m.nondegenerate_faces()); m.remove_unreferenced_vertices()
 ok = len(m.faces) > 0 and m.is_watertight and m.is_winding_consistent and len(m.split(only_watertight=False)) == 1
-print(json.dumps({"accepted": bool(ok)}))
+closed = len(m.faces) > 0 and bool(m.is_watertight)   # no open edge: the 1 % Hausdorff goal applies
+print(json.dumps({"accepted": bool(ok), "closed": closed}))
 """
 
 
@@ -112,6 +113,7 @@ def prepare(entry) -> dict:
     res = _last_json(text) or {"outcome": "crashed", "message": text[-400:]}
     _, old, _, _, _ = _run([PYTHON, "-c", _OLD_LOADER, entry["path"]])
     res["old_loader"] = _old_verdict(old)
+    res["input_closed"] = _input_closed(old)
     res.update(wall_s=round(wall, 1), cpu_s=round(cpu, 1), peak_rss_gb=round(gb, 2), exit=code)
     return res
 
@@ -121,6 +123,14 @@ def _old_verdict(text: str) -> str:
         return "accepted" if json.loads(text.strip().splitlines()[-1])["accepted"] else "refused"
     except (ValueError, IndexError, KeyError):
         return "error"
+
+
+def _input_closed(text: str):
+    """Whether the input had no open edge (merged vertices, trimesh), or None if unknown."""
+    try:
+        return bool(json.loads(text.strip().splitlines()[-1])["closed"])
+    except (ValueError, IndexError, KeyError):
+        return None
 
 
 def scanned_whole(row) -> bool:
@@ -179,8 +189,9 @@ def main() -> None:
     chosen = {e["name"] for e in entries if args.scan == "all" or e["name"] in names
               or ("real" in names and e.get("kind") == "real")}
     rows = []
-    print("| mesh | faces | old loader | outcome | repair | Hausdorff in↔rep | truth Hausdorff | "
-          "prepare s (CPU s) | prepare GB | scan exit | modalities | scan s (CPU s) | scan GB | glTF-Validator |")
+    print("| mesh | faces | old loader | outcome | repair | Hausdorff in↔rep (% diag; closed input?) | "
+          "truth Hausdorff | prepare s (CPU s) | prepare GB | scan exit | modalities | scan s (CPU s) | "
+          "scan GB | glTF-Validator |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for e in entries:
         row = {"name": e["name"], "kind": e.get("kind", "variant"), "what": e.get("what", ""),
@@ -192,6 +203,7 @@ def main() -> None:
             _, old, _, _, _ = _run([PYTHON, "-c", _OLD_LOADER, e["path"]])
             p = {"outcome": "prepared" if s.get("preparation") else "refused",
                  "preparation": s.get("preparation"), "old_loader": _old_verdict(old),
+                 "input_closed": _input_closed(old),
                  "wall_s": s["wall_s"], "cpu_s": s["cpu_s"], "peak_rss_gb": s["peak_rss_gb"],
                  **({} if s.get("preparation") else {"message": s.get("message", "")[-300:]})}
         else:
@@ -208,7 +220,8 @@ def main() -> None:
         scan_time = f"{s['wall_s']} ({s.get('cpu_s', '')})" if s else ""
         gv_text = f"{gv['errors']} errors, {gv['warnings']} warnings" if isinstance(gv, dict) else (gv or "")
         print(f"| {e['name']} | {e['faces']:,} | {p['old_loader']} | {p['outcome']} | {what} | "
-              f"{rep.get('hausdorff_m', 0) * 1e3:.2f} mm | {prep.get('truth_hausdorff_m', 0) * 1e3:.2f} mm | "
+              f"{rep.get('hausdorff_m', 0) * 1e3:.2f} mm ({100 * rep.get('hausdorff_fraction', 0):.2f} %; "
+              f"{'closed' if p.get('input_closed') else 'open'}) | {prep.get('truth_hausdorff_m', 0) * 1e3:.2f} mm | "
               f"{p['wall_s']} ({p['cpu_s']}) | {p['peak_rss_gb']} | {s.get('exit', '')} | "
               f"{', '.join(f'{k} {v}' for k, v in s.get('status', {}).items())} | "
               f"{scan_time} | "
@@ -231,6 +244,12 @@ def _summary(rows) -> dict:
         "real_scans_not_whole": {r["name"]: (r.get("scan") or {}).get("why") or r["prepare"].get("message", "")
                                  for r in real if not scanned_whole(r)},
         "old_loader_accepted": sum(r["prepare"]["old_loader"] == "accepted" for r in rows),
+        # goal: a repaired surface within 1 % of the bounding-box diagonal where the input was closed
+        "closed_inputs_over_1pct_hausdorff": {
+            r["name"]: round(100 * ((r["prepare"].get("preparation") or {}).get("repair") or {})
+                             .get("hausdorff_fraction", 0.0), 2)
+            for r in rows if r["prepare"].get("input_closed") and 100 * (
+                ((r["prepare"].get("preparation") or {}).get("repair") or {}).get("hausdorff_fraction", 0.0)) > 1.0},
         "over_budget": [r["name"] for r in rows if "scan" in r and (
             r["scan"]["wall_s"] > GOAL_S or r["scan"]["peak_rss_gb"] > GOAL_GB)],
         "goal_1M": None if not big else {

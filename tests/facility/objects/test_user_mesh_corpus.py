@@ -29,7 +29,8 @@ def _opts(entry):
 
 
 @pytest.mark.parametrize("name", ["original", "no-units", "holes", "flipped", "double-sheet",
-                                  "self-intersecting", "mm", "pinched", "point-cloud", "open-sheet"])
+                                  "self-intersecting", "mm", "pinched", "point-cloud", "open-sheet",
+                                  "flat-sheet"])
 def test_variant_scans_or_is_refused_as_expected(variants, name):
     entry = next(e for e in variants if e["name"] == name)
     if entry["expect"] == "refuse":
@@ -40,7 +41,10 @@ def test_variant_scans_or_is_refused_as_expected(variants, name):
     assert is_closed_manifold(o.surface_vertices, o.surface_faces)
     # --size sets the input's longest side (the pinched pair is two lumps tall); mm is 15 cm
     size = {"mm": 0.15, "pinched": 0.06}.get(name, 0.12)
-    assert np.ptp(o.surface_vertices, axis=0).max() == pytest.approx(size, rel=0.02)
     rep = o.preparation["repair"]
+    if name == "open-sheet":        # --size is the patch's, which the flat back makes deeper
+        assert rep["method"] == "relief-back" and rep["back_faces"] > 0
+        return
+    assert np.ptp(o.surface_vertices, axis=0).max() == pytest.approx(size, rel=0.02)
     # nothing is added farther from the input than a hole's radius (4 % of the size)
     assert rep["repaired_to_input_m"] <= 0.04 * 0.12 or rep["method"] == "winding-number"
