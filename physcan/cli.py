@@ -92,7 +92,7 @@ def scan(obj: str = typer.Argument(..., metavar="OBJECT", help="tiger, pot, bloc
             target = get_object(obj, material=material, **params, **mesh_options(obj, units, size, stage))
             result = scan_object(target, out, seed=seed, modalities=modalities, levels=levels,
                                  base_vertices=base_vertices, geometry=geometry, texture=texture,
-                                 stage=stage)
+                                 stage=stage, display_mesh=obj if target.preparation else None)
     except USER_ERRORS as err:
         _fail(err)
     from .facility.outcome import degenerate_modalities, merge_into_status

@@ -245,7 +245,8 @@ class ScanResult:
 
 def scan_object(obj, out_dir, *, seed: int = 0, modalities=None, levels: int = DEFAULTS["levels"],
                 base_vertices: int = DEFAULTS["base_vertices"], plan_options: dict | None = None,
-                geometry: str | None = None, texture: bool = True, stage=None) -> ScanResult:
+                geometry: str | None = None, texture: bool = True, stage=None,
+                display_mesh=None) -> ScanResult:
     """Scan ``obj`` into ``out_dir/NAME.bundle/`` and ``out_dir/NAME.glb``.
 
     The model is fitted from the bundle as read back from disk, exactly as
@@ -253,6 +254,9 @@ def scan_object(obj, out_dir, *, seed: int = 0, modalities=None, levels: int = D
     first (``physcan.outdir.claim_output``): an OutputError before any work if it cannot be
     written or another run holds it; a failed scan removes the ``out_dir`` it created while
     empty (a complete bundle written before a failed fit stays, for ``physcan fit``).
+
+    ``display_mesh``: the user's mesh file ``obj`` was made from; its own detail and look
+    become the model's display surface (``geometry.appearance``, ≤ 100k triangles).
     """
     from .bundle import bundle_hash, read_bundle, write_bundle
     from .modelfile import write_model
@@ -271,7 +275,12 @@ def scan_object(obj, out_dir, *, seed: int = 0, modalities=None, levels: int = D
         model = fit_bundle(on_disk, stage=stage, texture=texture,
                            bundle_id={"name": bundle_path.name, "sha256": bundle_hash(bundle_path)})
         t2 = time.perf_counter()
+        if display_mesh is not None:
+            from .geometry.appearance import attach_display
+            model = attach_display(model, display_mesh, obj.preparation or {}, stage=stage)
+        t3 = time.perf_counter()
         model_path = write_model(model, out_dir / f"{obj.name}.glb", u_encoding=PRODUCT_ENCODING)
     return ScanResult(model_path=Path(model_path), bundle_path=Path(bundle_path), model=model,
-                      seconds={"acquire": round(t1 - t0, 2), "fit": round(t2 - t1, 2)},
+                      seconds={"acquire": round(t1 - t0, 2), "fit": round(t2 - t1, 2),
+                               **({"display": round(t3 - t2, 2)} if display_mesh is not None else {})},
                       failed=failed_modalities(on_disk))

@@ -176,3 +176,25 @@ def display_surface_from_file(path, mesh, *, metres_per_unit: float = 1.0, offse
         uv = png = None
     v = v * float(metres_per_unit) + np.asarray(offset_m, dtype=np.float64)
     return bind_display_surface(v, f, mesh, vertex_colors=colors, uv=uv, texture_png=png)
+
+
+def attach_display(model, path, preparation: dict, *, stage=None):
+    """``model`` with the display surface of the mesh file it was scanned from, and what was
+    done recorded as ``provenance["display"]`` (triangles, appearance, decimation, the largest
+    distance from a display vertex to the finest level, m).
+
+    ``preparation``: the user object's record (``metres_per_unit``, ``offset_m``).
+    """
+    import dataclasses
+
+    report = stage("display: input detail + appearance") if stage is not None else (lambda *a: None)
+    d = display_surface_from_file(path, model.mesh, metres_per_unit=preparation.get("metres_per_unit", 1.0),
+                                  offset_m=preparation.get("offset_m", (0.0, 0.0, 0.0)))
+    ids = d.corner_ids(model.mesh)
+    lv = model.mesh.vertices.astype(np.float64)
+    gap = np.linalg.norm(np.einsum("dk,dkc->dc", d.bary.astype(np.float64), lv[ids]) - d.vertices, axis=1)
+    look = "texture" if d.texture_png is not None else "vertex colours" if d.vertex_colors is not None else "none"
+    record = {"triangles": int(len(d.faces)), "vertices": int(len(d.vertices)), "appearance": look,
+              "max_distance_to_level_m": float(gap.max()), "median_distance_to_level_m": float(np.median(gap))}
+    report(1.0, f"{len(d.faces):,} triangles, appearance: {look}, ≤ {gap.max() * 1e3:.3g} mm from the finest level")
+    return dataclasses.replace(model, display=d, provenance={**model.provenance, "display": record})

@@ -104,21 +104,16 @@ def closest_points_on_surface(points: np.ndarray, vertices: np.ndarray, faces: n
     inc = np.full((len(v), width), -1, dtype=np.int64)
     slot = np.arange(len(order)) - offsets[f.ravel()[order]]
     inc[f.ravel()[order], slot] = order // 3
-    best_face = np.zeros(len(p), dtype=np.int64)
-    best_d = np.full(len(p), np.inf)
-    best_x = np.zeros((len(p), 3))
-    for j in range(k):                       # k × width candidate passes, each vectorized
-        for s in range(width):
-            cand = inc[near[:, j], s]
-            ok = cand >= 0
-            if not ok.any():
-                continue
-            idx = np.flatnonzero(ok)
-            x = trimesh.triangles.closest_point(v[f[cand[idx]]], p[idx])
-            d = np.linalg.norm(x - p[idx], axis=1)
-            better = d < best_d[idx]
-            sel = idx[better]
-            best_d[sel], best_face[sel], best_x[sel] = d[better], cand[idx][better], x[better]
+    pairs = inc[near].reshape(len(p), -1)                 # (P, k · width) candidate faces
+    pairs = np.sort(pairs, axis=1)
+    keep = (pairs >= 0) & np.concatenate([np.ones((len(p), 1), bool), pairs[:, 1:] != pairs[:, :-1]], axis=1)
+    pi, cand = np.nonzero(keep)[0], pairs[keep]           # each distinct (point, face) once
+    x = trimesh.triangles.closest_point(v[f[cand]], p[pi])
+    d = np.linalg.norm(x - p[pi], axis=1)
+    order = np.lexsort((d, pi))                           # per point, nearest first
+    first = order[np.concatenate([[True], pi[order][1:] != pi[order][:-1]])]
+    best_face, best_d, best_x = np.empty(len(p), np.int64), np.empty(len(p)), np.empty((len(p), 3))
+    best_face[pi[first]], best_d[pi[first]], best_x[pi[first]] = cand[first], d[first], x[first]
     bary = trimesh.triangles.points_to_barycentric(v[f[best_face]], best_x)
     bary = np.clip(bary, 0.0, None)
     bary /= np.maximum(bary.sum(axis=1, keepdims=True), 1e-300)

@@ -118,7 +118,8 @@ def load_user_object(path, material="plastic", *, units: str | None = None, size
     progress(0.6, f"truth surface {len(tv):,} vertices (Hausdorff to repaired {decimation * 1e3:.3g} mm)")
     h = fem_spacing(tv, tf, fem_nodes)
     tv = tv.copy()
-    tv[:, 2] -= tv[:, 2].min()
+    z_shift = -float(tv[:, 2].min())
+    tv[:, 2] += z_shift
     tol = fixture_height(tv)
     obj, q = assemble_object(p.stem, tv, tf, mat, make_uniform_maps(mat), max_edge=h, support_tol=tol)
     obj, orphans = hold_orphan_nodes(obj)
@@ -127,6 +128,7 @@ def load_user_object(path, material="plastic", *, units: str | None = None, size
                   + (f"; {orphans} surface nodes in no tet, held" if orphans else "") + ")")
     extent = np.ptp(tv, axis=0)
     preparation = {"source": p.name, "metres_per_unit": k, "extent_m": [float(x) for x in extent],
+                   "offset_m": [0.0, 0.0, z_shift],   # file units · k + offset = the truth's frame
                    "repair": report.as_dict(), "repair_summary": report.summary(),
                    "truth_vertices": int(len(tv)), "truth_hausdorff_m": float(decimation),
                    "fem_nodes": int(len(obj.tet_nodes)), "fem_tets": int(len(obj.tets)),
