@@ -6,7 +6,7 @@ import {
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import { AudioEngine } from './audio/AudioEngine';
-import { BehaviorData } from './model/BehaviorData';
+import { BehaviorData, MeshData } from './model/BehaviorData';
 import { BehaviorPlugin } from './model/BehaviorPlugin';
 import { GainField } from './model/GainField';
 import { ContactGains } from './audio/ContactGains';
@@ -25,6 +25,7 @@ import { Panel } from './ui/Panel';
 import { Spectrum } from './ui/Spectrum';
 import { RenderOptions, defaultRenderOptions } from './render/RenderOptions';
 import { VertexLitMaterial } from './render/VertexLitMaterial';
+import { DisplaySurface } from './render/DisplaySurface';
 
 /** Seed of the live rub's noise (the tests pass their own noise stream). */
 export const RUB_SEED = 1;
@@ -36,6 +37,9 @@ export const RUB_SEED = 1;
  * A textured model's display mesh splits vertices at texture seams (`mesh.render`,
  * docs/format.md): picking maps display vertices to model vertices through `toModel`,
  * normals and overlay colours are computed on the model mesh and copied to the seam copies.
+ * A model with a display surface (format 1.4: a user mesh's own detail and look) draws that
+ * instead: the model mesh (finest level) is built from the extension and not drawn, and the
+ * `DisplaySurface` follows it (deformation, overlays) and takes the picks.
  */
 export class Viewer {
   readonly renderer: WebGLRenderer;
@@ -75,6 +79,8 @@ export class Viewer {
   toModel: Uint32Array<ArrayBufferLike> = new Uint32Array(0);
   diameter = 1;
   overlays: OverlayColors | null = null;
+  /** The drawn display surface of a format-1.4 model (null: the model mesh is drawn). */
+  display: DisplaySurface | null = null;
   gainField: GainField | null = null;
   /** The contact's complex gains (amplitude and phase; real for a model without phases). */
   contactGains: ContactGains | null = null;
@@ -202,6 +208,8 @@ export class Viewer {
   private install(mesh: Mesh, model: BehaviorData, name: string): void {
     this.handlers[this.mode].exit();
     if (this.mesh) this.scene.remove(this.mesh);
+    if (this.display) this.scene.remove(this.display.mesh);
+    this.display = null;
     mesh.removeFromParent();
     // The file's node turns the z-up scan upright for y-up glTF viewers; this viewer works
     // in the scan's own z-up frame (camera.up = z), where every behavior array lives.
@@ -209,6 +217,12 @@ export class Viewer {
     mesh.quaternion.identity();
     mesh.scale.set(1, 1, 1);
     mesh.updateMatrixWorld();
+    let displayMesh: Mesh | null = null;
+    if (model.display && model.mesh) {   // draw the display surface; simulate on the finest level
+      displayMesh = mesh;
+      model = { ...model, mesh: { ...model.mesh, toMeshVertex: null } };
+      mesh = Viewer.modelMesh(model.mesh!);
+    }
     const geom = mesh.geometry as BufferGeometry;
     if (!geom.index) throw new Error(`${name}: the mesh is not indexed`);
     const pos = geom.getAttribute('position') as BufferAttribute;
@@ -228,7 +242,7 @@ export class Viewer {
     this.geometry = geom;
     this.model = model;
     this.fileName = name;
-    this.scene.add(mesh);
+    this.scene.add(displayMesh ?? mesh);
     geom.computeBoundingSphere();
     const bs = geom.boundingSphere as Sphere;
     this.vertexGeometry?.dispose();
@@ -254,6 +268,7 @@ export class Viewer {
     this.texture = model.contactTexture && model.contactTexture.vertexIds.length > 0
       ? new TextureRenderer(model.contactTexture, new RngNoise(RUB_SEED), this.textureRows) : null;
     this.overlays = new OverlayColors(model, this.modelFaces, V, base);
+    this.display = displayMesh ? new DisplaySurface(displayMesh, model.display!, this.modelFaces, V, this.normals, name) : null;
     if (this.gainField) {
       const J1 = 2 * 0.01 * 1.0;  // the loudest 1 m/s tap maps to about a quarter of full scale
       this.audio.setModel(model.sound, 0.25 / Math.max(this.gainField.peakBound() * J1, 1e-12));
@@ -263,6 +278,15 @@ export class Viewer {
     this.panel.setStatus(`${name} loaded`);
     this.setMode(this.mode);
     this.invalidate();
+  }
+
+  /** The finest level as an indexed mesh (a display-surface model's simulation surface, not drawn). */
+  private static modelMesh(m: MeshData): Mesh {
+    const L = m.levels.length, V = m.levels[L - 1].vertexCount;
+    const g = new BufferGeometry();
+    g.setIndex(new BufferAttribute(Uint32Array.from(m.levels[L - 1].faces), 1));
+    g.setAttribute('position', new BufferAttribute(new Float32Array(m.vertices.subarray(0, 3 * V)), 3));
+    return new Mesh(g, new MeshBasicMaterial());
   }
 
   /**
@@ -369,6 +393,7 @@ export class Viewer {
       g.getAttribute('normal').needsUpdate = true;
     }
     (g.getAttribute('color') as BufferAttribute).needsUpdate = true;
+    this.display?.showColors(colors, o === 'surface', this.vertexMaterial);
     this.panel.setOverlayInfo(this.overlays.info, o);
     this.invalidate();
   }
@@ -384,6 +409,7 @@ export class Viewer {
   pick(clientX: number, clientY: number, out: SurfaceHit): boolean {
     if (!this.mesh) return false;
     this.rayAt(clientX, clientY);
+    if (this.display) return this.display.pick(this.raycaster, out);
     this.hitList.length = 0;
     this.raycaster.intersectObject(this.mesh, false, this.hitList as never);
     const h = this.hitList[0];
@@ -429,6 +455,7 @@ export class Viewer {
     field.prolong(uFree);
     const maxU = field.apply(this.rest, this.positions, 1, this.copiesShown ? Infinity : this.modelCount);
     this.updateNormals();
+    this.display?.follow(field.u, this.normals);
     this.markMoved();
     return maxU;
   }
@@ -437,6 +464,7 @@ export class Viewer {
     if (!this.geometry) return;
     this.positions.set(this.rest);
     this.updateNormals();
+    this.display?.restore();
     this.markMoved();
   }
 

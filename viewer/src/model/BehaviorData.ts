@@ -60,6 +60,19 @@ export interface ContactTextureData {
   diagnostics: Record<string, unknown>;
 }
 
+/**
+ * The display surface (format 1.4, `display`): the mesh drawn in place of the finest level
+ * (a user mesh's own detail), each vertex d bound to the closest point of the finest level:
+ * value(d) = Σ_k bary[3d + k] · value(levels[L].faces[3 face[d] + k]) (docs/format.md).
+ */
+export interface DisplayData {
+  /** (D,) finest-level face of each display vertex. */ face: Uint32Array;
+  /** (D, 3) corner weights, ≥ 0, rows summing to 1. */ bary: Float32Array;
+  vertexCount: number;
+  /** True when the file's display has its own colours or texture (shown as the surface overlay). */
+  hasAppearance: boolean;
+}
+
 /** Names of the behaviors a physcan model may hold, as in the extension. */
 export const BEHAVIOR_NAMES = ['deformation', 'contact_texture', 'sound'] as const;
 export type BehaviorName = (typeof BEHAVIOR_NAMES)[number];
@@ -71,6 +84,8 @@ export interface BehaviorData {
   deformation: DeformationData | null;
   contactTexture: ContactTextureData | null;
   sound: SoundData | null;
+  /** The display surface (null: the finest level is drawn). */
+  display?: DisplayData | null;
   provenance: Record<string, unknown>;
   /** Behaviors this file lacks (shown instead of failing). */
   missing: BehaviorName[];

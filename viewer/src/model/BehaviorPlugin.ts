@@ -1,6 +1,6 @@
 import type { GLTF, GLTFLoaderPlugin, GLTFParser } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import {
-  BEHAVIOR_NAMES, BehaviorData, BehaviorName, ContactTextureData, DeformationData, MeshData, SoundData,
+  BEHAVIOR_NAMES, BehaviorData, BehaviorName, ContactTextureData, DeformationData, DisplayData, MeshData, SoundData,
 } from './BehaviorData';
 
 /** Extension name on the glTF root (docs/format.md). */
@@ -35,15 +35,16 @@ export class BehaviorPlugin implements GLTFLoaderPlugin {
       } satisfies BehaviorData;
       return;
     }
-    const [mesh, deformation, contactTexture, sound] = await Promise.all([
+    const [mesh, deformation, contactTexture, sound, display] = await Promise.all([
       ext.mesh ? this.readMesh(ext.mesh) : null,
       ext.deformation ? this.readDeformation(ext.deformation) : null,
       ext.contact_texture ? this.readContactTexture(ext.contact_texture) : null,
       ext.sound ? this.readSound(ext.sound) : null,
+      ext.display ? this.readDisplay(ext.display) : null,
     ]);
     const present: Record<BehaviorName, unknown> = { deformation, contact_texture: contactTexture, sound };
     result.userData.physcan = {
-      version: String(ext.version ?? ''), name: String(ext.name ?? ''), mesh, deformation, contactTexture, sound,
+      version: String(ext.version ?? ''), name: String(ext.name ?? ''), mesh, deformation, contactTexture, sound, display,
       provenance: ext.provenance ?? {}, missing: BEHAVIOR_NAMES.filter((b) => present[b] === null),
     } satisfies BehaviorData;
   }
@@ -64,6 +65,13 @@ export class BehaviorPlugin implements GLTFLoaderPlugin {
     })));
     const toMeshVertex = m.render ? await this.array(m.render.to_mesh_vertex, Uint32Array) : null;
     return { source: String(m.source), vertices, levels, toMeshVertex };
+  }
+
+  /** The display surface's binding (its positions, faces and look are the glTF primitive's). */
+  private async readDisplay(d: Json): Promise<DisplayData> {
+    if (d.version !== '1.0') throw new Error(`${EXTENSION}: display version ${d.version} unknown (this viewer reads 1.0)`);
+    const [face, bary] = await Promise.all([this.array(d.face, Uint32Array), this.array(d.bary, Float32Array)]);
+    return { face, bary, vertexCount: face.length, hasAppearance: !!(d.vertex_colors || d.texture_png) };
   }
 
   private async readDeformation(d: Json): Promise<DeformationData> {
