@@ -102,12 +102,20 @@ def summarize_model(model: BehaviorModel) -> dict:
         "geometry_source": mesh.source,
         "vertex_colors": mesh.vertex_colors is not None,
         "texture": mesh.texture_png is not None,
+        "display": _display(model.display),
         "deformation": _deformation(model),
         "contact_texture": _contact_texture(model.contact_texture),
         "sound": _sound(model.sound),
         "provenance": model.provenance,
         "residuals": model.provenance.get("residuals"),
     }
+
+
+def _display(d):
+    if d is None:
+        return None
+    look = "texture" if d.texture_png is not None else "vertex colors" if d.vertex_colors is not None else "none"
+    return {"vertices": int(len(d.vertices)), "triangles": int(len(d.faces)), "appearance": look}
 
 
 def _fmt_range(r, unit: str = "") -> str:
@@ -122,6 +130,10 @@ def format_summary(summary: dict) -> str:
     lines = [f"model      {s['name']}",
              f"geometry   {s['geometry_source']}; levels (vertices) {' → '.join(map(str, s['levels']))}"
              + ("; texture" if s.get("texture") else "") + ("; vertex colors" if s.get("vertex_colors") else "")]
+    if s.get("display"):
+        dd = s["display"]
+        lines.append(f"display    {dd['triangles']:,} triangles, {dd['vertices']:,} vertices (the input's detail; "
+                     f"appearance: {dd['appearance']})")
     d = s["deformation"]
     lines.append("deformation  none" if d is None else
                  f"deformation  level {d['level']}: {d['free_vertices']} free, {d['fixed_vertices']} fixed; "

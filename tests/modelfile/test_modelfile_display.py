@@ -108,3 +108,11 @@ def test_display_model_is_gltf_validator_clean(tmp_path, model, appearance):
     issues = run_gltf_validator(write_model(with_display(model, appearance), tmp_path / "m.glb"))["issues"]
     bad = [m for m in issues["messages"] if m["severity"] <= 1]
     assert issues["numErrors"] == 0 and issues["numWarnings"] == 0, bad
+
+
+def test_info_names_the_display_surface(tmp_path, model):
+    from physcan.modelfile import format_summary, summarize_model
+    s = summarize_model(read_model(write_model(with_display(model, "texture"), tmp_path / "m.glb")))
+    assert s["display"] == {"vertices": 642, "triangles": 1280, "appearance": "texture"}
+    assert "display    1,280 triangles" in format_summary(s)
+    assert summarize_model(model)["display"] is None
