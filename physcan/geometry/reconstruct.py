@@ -39,6 +39,7 @@ from physcan.geometry.normals import estimate_normals
 from physcan.geometry.simplify import as_manifold
 from physcan.geometry.subdivide import unique_edges
 from physcan.geometry.support import estimate_support_plane, leveling_transform
+from physcan.parallel import ordered_map
 
 
 def reconstruct_surface(
@@ -96,7 +97,7 @@ def reconstruct_surface(
     for i, s in enumerate(scans):
         s.validate(f"scans[{i}]")
     t0 = time.perf_counter()
-    fits = [estimate_normals(s) for s in scans]
+    fits = list(ordered_map(estimate_normals, scans))      # one view each, on a cluster if in one
     plane = estimate_support_plane(np.concatenate([
         s.world_points()[quality_mask(fit, np.asarray(s.points, dtype=np.float64))] for s, fit in zip(scans, fits)]))
     T = leveling_transform(plane)
