@@ -137,6 +137,21 @@ def welded_normals(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
     return n.astype(np.float32)
 
 
+def outward_faces(v: np.ndarray, f: np.ndarray, level_vertices, level_faces, face: np.ndarray) -> np.ndarray:
+    """``f`` with every triangle turned to face the way the finest level does where its three
+    corners are bound (a user's file may wind some or all triangles inward; the repaired
+    simulation surface is oriented outward). A triangle is flipped only when its normal
+    opposes the bound face's normal at all three corners."""
+    lv = np.asarray(level_vertices, dtype=np.float64)
+    lf = np.asarray(level_faces, dtype=np.int64)
+    ln = np.cross(lv[lf[:, 1]] - lv[lf[:, 0]], lv[lf[:, 2]] - lv[lf[:, 0]])
+    dn = np.cross(v[f[:, 1]] - v[f[:, 0]], v[f[:, 2]] - v[f[:, 0]])
+    against = np.all(np.einsum("tc,tkc->tk", dn, ln[face[f]]) < 0, axis=1)
+    out = f.copy()
+    out[against] = f[against][:, ::-1]
+    return out
+
+
 def bind_display_surface(vertices: np.ndarray, faces: np.ndarray, mesh, *, vertex_colors=None,
                          uv=None, texture_png: bytes | None = None) -> DisplaySurface:
     """A DisplaySurface of the given triangles, bound to ``mesh``'s finest level.
@@ -162,6 +177,7 @@ def bind_display_surface(vertices: np.ndarray, faces: np.ndarray, mesh, *, verte
                          "(decimate first: appearance.display_surface_from_file does)")
     lv, lf = mesh.level(-1)
     face, bary, _ = closest_points_on_surface(v, lv, lf)
+    f = outward_faces(v, f, lv, lf, face)
     colors = None if vertex_colors is None else np.clip(np.asarray(vertex_colors, np.float32), 0, 1)
     return DisplaySurface(vertices=v.astype(np.float32), faces=f.astype(np.uint32),
                           normals=welded_normals(v, f), face=face.astype(np.uint32),

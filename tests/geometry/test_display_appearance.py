@@ -107,3 +107,16 @@ def test_too_many_triangles_are_refused(level_mesh):
     f = np.tile(np.asarray(s.faces), (MAX_TRIANGLES // len(s.faces) + 1, 1))
     with pytest.raises(ValueError, match="triangles; allowed"):
         bind_display_surface(np.asarray(s.vertices), f, level_mesh)
+
+
+def test_inward_wound_triangles_are_turned_outward(tmp_path, sphere, level_mesh):
+    """A file wound inside out (every second triangle, and all of them) displays outward."""
+    v, f = sphere
+    for flip in (slice(None, None, 2), slice(None)):
+        g = f.copy()
+        g[flip] = g[flip][:, ::-1]
+        d = bind_display_surface(v, g, level_mesh)
+        dv = d.vertices.astype(np.float64)
+        n = np.cross(dv[d.faces[:, 1]] - dv[d.faces[:, 0]], dv[d.faces[:, 2]] - dv[d.faces[:, 0]])
+        assert (np.einsum("tc,tc->t", n, dv[d.faces].mean(axis=1)) > 0).all()
+        assert (np.einsum("dc,dc->d", d.normals, dv) > 0).all()
