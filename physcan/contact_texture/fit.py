@@ -33,6 +33,7 @@ from physcan.contact_texture.roughness import effective_friction_with_noise
 from physcan.contact_texture.segment import SPIKE_K, bisectors, find_changes, spike_mask, stretches
 from physcan.contact_texture.strokes import split_rub
 from physcan.meshops import edge_lengths, geodesic_fill
+from physcan.parallel import ordered_map
 
 DEFAULT_STEP_M = 1e-4
 DEFAULT_MAX_ORDER = 6
@@ -182,6 +183,14 @@ def roughness_segments(estimates, mu: float, min_bins: int = MIN_PIECE_BINS):
     return segs, nvar
 
 
+def _analyze_or_reason(rub, *, manifest, step, normals):
+    """``(analyze_rub(rub, …), None)``, or ``(None, reason)`` for a spoiled rub (its ValueError)."""
+    try:
+        return analyze_rub(rub, manifest, step, normals[int(rub.vertex)]), None
+    except ValueError as err:
+        return None, str(err)
+
+
 def fit_vertex(estimates, *, max_order: int = DEFAULT_MAX_ORDER, criterion: str = "bic") -> VertexFit:
     """The model of one vertex from its rub estimates: AR on μ̃ pieces (never across a gap),
     order by ``criterion``, coefficients by the noise-compensated covariance method."""
@@ -258,13 +267,12 @@ def fit_contact_texture(bundle, mesh, *, progress=None, step: float = DEFAULT_ST
     normals = mesh.vertex_normals(-1)
     by_vertex: dict[int, list] = {}
     rejected = {}
-    for i, r in enumerate(rubs):
+    analyzed = ordered_map(_analyze_or_reason, rubs, manifest=bundle.manifest, step=step, normals=normals)
+    for i, (r, (e, reason)) in enumerate(zip(rubs, analyzed)):
         # A real rig spoils some rubs (a stroke across an edge, too short to match): skip
         # them with the reason recorded, as the paper's robot would re-plan them.
-        try:
-            e = analyze_rub(r, bundle.manifest, step, normals[int(r.vertex)])
-        except ValueError as err:
-            rejected[str(int(r.rub_id))] = str(err)
+        if reason is not None:
+            rejected[str(int(r.rub_id))] = reason
             continue
         by_vertex.setdefault(e.vertex, []).append(e)
         if progress is not None and i % 20 == 0:
@@ -272,7 +280,7 @@ def fit_contact_texture(bundle, mesh, *, progress=None, step: float = DEFAULT_ST
     if not by_vertex:
         raise ValueError(f"no usable rub among {len(rubs)}: " + "; ".join(list(rejected.values())[:3]))
     ids = np.array(sorted(by_vertex), dtype=np.int64)
-    fits = [fit_vertex(by_vertex[v], max_order=max_order, criterion=criterion) for v in ids]
+    fits = list(ordered_map(fit_vertex, [by_vertex[v] for v in ids], max_order=max_order, criterion=criterion))
     P = max(f.order for f in fits)
     K = np.zeros((len(ids), P))
     for i, f in enumerate(fits):
