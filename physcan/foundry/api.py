@@ -24,6 +24,7 @@ import threading
 import time
 
 from fastapi import Depends, FastAPI, HTTPException, Request
+from fastapi.concurrency import run_in_threadpool
 from fastapi.responses import JSONResponse
 
 from .. import __version__
@@ -115,25 +116,32 @@ def bearer_token(request: Request) -> str | None:
     return None
 
 
-def current_user(request: Request):
-    """The authenticated user (401 without a valid token, 429 past the rate limit)."""
+async def current_user(request: Request):
+    """The authenticated user (401 without a valid token, 429 past the rate limit). A token
+    seen in the last ``UserCache.ttl_s`` answers from memory, on the event loop (no thread
+    hop, no database: most of a status call's cost, ``benchmarks/foundry/latency.py``); any
+    other goes to the database in the thread pool."""
     state = request.app.state
     token = bearer_token(request)
     user = state.users.get(token)
-    if user is None:
-        with read_session(state.engine) as s:
-            user = user_for_token(s, token)
+    if user is None and token:
+        user = await run_in_threadpool(_lookup_user, state.engine, token)
         if user is not None:
             state.users.put(token, user)
     if user is None:
         raise HTTPException(401, "a valid API token is required: Authorization: Bearer TOKEN "
-                                 "(from `physcan foundry user add NAME`)",
+                                 "(from `physcan foundry user add NAME`; a revoked token is not valid)",
                             headers={"WWW-Authenticate": "Bearer"})
     wait = state.limiter.wait_s(user.id)
     if wait > 0:
         raise HTTPException(429, f"rate limit: {state.cfg.rate_per_s:g} requests/s per user; retry in {wait:.2f} s",
                             headers={"Retry-After": str(max(1, round(wait)))})
     return user
+
+
+def _lookup_user(engine, token: str):
+    with read_session(engine) as s:
+        return user_for_token(s, token)
 
 
 def not_found(what: str, ident: str) -> HTTPException:
@@ -146,6 +154,7 @@ def create_app(cfg: FoundryConfig, engine=None) -> FastAPI:
     from .pages import add_pages
     from .resumable import router as resumable_router
     from .routes import router
+    from .tus import router as tus_router
     app = FastAPI(title="physcan model foundry", version=__version__, docs_url=None, redoc_url=None,
                   description="Upload scan bundles and meshes, order virtual scans, and get behavior "
                               "models back (docs/foundry.md). Every call needs `Authorization: Bearer TOKEN`.")
@@ -156,6 +165,7 @@ def create_app(cfg: FoundryConfig, engine=None) -> FastAPI:
     app.state.users = UserCache()
     app.include_router(router, prefix="/api", dependencies=[Depends(current_user)])
     app.include_router(resumable_router, prefix="/api", dependencies=[Depends(current_user)])
+    app.include_router(tus_router, prefix="/api", dependencies=[Depends(current_user)])
     add_pages(app)
 
     app.add_middleware(SecurityHeaders)

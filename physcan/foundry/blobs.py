@@ -66,24 +66,36 @@ class BlobStore:
         with open(path, "rb") as f:
             return self.put_chunks(iter(lambda: f.read(CHUNK), b""))
 
-    def adopt(self, path) -> tuple[str, int]:
+    def adopt(self, path, sha256: str | None = None, size: int | None = None) -> tuple[str, int]:
         """Move the finished file at ``path`` (on the store's file system, e.g. a resumable
-        upload's part file) into the store: hashed, fsynced, renamed; ``(sha256, size)``."""
-        digest, size = hashlib.sha256(), 0
-        with open(path, "rb+") as f:
-            for chunk in iter(lambda: f.read(CHUNK), b""):
-                digest.update(chunk)
-                size += len(chunk)
-            os.fsync(f.fileno())
-        sha256 = digest.hexdigest()
-        target = self.path(sha256)
-        if target.is_file():
-            os.remove(path)
-        else:
-            target.parent.mkdir(exist_ok=True)
-            os.chmod(path, 0o644)
-            os.replace(path, target)
+        upload's part file) into the store, renamed into place; ``(sha256, size)``. With
+        ``sha256`` and ``size`` (hashed by the caller while the bytes arrived, and already
+        fsynced) the file is not read again; otherwise it is hashed and fsynced here."""
+        if sha256 is None:
+            digest, size = hashlib.sha256(), 0
+            with open(path, "rb+") as f:
+                for chunk in iter(lambda: f.read(CHUNK), b""):
+                    digest.update(chunk)
+                    size += len(chunk)
+                os.fsync(f.fileno())
+            sha256 = digest.hexdigest()
+        self._place(path, sha256)
         return sha256, size
+
+    def _place(self, tmp, sha256: str) -> None:
+        """Put the finished file ``tmp`` in place as blob ``sha256`` (or drop it when the blob
+        exists: then its time is renewed, which tells ``gc.collect_garbage`` that it was just
+        referred to again, and if the collector took it meanwhile, ``tmp`` takes its place)."""
+        target = self.path(sha256)
+        try:
+            os.utime(target)
+            os.remove(tmp)
+            return
+        except FileNotFoundError:
+            pass
+        target.parent.mkdir(exist_ok=True)
+        os.chmod(tmp, 0o644)
+        os.replace(tmp, target)           # atomic: the blob appears whole or not at all
 
     def open_verified(self, sha256: str) -> BinaryIO:
         """The blob opened for reading, after checking that its bytes hash to ``sha256``.
@@ -139,17 +151,18 @@ class BlobWriter:
         self._digest.update(chunk)
         self._out.write(chunk)
 
+    def write_all(self, pieces: Iterable[bytes]) -> None:
+        """``write`` each of ``pieces`` (one call for a batch, e.g. from a thread pool)."""
+        for piece in pieces:
+            self.write(piece)
+
     def commit(self) -> tuple[str, int]:
         """fsync, then rename into place (or drop it if the same bytes are stored already)."""
         self._out.flush()
         os.fsync(self._out.fileno())
         self._out.close()
         sha256 = self._digest.hexdigest()
-        target = self.store.path(sha256)
-        if not target.is_file():
-            target.parent.mkdir(exist_ok=True)
-            os.chmod(self._tmp, 0o644)
-            os.replace(self._tmp, target)     # atomic: the blob appears whole or not at all
+        self.store._place(self._tmp, sha256)
         return sha256, self.size
 
     def abort(self) -> None:

@@ -14,9 +14,9 @@ from typing import Any, Optional
 
 from fastapi import APIRouter, Depends, HTTPException, Query, Request
 from fastapi.concurrency import run_in_threadpool
-from fastapi.responses import FileResponse, StreamingResponse
+from fastapi.responses import FileResponse, Response, StreamingResponse
 from pydantic import BaseModel, Field
-from sqlalchemy import select
+from sqlalchemy import bindparam, select
 
 # Imported with the app, not at the first upload (the mesh module brings trimesh and scipy:
 # ~10 s on a loaded machine, which stalled the first upload's last request).
@@ -145,8 +145,8 @@ async def create_upload(request: Request, kind: str = Query(..., description="bu
                                  f"{user.quota_bytes} bytes used; delete models or uploads, or ask an admin")
     writer = state.store.writer(min(limit, room))
     try:
-        async for chunk in request.stream():
-            writer.write(chunk)
+        async for batch in batches(request.stream()):
+            await run_in_threadpool(writer.write_all, batch)    # write + hash off the event loop
         sha256, size = await run_in_threadpool(writer.commit)
     except SizeLimitExceeded:
         raise HTTPException(413, f"upload over {min(limit, room)} bytes: the upload limit is {limit} bytes and "
@@ -154,6 +154,23 @@ async def create_upload(request: Request, kind: str = Query(..., description="bu
     finally:
         writer.abort()
     return await run_in_threadpool(record_upload, state, user, kind, filename, sha256, size)
+
+
+BATCH_BYTES = 1 << 20
+
+
+async def batches(stream, size: int = BATCH_BYTES):
+    """The body pieces of ``stream`` (uvicorn hands ~64 KiB at a time) in lists of about
+    ``size`` bytes: one thread-pool call per batch, not per piece."""
+    batch, n = [], 0
+    async for piece in stream:
+        batch.append(piece)
+        n += len(piece)
+        if n >= size:
+            yield batch
+            batch, n = [], 0
+    if batch:
+        yield batch
 
 
 def record_upload(state, user: User, kind: str, filename: str, sha256: str, size: int) -> UploadOut:
@@ -215,10 +232,26 @@ def list_jobs(request: Request, user: User = Depends(current_user),
         return [job_out(j) for j in s.scalars(query.order_by(Job.created_at.desc()))]
 
 
+_JOBS = Job.__table__
+_JOB_STATUS = select(_JOBS).where(_JOBS.c.id == bindparam("job_id"), _JOBS.c.owner_id == bindparam("owner_id"))
+
+
+def job_status_row(engine, job_id: str, owner_id: str):
+    """The job's row (attribute access as on a ``Job``) if ``owner_id`` owns it, else None:
+    one Core ``SELECT`` on a pooled connection (the ORM session costs ~4x more CPU here,
+    which was most of a status call: ``benchmarks/foundry/latency.py``)."""
+    with engine.connect() as conn:
+        return conn.execute(_JOB_STATUS, {"job_id": job_id, "owner_id": owner_id}).first()
+
+
 @router.get("/jobs/{job_id}", response_model=JobOut)
-def get_job(job_id: str, request: Request, user: User = Depends(current_user)):
-    with read_session(request.app.state.engine) as s:
-        return job_out(owned(s, Job, job_id, user, "job"))
+async def get_job(job_id: str, request: Request, user: User = Depends(current_user)):
+    """The job's state and progress (the call a client polls: one read, no ORM, answered
+    without pydantic's response validation)."""
+    row = await run_in_threadpool(job_status_row, request.app.state.engine, job_id, user.id)
+    if row is None:
+        raise not_found("job", job_id)
+    return Response(job_out(row).model_dump_json(), media_type="application/json")
 
 
 @router.post("/jobs/{job_id}/cancel", response_model=JobOut)

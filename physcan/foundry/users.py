@@ -18,7 +18,7 @@ from sqlalchemy.exc import IntegrityError
 from sqlalchemy.orm import Session
 
 from ..errors import PhyscanError
-from .db import Audit, Model, Upload, User, write_session
+from .db import Audit, Model, Upload, UploadSession, User, write_session
 
 TOKEN_PREFIX = "pcf_"
 
@@ -59,10 +59,12 @@ def user_for_token(session: Session, token: str | None) -> User | None:
 
 
 def used_bytes(session: Session, user_id: str) -> int:
-    """What counts against a user's quota: the sizes of their uploads and models."""
-    uploads = session.scalar(select(func.coalesce(func.sum(Upload.size), 0)).where(Upload.owner_id == user_id))
-    models = session.scalar(select(func.coalesce(func.sum(Model.size), 0)).where(Model.owner_id == user_id))
-    return int(uploads) + int(models)
+    """What counts against a user's quota: the sizes of their uploads and models, and the
+    declared sizes of their resumable uploads in progress (reserved when opened)."""
+    total = 0
+    for table, column in ((Upload, Upload.size), (Model, Model.size), (UploadSession, UploadSession.size)):
+        total += int(session.scalar(select(func.coalesce(func.sum(column), 0)).where(table.owner_id == user_id)))
+    return total
 
 
 def audit(session: Session, user_id: str | None, action: str, target: str = "", detail: str = "") -> None:

@@ -123,11 +123,11 @@ def test_every_route_denies_another_users_ids(api, bundles):
             for ident in (ids[params[0]], "0" * 32):                # alice's id, and no such id
                 r = b.request(method.upper(), path.replace(f"{{{params[0]}}}", ident))
                 assert r.status_code == 404, (method, path, r.status_code)
-                assert alice_hint(r) and "per user" in r.json()["detail"]
+                assert alice_hint(r) and (method == "head" or "per user" in r.json()["detail"])
             walked += 1
             r = api["anon"].request(method.upper(), path.replace(f"{{{params[0]}}}", ids[params[0]]))
             assert r.status_code == 401                             # and no token at all
-    assert walked >= 9
+    assert walked >= 12                          # tus HEAD, PATCH, DELETE included
     for page in (f"/jobs/{job['id']}", "/models/" + "a" * 32):      # the web pages too
         r = api["anon"].get(page, cookies={"physcan_token": api["b_token"]})
         assert r.status_code == 404
