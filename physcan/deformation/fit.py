@@ -16,6 +16,7 @@ import numpy as np
 from ..bundle.findings import raise_first_error, warnings_of
 from ..bundle.keys import manifest_key
 from ..geometry.model import MultiresMesh
+from ..parallel import ordered_map
 from .column import distance_rings, fit_column
 from .contact import stand_in_of
 from .laplace import laplace_fill
@@ -87,6 +88,17 @@ def fill_by_reciprocity(U: np.ndarray, have: np.ndarray, areas: np.ndarray) -> i
     return int(len(ii))
 
 
+def _probed_column(item, *, areas, free, pos, xf, edge, robust):
+    """``fit_column`` of the probed vertex ``item = (j, its samples)``: its 3 columns of U."""
+    j, ss = item
+    P = np.array([s.force for s in ss]) / areas[j]
+    Y = np.stack([s.u[free].reshape(-1) for s in ss])
+    sigma_p = float(np.median([s.force_noise / np.sqrt(s.n_hold) for s in ss])) / areas[j]
+    rings = distance_rings(np.linalg.norm(xf - xf[pos[j]], axis=1), edge)
+    return fit_column(P, Y, sigma_p, _tip_noise(ss, pos[j], 3 * len(free)), seed=j, robust=robust,
+                      groups=np.repeat(rings, 3))
+
+
 def fit_deformation(bundle, mesh: MultiresMesh, *, progress=None, symmetrize: bool = False,
                     infer: str = "shifted", fill: bool = True, robust: bool = True) -> GreensFunction:
     """The Green's function model at the records' level.
@@ -139,13 +151,9 @@ def fit_deformation(bundle, mesh: MultiresMesh, *, progress=None, symmetrize: bo
     n_spoiled, n_rejected, deficient, trimmed = 0, 0, [], []
     xf = v[free].astype(np.float64)
     edge = float(np.mean(np.linalg.norm(v[f[:, 0]].astype(np.float64) - v[f[:, 1]], axis=1)))
-    for k, (j, ss) in enumerate(sorted(by_vertex.items())):
-        P = np.array([s.force for s in ss]) / areas[j]
-        Y = np.stack([s.u[free].reshape(-1) for s in ss])
-        sigma_p = float(np.median([s.force_noise / np.sqrt(s.n_hold) for s in ss])) / areas[j]
-        rings = distance_rings(np.linalg.norm(xf - xf[pos[j]], axis=1), edge)
-        col = fit_column(P, Y, sigma_p, _tip_noise(ss, pos[j], 3 * n), seed=j, robust=robust,
-                         groups=np.repeat(rings, 3))
+    probed = sorted(by_vertex.items())
+    columns = ordered_map(_probed_column, probed, areas=areas, free=free, pos=pos, xf=xf, edge=edge, robust=robust)
+    for k, ((j, ss), col) in enumerate(zip(probed, columns)):
         if col["rank"] < 3:
             deficient.append({"vertex": int(j), "rank": int(col["rank"])})
         n_spoiled += int((~col["keep"]).sum())
