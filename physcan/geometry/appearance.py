@@ -166,6 +166,10 @@ def display_surface_from_file(path, mesh, *, metres_per_unit: float = 1.0, offse
     A texture is kept as it is (uv and a PNG of the image) when no decimation is needed.
     """
     a = read_appearance(path)
+    if a.colors is None and a.uv is None:      # no look to keep: weld (an STL stores 3 vertices per triangle)
+        import trimesh
+        welded = trimesh.Trimesh(a.vertices, a.faces, process=True, validate=False)
+        a = Appearance(np.asarray(welded.vertices, np.float64), np.asarray(welded.faces, np.int64))
     if len(a.faces) <= max_triangles:
         v, f = a.vertices, a.faces
         colors = a.colors

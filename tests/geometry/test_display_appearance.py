@@ -97,8 +97,9 @@ def test_decimated_input_bakes_its_look_per_vertex(tmp_path, sphere, level_mesh,
 def test_scale_and_offset_bring_the_display_into_the_model_frame(tmp_path, sphere, level_mesh):
     v, f = sphere
     trimesh.Trimesh(v * 1000.0, f, process=False).export(tmp_path / "mm.stl")   # the file in mm
-    d = display_surface_from_file(tmp_path / "mm.stl", level_mesh, metres_per_unit=1e-3, offset_m=(0, 0, 0))
-    assert np.abs(np.linalg.norm(d.vertices, axis=1) - R).max() < 1e-6
+    d = display_surface_from_file(tmp_path / "mm.stl", level_mesh, metres_per_unit=1e-3, offset_m=(0, 0, 0.1))
+    assert len(d.vertices) == len(v)                      # STL's three vertices per triangle welded
+    assert np.abs(np.linalg.norm(d.vertices - [0, 0, 0.1], axis=1) - R).max() < 1e-6
     assert d.vertex_colors is None and d.texture_png is None
 
 
