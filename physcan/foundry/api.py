@@ -20,8 +20,11 @@ styles only), ``Cache-Control: no-store`` and ``Referrer-Policy: no-referrer``.
 """
 from __future__ import annotations
 
+import asyncio
+import logging
 import threading
 import time
+from contextlib import asynccontextmanager
 
 from fastapi import Depends, FastAPI, HTTPException, Request
 from fastapi.concurrency import run_in_threadpool
@@ -33,6 +36,7 @@ from .config import FoundryConfig
 from .db import make_engine, read_session
 from .users import hash_token, user_for_token
 
+log = logging.getLogger(__name__)
 COOKIE = "physcan_token"
 PAGE_HEADER = "x-physcan-page"
 API_CSP = "default-src 'none'; frame-ancestors 'none'; base-uri 'none'; form-action 'none'"
@@ -103,6 +107,10 @@ class UserCache:
             self._items.clear()
         self._items[hash_token(token)] = (time.monotonic() + self.ttl_s, user)
 
+    def forget(self, user_id: str) -> None:
+        """Drop every entry of ``user_id`` (their token was just revoked by this process)."""
+        self._items = {k: v for k, v in self._items.items() if v[1].id != user_id}
+
 
 def bearer_token(request: Request) -> str | None:
     """The request's token: the Authorization header, or the page cookie for GET/HEAD and
@@ -148,6 +156,29 @@ def not_found(what: str, ident: str) -> HTTPException:
     return HTTPException(404, f"no {what} {ident!r} (ids are per user)")
 
 
+async def _collect_periodically(app: FastAPI) -> None:
+    """``gc.collect_garbage`` every ``cfg.gc_interval_s`` (in the thread pool), logged, never fatal."""
+    from .gc import collect_garbage
+    cfg = app.state.cfg
+    while True:
+        await asyncio.sleep(cfg.gc_interval_s)
+        try:
+            freed = await run_in_threadpool(collect_garbage, cfg, app.state.engine)
+            if any(freed.values()):
+                log.info("foundry gc: %s", freed)
+        except Exception:                     # a full disk, a database restart: try next time
+            log.exception("foundry gc failed")
+
+
+@asynccontextmanager
+async def _lifespan(app: FastAPI):
+    task = asyncio.create_task(_collect_periodically(app))
+    try:
+        yield
+    finally:
+        task.cancel()
+
+
 def create_app(cfg: FoundryConfig, engine=None) -> FastAPI:
     """The ASGI application of the foundry ``cfg`` (the database must be migrated:
     ``migrate.upgrade_database``)."""
@@ -155,7 +186,7 @@ def create_app(cfg: FoundryConfig, engine=None) -> FastAPI:
     from .resumable import router as resumable_router
     from .routes import router
     from .tus import router as tus_router
-    app = FastAPI(title="physcan model foundry", version=__version__, docs_url=None, redoc_url=None,
+    app = FastAPI(title="physcan model foundry", version=__version__, docs_url=None, redoc_url=None, lifespan=_lifespan,
                   description="Upload scan bundles and meshes, order virtual scans, and get behavior "
                               "models back (docs/foundry.md). Every call needs `Authorization: Bearer TOKEN`.")
     app.state.cfg = cfg

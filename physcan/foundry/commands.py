@@ -29,6 +29,8 @@ _DB = typer.Option(None, "--database", envvar="PHYSCAN_FOUNDRY_DATABASE",
 _SERVER = typer.Option(None, "--server", envvar="PHYSCAN_SERVER", help="the foundry's URL, e.g. http://127.0.0.1:8600")
 _TOKEN = typer.Option(None, "--token", envvar="PHYSCAN_TOKEN", help="your API token (from `physcan foundry user add`)")
 _JSON = typer.Option(False, "--json", help="print one JSON object")
+_CLUSTER = typer.Option(None, "--cluster", envvar="PHYSCAN_CLUSTER",
+                        help="a Dask scheduler, tcp://HOST:8786: each fit's independent pieces run on its workers")
 
 
 @foundry_app.command("serve")
@@ -38,16 +40,29 @@ def serve(data: Path = _DATA, database: Optional[str] = _DB,
           workers: int = typer.Option(2, "--workers", min=0, help="worker processes to start (0: none, e.g. workers on other machines)"),
           max_upload_mb: float = typer.Option(1024, "--max-upload-mb", help="largest upload accepted, MiB"),
           quota_mb: float = typer.Option(10240, "--quota-mb", help="quota of new users, MiB"),
-          lease: float = typer.Option(30.0, "--lease", help="job lease, s: a killed worker's job is re-run after it")):
+          lease: float = typer.Option(30.0, "--lease", help="job lease, s: a killed worker's job is re-run after it"),
+          cluster: Optional[str] = _CLUSTER):
     """Serve the foundry's API (OpenAPI at /openapi.json) and web pages; run its workers."""
     from .server import serve as run
     try:
-        run(data, port=port, host=host, database_url=database, workers=workers,
+        run(data, port=port, host=host, database_url=database, workers=workers, cluster=cluster,
             max_upload_bytes=int(max_upload_mb * MIB), default_quota_bytes=int(quota_mb * MIB), lease_s=lease)
     except _cli().USER_ERRORS as err:
         _cli()._fail(err)
     except KeyboardInterrupt:
         pass
+
+
+@foundry_app.command("worker")
+def worker(data: Path = _DATA, database: Optional[str] = _DB, cluster: Optional[str] = _CLUSTER,
+           lease: float = typer.Option(30.0, "--lease", help="job lease, s (as the server's)"),
+           name: Optional[str] = typer.Option(None, "--name", help="this worker's name in the jobs table (default HOST:PID)")):
+    """Run one worker of the foundry: claim its queued jobs and run them, until SIGTERM (e.g. on another machine)."""
+    from .worker import run_worker
+    try:
+        run_worker(data, database, lease_s=lease, name=name, cluster=cluster)
+    except _cli().USER_ERRORS as err:
+        _cli()._fail(err)
 
 
 @user_app.command("add")
@@ -68,6 +83,48 @@ def user_add(name: str = typer.Argument(..., help="the user's name"), data: Path
     else:
         typer.echo(f"user {user.name} ({user.id}){' admin' if admin else ''}\ntoken: {token}\n"
                    "(shown once: only its hash is stored)")
+
+
+@user_app.command("revoke")
+def user_revoke(name: str = typer.Argument(..., help="the user's name"), data: Path = _DATA, database: Optional[str] = _DB,
+                new_token: bool = typer.Option(False, "--new-token", help="give the user a fresh token instead (printed once)"),
+                as_json: bool = _JSON):
+    """Revoke a user's API token (it authenticates nothing from then on; servers that saw it
+    in the last 5 s may accept it that long). Their jobs, uploads and models stay."""
+    from .server import open_foundry
+    from .users import revoke_token
+    try:
+        _, engine = open_foundry(data, database)
+        user, token = revoke_token(engine, name, new_token=new_token)
+    except _cli().USER_ERRORS as err:
+        _cli()._fail(err)
+    if as_json:
+        _cli()._print_json({"id": user.id, "name": user.name, "revoked": True,
+                            **({"token": token} if token else {})})
+    else:
+        typer.echo(f"user {user.name} ({user.id}): token revoked" +
+                   (f"\nnew token: {token}\n(shown once: only its hash is stored)" if token else ""))
+
+
+@foundry_app.command("gc")
+def gc(data: Path = _DATA, database: Optional[str] = _DB,
+       upload_expiry_h: float = typer.Option(24.0, "--upload-expiry-h", help="resumable uploads idle this long are abandoned"),
+       grace_h: float = typer.Option(1.0, "--grace-h", help="blobs and files younger than this are left alone"),
+       as_json: bool = _JSON):
+    """Collect garbage once: abandoned resumable uploads, stray files, blobs nothing refers to
+    (``serve`` does this every hour)."""
+    from .gc import collect_garbage
+    from .server import open_foundry
+    try:
+        cfg, engine = open_foundry(data, database, upload_expiry_s=upload_expiry_h * 3600, gc_grace_s=grace_h * 3600)
+        freed = collect_garbage(cfg, engine)
+    except _cli().USER_ERRORS as err:
+        _cli()._fail(err)
+    if as_json:
+        _cli()._print_json({"id": str(cfg.data_dir), **freed})
+    else:
+        typer.echo(f"{freed['expired_uploads']} abandoned uploads, {freed['stray_files']} stray files, "
+                   f"{freed['blobs']} unreferenced blobs: {freed['bytes']} bytes freed")
 
 
 def _client(server, token):

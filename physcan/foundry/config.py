@@ -27,6 +27,11 @@ class FoundryConfig:
     max_attempts : int, runs of a job before it fails for good (crashes and lost leases;
         a bad input fails at once)
     rate_per_s, rate_burst : float, each token's request rate limit (token bucket; 429 above)
+    upload_expiry_s : float, a resumable upload with no chunk for this long is abandoned:
+        ``gc`` removes it and frees the quota it held
+    gc_grace_s : float, ``gc`` leaves a blob or file younger than this alone (it may be
+        about to be referred to: an upload being recorded, a model being stored)
+    gc_interval_s : float, how often ``serve`` collects garbage
     """
 
     data_dir: Path
@@ -37,6 +42,9 @@ class FoundryConfig:
     max_attempts: int = 3
     rate_per_s: float = 100.0
     rate_burst: float = 400.0
+    upload_expiry_s: float = 24 * 3600.0
+    gc_grace_s: float = 3600.0
+    gc_interval_s: float = 3600.0
 
     @classmethod
     def from_dir(cls, data_dir, database_url: str | None = None, **limits) -> "FoundryConfig":

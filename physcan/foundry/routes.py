@@ -27,7 +27,7 @@ from .blobs import BlobError, SizeLimitExceeded
 from .db import FINAL_STATES, UPLOAD_KINDS, Audit, Job, Model, Upload, User, loads, read_session, write_session
 from .options import check_options
 from .queue import request_cancel, submit_job
-from .users import audit, used_bytes
+from .users import audit, revoke_token, used_bytes
 
 router = APIRouter()
 
@@ -72,6 +72,7 @@ class ModelOut(BaseModel):
     size: int
     summary: dict[str, Any]
     created_at: float
+    thumbnail_sha256: Optional[str] = None
 
 
 def upload_out(u: Upload) -> UploadOut:
@@ -88,7 +89,7 @@ def job_out(j: Job) -> JobOut:
 
 def model_out(m: Model) -> ModelOut:
     return ModelOut(id=m.id, job_id=m.job_id, name=m.name, sha256=m.sha256, size=m.size,
-                    summary=loads(m.summary) or {}, created_at=m.created_at)
+                    summary=loads(m.summary) or {}, created_at=m.created_at, thumbnail_sha256=m.thumbnail_sha256)
 
 
 def owned(session, table, ident: str, user: User, what: str, lock: bool = False):
@@ -114,6 +115,15 @@ def me(request: Request, user: User = Depends(current_user)) -> dict:
         used = used_bytes(s, user.id)
     return {"id": user.id, "name": user.name, "admin": user.is_admin, "quota_bytes": user.quota_bytes,
             "used_bytes": used}
+
+
+@router.post("/me/revoke", status_code=204)
+def revoke_my_token(request: Request, user: User = Depends(current_user)):
+    """Revoke the token of this request (a leaked token: ask an admin for a new one,
+    ``physcan foundry user revoke NAME --new-token``). It stops working at once on this
+    server, within 5 s on the others."""
+    revoke_token(request.app.state.engine, user.name)
+    request.app.state.users.forget(user.id)
 
 
 def _check_upload(path: Path, kind: str, filename: str) -> None:
@@ -314,9 +324,25 @@ def download_model(model_id: str, request: Request, user: User = Depends(current
                         filename=f"{model.name}.glb", headers={"ETag": f'"{model.sha256}"'})
 
 
+@router.get("/models/{model_id}/thumbnail", responses={200: {"content": {"image/png": {}}}})
+def model_thumbnail(model_id: str, request: Request, user: User = Depends(current_user)):
+    """The model's picture (PNG, ``thumbnails``): made by the worker with the model; a model
+    without one (older, or its worker killed in between) is drawn now. 404 if it cannot be
+    drawn."""
+    from .thumbnails import attach_thumbnail
+    state = request.app.state
+    with read_session(state.engine) as s:
+        model = owned(s, Model, model_id, user, "model")
+    sha256 = model.thumbnail_sha256 or attach_thumbnail(state.engine, state.store, model.id)
+    if sha256 is None or not state.store.exists(sha256):
+        raise HTTPException(404, f"model {model_id}: no picture could be drawn of it")
+    return FileResponse(state.store.path(sha256), media_type="image/png",
+                        headers={"ETag": f'"{sha256}"', "Cache-Control": "private, max-age=86400"})
+
+
 @router.delete("/models/{model_id}", status_code=204)
 def delete_model(model_id: str, request: Request, user: User = Depends(current_user)):
-    """Forget a model (its blob stays if another model or upload has the same bytes)."""
+    """Forget a model (its blob and picture are collected by ``gc`` once nothing refers to them)."""
     with write_session(request.app.state.engine) as s:
         model = owned(s, Model, model_id, user, "model")
         s.delete(model)

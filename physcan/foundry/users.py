@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import hashlib
 import secrets
+import time
 
 from sqlalchemy import func, select
 from sqlalchemy.exc import IntegrityError
@@ -52,10 +53,34 @@ def add_user(engine, name: str, *, admin: bool = False, quota_bytes: int) -> tup
 
 
 def user_for_token(session: Session, token: str | None) -> User | None:
-    """The user whose token is ``token``, or None."""
+    """The user whose token is ``token``, or None (also for a revoked token)."""
     if not token or not token.startswith(TOKEN_PREFIX) or len(token) > 100:
         return None
-    return session.scalar(select(User).where(User.token_sha256 == hash_token(token)))
+    return session.scalar(select(User).where(User.token_sha256 == hash_token(token), User.revoked_at.is_(None)))
+
+
+def revoke_token(engine, name: str, *, new_token: bool = False, by: str | None = None) -> tuple[User, str | None]:
+    """Revoke user ``name``'s token: from then on it authenticates nothing (a server that
+    saw it in the last 5 s may still accept it that long: ``api.UserCache``). With
+    ``new_token`` the user gets a fresh one instead, returned in clear (the only time);
+    their jobs, uploads and models stay theirs. ``(user, token or None)``.
+
+    Raises
+    ------
+    PhyscanError
+        If there is no user ``name``.
+    """
+    token = TOKEN_PREFIX + secrets.token_urlsafe(32) if new_token else None
+    with write_session(engine) as s:
+        user = s.scalar(select(User).where(User.name == name).with_for_update())
+        if user is None:
+            raise PhyscanError(f"no foundry user {name!r}; allowed: a name given to `physcan foundry user add`")
+        if token:
+            user.token_sha256, user.revoked_at = hash_token(token), None
+        else:
+            user.revoked_at = time.time()
+        audit(s, by or user.id, "user.new_token" if token else "user.revoke", user.id, f"name={name}")
+    return user, token
 
 
 def used_bytes(session: Session, user_id: str) -> int:

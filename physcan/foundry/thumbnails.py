@@ -1,0 +1,171 @@
+"""Catalog thumbnails: a picture of the model's surface, rendered on the CPU, as a PNG blob.
+
+Why this renderer: the foundry runs on servers with no GPU and often no display, so
+neither an OpenGL off-screen context (pyrender/pyglet need EGL or OSMesa) nor trimesh's
+``scene.save_image`` (pyglet, a window) can be counted on; a headless Chromium running the
+viewer would work but costs a browser per model (~1 s start, hundreds of MB). matplotlib's
+3-D axes sort whole faces (painter's algorithm: wrong occlusion on interlocking faces) and
+take seconds for 10⁵ faces. So the picture is made with numpy alone, by *surface splatting*
+(Pfister et al., "Surfels: surface elements as rendering primitives", SIGGRAPH 2000, in its
+simplest form): the surface is sampled uniformly by area (``trimesh.sample.sample_surface``,
+with the base-colour texture looked up at each sample), the samples are projected
+orthographically, a z-buffer keeps the nearest per pixel, a pixel that most of its
+neighbours are in front of (a gap between splats, through which the background or a
+surface behind shows) takes the nearest neighbour's colour, and the image rendered at twice the size is reduced
+by a Lanczos filter (anti-aliasing). Shading: Lambert with a head light from the upper left
+plus ambient, two-sided (scanned meshes are not always consistently oriented). Cost: linear
+in the pixel count, not the face count (~0.2 s CPU for 256 px on an idle core).
+
+``render_thumbnail(path) -> PNG bytes``; ``attach_thumbnail`` renders a model's picture and
+records its blob (``models.thumbnail_sha256``): called by the worker when it stores a model,
+and by the API for a model that has none (made before, or its worker killed in between).
+"""
+from __future__ import annotations
+
+import io
+from pathlib import Path
+
+import numpy as np
+
+SIZE_PX = 256
+#: View direction (from the camera towards the object): azimuth 35°, elevation 25°, y up.
+_AZIMUTH, _ELEVATION = np.radians(35.0), np.radians(25.0)
+_LIGHT = np.array([-0.45, 0.6, 0.66])          # in camera coordinates, towards the light
+_GRAY = np.array([0.72, 0.72, 0.70])
+
+
+def _view_rotation() -> np.ndarray:
+    """Rotation taking world coordinates to camera coordinates (x right, y up, z towards the viewer)."""
+    ca, sa, ce, se = np.cos(_AZIMUTH), np.sin(_AZIMUTH), np.cos(_ELEVATION), np.sin(_ELEVATION)
+    yaw = np.array([[ca, 0, -sa], [0, 1, 0], [sa, 0, ca]])
+    pitch = np.array([[1, 0, 0], [0, ce, -se], [0, se, ce]])
+    return pitch @ yaw
+
+
+def _surface(path):
+    """The model's surface as one Trimesh in world coordinates (scene transforms applied)."""
+    import trimesh
+    scene = trimesh.load(str(path), force="scene")
+    meshes = [g for g in scene.dump() if isinstance(g, trimesh.Trimesh) and len(g.faces)]
+    if not meshes:
+        raise ValueError(f"{path}: no triangle mesh to draw")
+    return meshes
+
+
+def _samples(meshes, count: int, rng):
+    """``(points (n, 3) m, normals (n, 3), colours (n, 3) in 0…1)`` spread over all meshes by area."""
+    from trimesh.sample import sample_surface
+    areas = np.array([m.area for m in meshes])
+    counts = np.maximum(1, np.round(count * areas / areas.sum()).astype(int))
+    pts, nrm, col = [], [], []
+    for mesh, n in zip(meshes, counts):
+        colour = None
+        try:
+            p, face, colour = sample_surface(mesh, int(n), sample_color=True, seed=rng)
+        except (AttributeError, TypeError, ValueError, IndexError):
+            p, face = sample_surface(mesh, int(n), seed=rng)
+        if colour is None or len(colour) != len(p):
+            base = getattr(getattr(mesh.visual, "material", None), "baseColorFactor", None)
+            colour = np.tile(np.asarray(base[:3], float) / (255.0 if np.max(base[:3]) > 1 else 1.0)
+                             if base is not None else _GRAY, (len(p), 1))
+        else:
+            colour = np.asarray(colour, float)[:, :3] / 255.0
+        pts.append(p)
+        nrm.append(mesh.face_normals[face])
+        col.append(colour)
+    return np.concatenate(pts), np.concatenate(nrm), np.concatenate(col)
+
+
+def _close_gaps(rgb: np.ndarray, depth: np.ndarray, tol: float, rounds: int = 2):
+    """Fill the gaps between splats: a pixel that at least 5 of its 8 neighbours are in front
+    of by more than ``tol`` (m; an empty pixel counts as infinitely far) shows the nearest of
+    them instead — a pixel of the front surface that no sample hit, whether the background or
+    a surface behind showed through. At a silhouette at most 3-4 neighbours are in front, so
+    outlines stay where they are."""
+    h, w = depth.shape
+    for _ in range(rounds):
+        pad_d = np.pad(depth, 1, constant_values=-np.inf)
+        pad_c = np.pad(rgb, ((1, 1), (1, 1), (0, 0)))
+        shifts = [(dy, dx) for dy in (0, 1, 2) for dx in (0, 1, 2) if (dy, dx) != (1, 1)]
+        nd = np.stack([pad_d[dy:dy + h, dx:dx + w] for dy, dx in shifts])
+        in_front = (nd > depth + tol).sum(0)
+        best = nd.argmax(0)
+        hole = in_front >= 5
+        if not hole.any():
+            break
+        yy, xx = np.nonzero(hole)
+        dy, dx = np.array(shifts)[best[hole]].T
+        rgb[hole] = pad_c[yy + dy, xx + dx]
+        depth = depth.copy()
+        depth[hole] = pad_d[yy + dy, xx + dx]
+    return rgb, depth
+
+
+def render_thumbnail(path, size: int = SIZE_PX, seed: int = 0) -> bytes:
+    """A ``size`` × ``size`` px RGBA PNG of the model (.glb, or any mesh trimesh reads) at
+    ``path``: its whole surface, seen from the front-right and above, on a transparent
+    background. Deterministic for a given ``seed``.
+
+    Raises
+    ------
+    ValueError
+        If the file holds no triangle mesh.
+    """
+    from PIL import Image
+    meshes = _surface(path)
+    w = 2 * size                                         # rendered at 2×, reduced at the end
+    pts, nrm, col = _samples(meshes, 2 * w * w, np.random.default_rng(seed))
+    rot = _view_rotation()
+    cam, ncam = pts @ rot.T, nrm @ rot.T
+    lo, hi = cam[:, :2].min(0), cam[:, :2].max(0)
+    scale = 0.9 * w / max(float(np.max(hi - lo)), 1e-12)
+    centre = (lo + hi) / 2
+    ix = np.clip(((cam[:, 0] - centre[0]) * scale + w / 2).astype(int), 0, w - 1)
+    iy = np.clip((w / 2 - (cam[:, 1] - centre[1]) * scale).astype(int), 0, w - 1)
+    pixel = iy * w + ix
+    # The nearest sample per pixel (largest z: towards the viewer).
+    order = np.lexsort((-cam[:, 2], pixel))
+    first = order[np.r_[True, pixel[order][1:] != pixel[order][:-1]]]
+    light = _LIGHT / np.linalg.norm(_LIGHT)
+    shade = 0.3 + 0.7 * np.abs(ncam[first] @ light)
+    rgb = np.zeros((w * w, 3))
+    rgb[pixel[first]] = np.clip(col[first] * shade[:, None], 0, 1)
+    depth = np.full(w * w, -np.inf)
+    depth[pixel[first]] = cam[first, 2]
+    rgb, depth = _close_gaps(rgb.reshape(w, w, 3), depth.reshape(w, w), tol=4.0 / scale)
+    alpha = np.isfinite(depth).astype(float)
+    rgba = (np.dstack([rgb, alpha]) * 255).round().astype(np.uint8)
+    image = Image.fromarray(rgba, "RGBA").resize((size, size), Image.LANCZOS)
+    out = io.BytesIO()
+    image.save(out, format="PNG", optimize=True)
+    return out.getvalue()
+
+
+def attach_thumbnail(engine, store, model_id: str, path: Path | None = None) -> str | None:
+    """Render model ``model_id``'s picture (from ``path``, else its verified blob), store it as
+    a blob and record it; its sha256, or None when the model cannot be drawn (the catalog
+    then shows a placeholder tile). Never raises for a bad model: a thumbnail is never worth
+    a failed job."""
+    import tempfile
+
+    from sqlalchemy import update
+
+    from .db import Model, read_session, write_session
+    with read_session(engine) as s:
+        model = s.get(Model, model_id)
+    if model is None:
+        return None
+    try:
+        if path is None:
+            with tempfile.TemporaryDirectory(dir=store.tmp) as tmp:
+                png = render_thumbnail(store.copy_verified(model.sha256, Path(tmp) / "model.glb"))
+        else:
+            png = render_thumbnail(path)
+    except (ValueError, OSError, IndexError) as err:
+        import logging
+        logging.getLogger(__name__).warning("thumbnail of model %s: %s", model_id, err)
+        return None
+    sha256, _ = store.put_chunks([png])
+    with write_session(engine) as s:
+        s.execute(update(Model).where(Model.id == model_id).values(thumbnail_sha256=sha256))
+    return sha256
