@@ -4,8 +4,9 @@
 catalog of the user's models and their jobs; ``/jobs/ID`` shows a job's live progress
 (server-sent events, ``static/foundry.js``); ``/models/ID`` embeds the existing viewer
 (``physcan/viewer/static``, served under ``/viewer/``) with ``?model=/api/models/ID/file``,
-fetched with the cookie. Thumbnails are a placeholder tile (the model's initial and its
-modalities): no off-screen renderer is at hand on the server. Another user's ids answer 404.
+fetched with the cookie. A model's card shows its picture (``thumbnails``: drawn on the
+CPU, ``/api/models/ID/thumbnail``) over a tile with its initial, which shows through when
+no picture can be drawn. Another user's ids answer 404.
 """
 from __future__ import annotations
 
@@ -71,7 +72,8 @@ def _catalog(s, user) -> str:
     models = s.scalars(select(Model).where(Model.owner_id == user.id).order_by(Model.created_at.desc())).all()
     jobs = s.scalars(select(Job).where(Job.owner_id == user.id).order_by(Job.created_at.desc()).limit(50)).all()
     cards = "".join(
-        f'<a class="card" href="/models/{m.id}"><div class="thumb" aria-hidden="true">{e(m.name[:1].upper())}</div>'
+        f'<a class="card" href="/models/{m.id}"><div class="thumb" aria-hidden="true">{e(m.name[:1].upper())}'
+        f'<img src="/api/models/{m.id}/thumbnail" alt="" loading="lazy" width="256" height="256"></div>'
         f'<b>{e(m.name)}</b><br><small>{e(", ".join(k for k in MODALITIES if (loads(m.summary) or {}).get(k)) or "geometry")}'
         f' · {m.size // 1024} KiB</small></a>' for m in models) or "<p>No models yet.</p>"
     rows = "".join(f'<tr><td><a href="/jobs/{j.id}">{j.id[:8]}</a></td><td>{e(j.kind)}</td><td>{e(j.state)}</td>'
@@ -79,7 +81,7 @@ def _catalog(s, user) -> str:
                    for j in jobs)
     return (f'<h1>Your models</h1><div class="grid">{cards}</div><h2>Your jobs</h2>'
             f'<table><tr><th>job</th><th>kind</th><th>state</th><th>stage</th><th>submitted</th></tr>{rows}</table>'
-            '<p><small>Thumbnails are placeholders. Also: <code>physcan foundry submit</code>.</small></p>')
+            '<p><small>Also: <code>physcan foundry submit</code>.</small></p>')
 
 
 UPLOAD_FORM = ('<form id="upload"><label>A scan bundle (.zip) to fit, or a mesh (.ply .obj .stl .off .glb) to scan: '

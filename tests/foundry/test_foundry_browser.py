@@ -57,6 +57,12 @@ def test_token_upload_progress_viewer(worker_first, live_server, foundry, bundle
         frame.locator("body[data-state=ready]").wait_for(timeout=60_000)
         page.goto(live_server + "/")
         assert page.locator(".card").count() == 1                             # the catalog lists it
+        thumb = page.locator(".card .thumb img")                              # with its picture
+        thumb.scroll_into_view_if_needed()
+        page.wait_for_function("() => { const i = document.querySelector('.card .thumb img');"
+                               " return i.complete && i.naturalWidth > 0; }", timeout=60_000)
+        assert thumb.evaluate("i => [i.naturalWidth, i.naturalHeight]") == [256, 256]
+        assert thumb.is_visible()
     finally:
         page.close()
     assert not errors, errors                 # no script error and no CSP violation

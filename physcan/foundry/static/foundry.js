@@ -44,3 +44,9 @@ if (upload) {
     }
   });
 }
+
+// A card whose model cannot be drawn keeps its placeholder tile (no broken-image icon).
+for (const img of document.querySelectorAll('.thumb img')) {
+  const hide = () => img.classList.add('broken');
+  if (img.complete && img.naturalWidth === 0) hide(); else img.addEventListener('error', hide);
+}
