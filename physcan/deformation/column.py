@@ -11,18 +11,26 @@ information about that step and nothing else:
    the residuals of every output; on an object with a local response most outputs are
    far-field noise, and it kept rank 0 or 1 for well-measured self blocks: on the foam pad
    self-block error 0.61 against the oracle's 0.011.)
-2. **Robust probe selection on the outputs that carry signal.** Outputs are whitened by
-   their own noise; only those whose RMS over the probes exceeds ``SIGNAL_SNR`` noise units
-   take part (the tip and the near field when the response is local, most outputs when it
-   is global). FAST-LTS (``lts.py``) runs on them, each output weighted by its information,
-   SNR² (with SNR weights 3.4 % of the spoiled probes survived and 0.6 % of good ones were
-   trimmed, with SNR² 0.9 % and 0 %), and its reweighting calls a probe spoiled when the
-   SNR²-weighted share of its outlying outputs (each against its own robust scale) exceeds
-   one quarter, so a flow patch over a few weak outputs does not, and a wrong tip or near
-   field does. The LTS subset is h = M − ⌈3M/8⌉ (5 of 8), below the textbook ⌊(M + 4)/2⌋
-   (6 of 8), so that 3 of 8 spoiled probes are survived: on the foam pad that took the
-   recall from 48 % to 99 % with no good probe trimmed (the high-SNR tip output keeps the
-   smaller subset well determined).
+2. **Robust probe selection on the outputs that carry signal, then a traction test.**
+   Outputs are whitened by their own noise; only those whose RMS over the probes exceeds
+   ``SIGNAL_SNR`` noise units take part (the tip and the near field when the response is
+   local, most outputs when it is global). FAST-LTS (``lts.py``) runs on them, each output
+   weighted by its information, SNR², with subset h = M − ⌈3M/8⌉ (5 of 8, below the
+   textbook ⌊(M + 4)/2⌋, so that 3 of 8 spoiled probes are survived: on the foam pad that
+   took the recall from 48 % to 99 %). Which probes are spoiled is then decided by what a
+   spoiled probe *is* — the surface took another load than the sensor read — not by how
+   many of its outputs are off: ``traction_test`` asks whether the tip, the output with
+   the most information and the one no flow outlier patch touches, is explained by the
+   recorded traction under the column fitted on the LTS subset, a χ²₃ test at false-alarm
+   rate ``SPOIL_ALPHA`` with the tip's own noise, the leverage of the probe and the
+   sensor's traction noise. (The SNR²-weighted vote it replaces — a probe spoiled when
+   more than a quarter of its weighted outputs were outlying — trimmed 2.0 % of the foam
+   pad's good probes at flow noise ×0.5, where a flow patch over the near field carries a
+   large weight. Testing the traction on every signal output instead, with a Huber fit of
+   the traction that explains them, trimmed 17–27 %: on the pad's side faces the flow near
+   the probe is not proportional to the recorded traction even for good probes, so only
+   the tip carries a clean test.) A probe whose flow is partly wrong is kept; its bad
+   entries go in step 3.
 3. **Single bad entries** (flow outlier patches) are dropped by their whitened deleted
    residual (beyond ``ENTRY_REJECT`` σ), at most ``ENTRY_PASSES`` per output. An output
    seen by fewer than rank + ``MIN_EXTRA_ROWS`` kept probes is left unestimated (NaN, then
@@ -68,6 +76,7 @@ ENTRY_PASSES = 2        # at most this many entries dropped per output
 PRIOR_DOF = 10.0        # pseudo-observations of the pooled flow noise in each output's σ
 NOISE_FLOOR = 1e-6      # relative to the column's largest displacement: float32 resolution
 MIN_EXTRA_ROWS = 2      # probes beyond the rank an output needs to be estimated (else NaN, filled)
+SPOIL_ALPHA = 1e-3      # false-alarm rate of the traction test (a good probe called spoiled)
 
 
 def traction_rank(P: np.ndarray, sigma_p: float, tau: float = 3.0) -> int:
@@ -107,8 +116,48 @@ def _pooled_scale(P, Y, sigma_y):
     return sig
 
 
-def select_probes(P, Y, sigma, *, seed=0):
-    """Kept probes (m,) bool: LTS on the whitened outputs that carry signal (step 2)."""
+def traction_test(P, Z, keep, sigma_p, alpha=SPOIL_ALPHA, passes=3):
+    """Probes (M,) bool whose outputs Z (M, N ≥ 3), whitened, are explained by their
+    recorded tractions P (M, 3) Pa (step 2; ``select_probes`` passes the tip).
+
+    A spoiled probe (slip, bad contact) is one whose surface took another load than the
+    sensor read, so its outputs are explained by some other traction p̂_m = Z_m X⁺, X (3, N)
+    the column fitted on ``keep``. The probe is spoiled when Δ = p̂_m − P_m is significant
+    against its covariance (1 ± h_m)(X Xᵀ)⁻¹ + σ_p² I — the outputs' unit noise through X,
+    the leverage h_m with the sign of whether m helped fit X, and the sensor's traction
+    noise ``sigma_p`` (Pa) —: Δᵀ C⁻¹ Δ beyond the χ²₃ quantile 1 − ``alpha``. The threshold
+    is a false-alarm rate, not a constant fitted to an object: at α = 10⁻³ one good probe
+    in a thousand is trimmed when the noise model holds. Refit on the new set and retest,
+    at most ``passes`` times; never fewer than 4 kept. ``keep`` unchanged where X has rank < 3.
+    """
+    keep = keep.copy()
+    crit = chi2.ppf(1.0 - alpha, 3)
+    for _ in range(passes):
+        X = np.linalg.pinv(P[keep]) @ Z[keep]
+        G = X @ X.T
+        if np.linalg.matrix_rank(G) < 3:
+            return keep
+        Ginv = np.linalg.inv(G)
+        D = np.linalg.solve(G, X @ Z.T).T - P
+        lev = np.einsum("mi,ij,mj->m", P, np.linalg.pinv(P[keep].T @ P[keep]), P)
+        lev = np.where(keep, -np.minimum(lev, 0.95), lev)
+        d2 = np.array([D[m] @ np.linalg.solve((1 + lev[m]) * Ginv + sigma_p ** 2 * np.eye(3), D[m])
+                       for m in range(len(P))])
+        new = d2 <= crit
+        if new.sum() < 4:
+            new = np.zeros(len(P), dtype=bool)
+            new[np.argsort(d2)[:4]] = True
+        if np.array_equal(new, keep):
+            break
+        keep = new
+    return keep
+
+
+def select_probes(P, Y, sigma, *, seed=0, sigma_p=None, tip=None):
+    """Kept probes (m,) bool: LTS on the whitened outputs that carry signal (step 2), then
+    the traction test (``traction_test``) on the ``tip`` outputs (N,) bool, the probe's own
+    with a known noise, and the traction noise ``sigma_p`` (Pa); without them, the LTS's
+    own SNR²-weighted reweighting (``lts.reweight``)."""
     common = np.flatnonzero(np.all(np.isfinite(Y), axis=0))
     if len(P) < 4 or not len(common):
         return np.ones(len(P), dtype=bool)
@@ -118,7 +167,10 @@ def select_probes(P, Y, sigma, *, seed=0):
     sel = order[: max(3, min(MAX_SIGNAL, int(np.sum(snr > SIGNAL_SNR))))]
     M = len(P)
     h = max(4, M - (3 * M + 7) // 8)                # 5 of 8: survives 3 spoiled (see step 2)
-    return lts_subset(P, Z[:, sel], h=h, seed=seed, weights=snr[sel] ** 2, scale=1.0)
+    if sigma_p is None or tip is None:
+        return lts_subset(P, Z[:, sel], h=h, seed=seed, weights=snr[sel] ** 2, scale=1.0)
+    keep = lts_subset(P, Z[:, sel], h=h, seed=seed, weights=snr[sel] ** 2, scale=1.0, refine=False)
+    return traction_test(P, Y[:, tip] / sigma[tip], keep, float(sigma_p))
 
 
 def _reject_entries(P, Y, X, sigma, rank, sigma_p):
@@ -206,7 +258,9 @@ def fit_column(P: np.ndarray, Y: np.ndarray, sigma_p: float, sigma_y=None, *, se
     rank = traction_rank(P, sigma_p)
     prior = _pooled_scale(P, Y, np.full(N, np.nan) if sigma_y is None else sigma_y)
     prior = np.maximum(prior, NOISE_FLOOR * max(float(np.nanmax(np.abs(Y), initial=0.0)), 1e-300))
-    keep = select_probes(P, Y, prior, seed=seed) if robust else np.ones(len(P), dtype=bool)
+    tip = None if sigma_y is None else np.isfinite(np.asarray(sigma_y, dtype=np.float64))
+    tip = tip if tip is not None and tip.any() else None
+    keep = select_probes(P, Y, prior, seed=seed, sigma_p=sigma_p, tip=tip) if robust else np.ones(len(P), dtype=bool)
     Pk, Yk = P[keep], Y[keep]
     X = _solve(Pk, Yk, sigma_p, rank)
     n_bad = 0

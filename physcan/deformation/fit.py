@@ -55,6 +55,7 @@ def _infer_unprobed(U, free, have, observed, mesh, level, probe_level, method, d
     inferred |= rest["inferred"]
     diag["inferred_shifted"] = int(first["inferred"].sum() + rest["inferred"].sum())
     diag["inferred_any_normal"] = first["any_normal"] + rest["any_normal"]
+    diag["unprobed_gain"] = first["gain"] + rest["gain"]
     return inferred
 
 

@@ -42,8 +42,9 @@ def _clip2(P, Y, X, clip):
 
 def lts_subset(P: np.ndarray, Y: np.ndarray, *, h: int | None = None, n_starts: int = 500,
                seed: int = 0, cutoff: float = 3.0, max_csteps: int = 20, clip: float = 3.0,
-               weights=None, scale: float | None = None) -> np.ndarray:
-    """Boolean mask (M,) of the probes kept (the reweighted LTS subset).
+               weights=None, scale: float | None = None, refine: bool = True) -> np.ndarray:
+    """Boolean mask (M,) of the probes kept (the reweighted LTS subset; ``refine=False``:
+    the raw h-subset, for a caller with its own reweighting).
 
     Parameters
     ----------
@@ -97,6 +98,8 @@ def lts_subset(P: np.ndarray, Y: np.ndarray, *, h: int | None = None, n_starts: 
     k = int(np.argmin(np.sort(r, axis=1)[:, :h].sum(1)))
     keep = np.zeros(M, dtype=bool)
     keep[H[k]] = True
+    if not refine:
+        return keep
     return reweight(P, Y, keep, cutoff, c2, weights=weights, scale=scale)
 
 

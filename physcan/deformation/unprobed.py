@@ -53,13 +53,14 @@ def infer_unprobed_columns(U: np.ndarray, free_ids: np.ndarray, have: np.ndarray
     Returns
     -------
     dict: ``inferred`` (n,) bool, ``lenders`` {free position: [level vertex ids]},
-    ``any_normal`` [level vertex ids inferred from a differently facing lender].
+    ``any_normal`` [level vertex ids inferred from a differently facing lender], ``gain``
+    [[level vertex id, α], …] the calibration gains (``_gain``) of the scaled columns.
     """
     free = np.asarray(free_ids, dtype=np.int64)
     n = len(free)
     x = np.asarray(vertices, dtype=np.float64)
     targets = ~have if targets is None else np.asarray(targets, dtype=bool) & ~have
-    out = {"inferred": np.zeros(n, dtype=bool), "lenders": {}, "any_normal": []}
+    out = {"inferred": np.zeros(n, dtype=bool), "lenders": {}, "any_normal": [], "gain": []}
     src = np.flatnonzero(have)
     if not len(src) or not targets.any():
         return out
@@ -91,18 +92,21 @@ def infer_unprobed_columns(U: np.ndarray, free_ids: np.ndarray, have: np.ndarray
             col += ws * blk * (areas[k] / areas[j])
         if observed is not None:
             near = np.flatnonzero(d <= CALIBRATION_EDGES * edge)
-            col *= _amplitude(col, known, c, src[near], near, observed, areas, free)
+            alpha = _gain(col, known, c, src[near], near, observed, areas, free)
+            if alpha is not None:
+                col *= float(np.sqrt(np.clip(alpha, 0.25, 4.0)))
+                out["gain"].append([int(k), alpha])
         U[:, 3 * c:3 * c + 3] = col.reshape(3 * n, 3)
         out["inferred"][c] = True
         out["lenders"][int(c)] = [int(free[src[s]]) for s in pick]
     return out
 
 
-def _amplitude(col, known, c, lenders, pick, observed, areas, free):
-    """√α, α the least-squares gain that maps the shifted column's blocks at the rows j of
+def _gain(col, known, c, lenders, pick, observed, areas, free):
+    """α (None where k was never seen, or the fit is not positive), the least-squares gain that maps the shifted column's blocks at the rows j of
     the measured vertices within ``CALIBRATION_EDGES`` mean edges onto what was measured there: by reciprocity U_jk = (A_k / A_j) U_kjᵀ, and U_kj is the
-    lender's own measured column at row k (used only where k was seen). 1 where k was never
-    seen. The square root: on the foam pad the log ratio of the true to the shifted normal
+    lender's own measured column at row k (used only where k was seen). The column is
+    scaled by √α, α clipped to [¼, 4]. The square root: on the foam pad the log ratio of the true to the shifted normal
     self-compliance regresses on log α with slope 0.50 (correlation 0.80; 0.52 from the
     noise-free truth), i.e. the cross terms carry half the log contrast of the self term's."""
     k = free[c]
@@ -114,5 +118,5 @@ def _amplitude(col, known, c, lenders, pick, observed, areas, free):
             num += float(np.sum(pred * meas))
             den += float(np.sum(pred * pred))
     if not den > 0 or not num > 0:
-        return 1.0
-    return float(np.sqrt(np.clip(num / den, 0.25, 4.0)))
+        return None
+    return float(num / den)

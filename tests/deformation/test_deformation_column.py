@@ -126,3 +126,32 @@ def test_ring_groups_zero_a_far_field_below_the_noise():
 def test_distance_rings_are_one_edge_wide_then_widen():
     d = np.array([0.0, 0.4, 1.0, 2.2, 3.0, 4.0, 6.0, 8.0, 16.0]) * 5e-3
     assert distance_rings(d, 5e-3).tolist() == [0, 0, 1, 2, 3, 4, 5, 6, 8]
+
+
+def test_a_flow_patch_over_the_near_field_is_not_a_spoiled_probe():
+    """Every good probe gets a 2 mm patch over its near field at low flow noise (the case
+    that trimmed 2 % of the foam pad's good probes at noise ×0.5): the traction test calls a
+    probe spoiled only when a traction error explains its outputs — every spoiled probe is
+    found, no good one trimmed."""
+    found = good_trimmed = 0
+    for seed in range(12):
+        rng = np.random.default_rng(200 + seed)
+        spoiled = list(rng.choice(8, 2, replace=False))
+        P, Y, X, sig = _local(rng, spoiled=spoiled)
+        good = np.setdiff1d(np.arange(8), spoiled)
+        Y[np.ix_(good, np.arange(3, 9))] += 2e-3 * rng.choice([-1.0, 1.0], (len(good), 6))
+        sigma = np.where(np.isfinite(sig), sig, SIG_FLOW)
+        keep = select_probes(P, Y, sigma, seed=seed, sigma_p=0.01, tip=np.isfinite(sig))
+        found += int((~keep[spoiled]).sum())
+        good_trimmed += int((~keep[good]).sum())
+    assert found == 24 and good_trimmed == 0
+
+
+def test_traction_test_false_alarms_at_its_rate():
+    """Clean probes, 200 of them: the χ²₃ test at α = 10⁻³ trims (almost) none — the rate is
+    the test's, not a threshold fitted to an object."""
+    trimmed = 0
+    for seed in range(25):
+        P, Y, X, sig = _local(np.random.default_rng(300 + seed))
+        trimmed += int((~fit_column(P, Y, 0.01, sig, seed=seed)["keep"]).sum())
+    assert trimmed <= 2
