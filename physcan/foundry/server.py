@@ -37,8 +37,8 @@ def open_foundry(data_dir, database_url: str | None = None, **limits):
 class WorkerPool:
     """``n`` worker processes for ``cfg``, restarted when one exits, until ``stop()``."""
 
-    def __init__(self, cfg: FoundryConfig, n: int, log=None):
-        self.cfg, self.n, self.log = cfg, n, log
+    def __init__(self, cfg: FoundryConfig, n: int, log=None, cluster: str | None = None):
+        self.cfg, self.n, self.log, self.cluster = cfg, n, log, cluster
         self.procs: list[subprocess.Popen] = []
         self._lifeline_r, self._lifeline_w = os.pipe()     # both not inherited, but by pass_fds
         self._stop = threading.Event()
@@ -47,6 +47,8 @@ class WorkerPool:
     def _spawn(self, i: int) -> subprocess.Popen:
         cmd = [sys.executable, "-m", "physcan.foundry.worker", "--data", str(self.cfg.data_dir),
                "--lease", str(self.cfg.lease_s), "--lifeline-fd", str(self._lifeline_r)]
+        if self.cluster:
+            cmd += ["--cluster", self.cluster]
         # The URL (it may hold a password) goes in the environment, not on the command line.
         env = {**os.environ, "PHYSCAN_FOUNDRY_DATABASE": self.cfg.database_url,
                "OPENBLAS_NUM_THREADS": os.environ.get("OPENBLAS_NUM_THREADS", "1")}
@@ -78,8 +80,9 @@ class WorkerPool:
 
 
 def serve(data_dir, *, port: int = 8600, host: str = "127.0.0.1", database_url: str | None = None,
-          workers: int = 2, **limits) -> None:
-    """Run the foundry in ``data_dir`` until interrupted (``physcan foundry serve``).
+          workers: int = 2, cluster: str | None = None, **limits) -> None:
+    """Run the foundry in ``data_dir`` until interrupted (``physcan foundry serve``); with
+    ``cluster`` (a Dask scheduler's address) the workers spread each fit over it.
 
     Raises
     ------
@@ -93,7 +96,7 @@ def serve(data_dir, *, port: int = 8600, host: str = "127.0.0.1", database_url: 
     from .api import create_app
     cfg, engine = open_foundry(data_dir, database_url, **limits)
     BlobStore(cfg.blob_dir).clean_temporary()
-    pool = WorkerPool(cfg, workers).start() if workers > 0 else None
+    pool = WorkerPool(cfg, workers, cluster=cluster).start() if workers > 0 else None
     print(f"physcan foundry: http://{host}:{port}/  data {Path(cfg.data_dir)}  database "
           f"{cfg.database_url.split('@')[-1]}  workers {workers}", flush=True)
     try:

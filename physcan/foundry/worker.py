@@ -1,7 +1,8 @@
 """A worker process: claims jobs from the queue and runs each in a job process of its own.
 
-``python -m physcan.foundry.worker --data DIR [--database URL]`` (``serve`` starts N of
-them). The worker imports the fitting code once, then for each claimed job forks a job
+``physcan foundry worker --data DIR [--database URL] [--cluster tcp://HOST:8786]`` (or
+``python -m physcan.foundry.worker``; ``serve`` starts N of them). With ``--cluster`` each
+fit's independent pieces run on that Dask cluster (``cluster``; the model is bit-identical). The worker imports the fitting code once, then for each claimed job forks a job
 process (so it starts warm) that runs ``runner.run_job`` and sends its progress and its
 result back through a pipe. The worker itself never blocks on the job: every ``lease_s / 4``
 it renews the job's lease with the latest progress, and stops the job process at once when
@@ -36,6 +37,7 @@ import socket
 import threading
 import time
 import traceback
+from contextlib import ExitStack, contextmanager
 from pathlib import Path
 
 from sqlalchemy.exc import DBAPIError
@@ -67,7 +69,7 @@ def safe_filename(name: str) -> str:
     return base[:120] or "input"
 
 
-def _job_process(conn, parent_pid: int, kind, options, input_path, input_name, work_dir) -> None:
+def _job_process(conn, parent_pid: int, kind, options, input_path, input_name, work_dir, cluster=None) -> None:
     try:
         ctypes.CDLL(None).prctl(PR_SET_PDEATHSIG, signal.SIGKILL)
     except (OSError, AttributeError):
@@ -86,7 +88,8 @@ def _job_process(conn, parent_pid: int, kind, options, input_path, input_name, w
                 conn.send(("progress", float(fraction), f"{name}: {message}" if message else name))
         return report
     try:
-        path, name, summary = run_job(kind, options, input_path, input_name, Path(work_dir), stage)
+        with _spread_over(cluster, stage("cluster")):
+            path, name, summary = run_job(kind, options, input_path, input_name, Path(work_dir), stage)
         conn.send(("done", str(path), name, summary))
     except (PhyscanError, ValueError, OSError) as err:
         conn.send(("error", f"{type(err).__name__}: {err}", False))
@@ -95,11 +98,27 @@ def _job_process(conn, parent_pid: int, kind, options, input_path, input_name, w
     conn.close()
 
 
+@contextmanager
+def _spread_over(address: str | None, report, timeout_s: float = 10.0):
+    """The fit's independent pieces on the Dask cluster at ``address`` (``cluster.connect``);
+    when it cannot be reached or its workers differ from this process, here (the model is the
+    same either way, only slower), with the reason in the job's stage."""
+    from ..errors import PhyscanError
+    from .cluster import connect
+    with ExitStack() as stack:
+        try:
+            stack.enter_context(connect(address, timeout_s=timeout_s))
+        except (PhyscanError, OSError, TimeoutError) as err:
+            report(0.0, f"not spread, fitting here: {err}"[:400])
+        yield
+
+
 class Worker:
     """Claims and runs jobs of the foundry ``cfg`` until ``stop()`` (or a signal)."""
 
-    def __init__(self, cfg: FoundryConfig, name: str | None = None, poll_s: float = 0.25):
-        self.cfg, self.poll_s = cfg, poll_s
+    def __init__(self, cfg: FoundryConfig, name: str | None = None, poll_s: float = 0.25,
+                 cluster: str | None = None):
+        self.cfg, self.poll_s, self.cluster = cfg, poll_s, cluster
         self.name = name or f"{socket.gethostname()}:{os.getpid()}"
         self.engine = make_engine(cfg.database_url)
         self.store = BlobStore(cfg.blob_dir)
@@ -184,7 +203,8 @@ class Worker:
         ctx = multiprocessing.get_context("fork")
         receiver, sender = ctx.Pipe(duplex=False)
         proc = ctx.Process(target=_job_process, daemon=True,
-                           args=(sender, os.getpid(), job.kind, loads(job.options), input_path, input_name, work))
+                           args=(sender, os.getpid(), job.kind, loads(job.options), input_path, input_name, work,
+                                 self.cluster))
         proc.start()
         self._proc = proc
         sender.close()
@@ -254,14 +274,24 @@ def main(argv=None) -> None:
                    help="database URL (default: $PHYSCAN_FOUNDRY_DATABASE, else SQLite in --data)")
     p.add_argument("--lease", type=float, default=30.0, help="job lease in seconds")
     p.add_argument("--name", default=None, help="this worker's name in the jobs table")
+    p.add_argument("--cluster", default=os.environ.get("PHYSCAN_CLUSTER"),
+                   help="a Dask scheduler (tcp://HOST:8786) to spread each fit's pieces over")
     p.add_argument("--lifeline-fd", type=int, default=None,
                    help="stop (its job queued again) when this pipe reaches end of file: its parent exited")
     args = p.parse_args(argv)
-    worker = Worker(FoundryConfig.from_dir(args.data, args.database, lease_s=args.lease), name=args.name)
+    run_worker(args.data, args.database, lease_s=args.lease, name=args.name, cluster=args.cluster,
+               lifeline_fd=args.lifeline_fd)
+
+
+def run_worker(data_dir, database_url: str | None = None, *, lease_s: float = 30.0, name: str | None = None,
+               cluster: str | None = None, lifeline_fd: int | None = None) -> None:
+    """Run one worker of the foundry in ``data_dir`` until SIGTERM/SIGINT (after the job in
+    hand) or, with ``lifeline_fd``, until that pipe closes (at once; the job queued again)."""
+    worker = Worker(FoundryConfig.from_dir(data_dir, database_url, lease_s=lease_s), name=name, cluster=cluster)
     signal.signal(signal.SIGTERM, worker.stop)
     signal.signal(signal.SIGINT, worker.stop)
-    if args.lifeline_fd is not None:
-        worker.watch_lifeline(args.lifeline_fd)
+    if lifeline_fd is not None:
+        worker.watch_lifeline(lifeline_fd)
     worker.run_forever()
 
 
