@@ -99,7 +99,7 @@ def run_page(browser, url: str, query: str, case: str, canvas, seconds: float) -
     # Playwright's polling wait_for_function uses eval(), which the server's CSP forbids (as tests/viewer/viewer_pages.py)
     page = browser.new_page(viewport={"width": w + PANEL_PX, "height": h}, bypass_csp=True)
     try:
-        page.goto(url + (f"?{query}" if query else ""))
+        page.goto(url + "?test=1" + (f"&{query}" if query else ""))   # test=1: the scripted API (physcan.*)
         page.wait_for_function("document.body.dataset.state === 'ready'", timeout=60_000)
         page.wait_for_timeout(500)
         c0, t0 = _child_cpu_seconds(), time.perf_counter()

@@ -142,11 +142,7 @@ def test_modes_switch_and_stay_visible(full_viewer):
 
 def test_tap_offline_matches_python_renderer(full_viewer):
     g = np.load(mg.GOLDEN / "viewer_tap.npz")
-    b64 = full_viewer.page.evaluate(
-        "([f, b, J, w, T, fs]) => physcan.tapOffline(f, b, J, w, T, fs)",
-        [g["face"].tolist(), g["bary"].tolist(), mg.TAP["impulse_n_s"], mg.TAP["contact_time_s"],
-         mg.TAP["duration_s"], mg.TAP["fs"]])
-    y = np.frombuffer(base64.b64decode(b64), dtype=np.float32).astype(np.float64)
+    y = full_viewer.tap_offline(g, mg.TAP)
     ref = g["y"].astype(np.float64)
     assert y.shape == ref.shape
     peak = np.abs(ref).max()
@@ -343,11 +339,7 @@ def test_textured_tap_and_rub_pick_model_vertices(textured_viewer, full_viewer):
             np.testing.assert_allclose(a["gains"], b["gains"], rtol=1e-6, atol=1e-9)
     assert hits >= 10
     g = np.load(mg.GOLDEN / "viewer_tap.npz")
-    b64 = textured_viewer.page.evaluate(
-        "([f, b, J, w, T, fs]) => physcan.tapOffline(f, b, J, w, T, fs)",
-        [g["face"].tolist(), g["bary"].tolist(), mg.TAP["impulse_n_s"], mg.TAP["contact_time_s"],
-         mg.TAP["duration_s"], mg.TAP["fs"]])
-    y = np.frombuffer(base64.b64decode(b64), dtype=np.float32).astype(np.float64)
+    y = textured_viewer.tap_offline(g, mg.TAP)
     ref = g["y"].astype(np.float64)
     assert np.abs(y - ref).max() / np.abs(ref).max() <= TAP_REL_TOL
     # a live rub on the textured surface reads μ_e through the mapped ids

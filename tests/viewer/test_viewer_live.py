@@ -49,10 +49,18 @@ def test_live_rub_readout_is_the_sounding_mu_e(open_viewer, models):
     _rub_stroke(page, steps=12)
     page.wait_for_function("physcan.rubState().shown > 3", timeout=5_000)
     s = page.evaluate("physcan.rubState()")
+    # a pause longer than RubMode's 120 ms stop (a slow hand, or moves arriving late on a loaded
+    # machine) ends the scrape; the next move's report must not be the silent exciter's NaN
+    box = page.locator("#view").bounding_box()
+    page.wait_for_timeout(300)
+    page.mouse.move(box["x"] + box["width"] * 0.5 + 6 * 12, box["y"] + box["height"] * 0.45 + 3 * 12)
+    page.wait_for_timeout(150)
+    after = page.evaluate("physcan.rubState()")
     page.mouse.up()
-    assert s["source"] == "sound" and s["reports"] >= s["shown"] > 3
-    assert s["muE"] == s["soundMuE"] and not s["textureStarted"]
-    assert 0.1 < s["muE"] < 0.8                                   # the glazed/unglazed range of the model
+    for s in (s, after):
+        assert s["source"] == "sound" and s["reports"] >= s["shown"] > 3
+        assert s["muE"] == s["soundMuE"] and not s["textureStarted"]
+        assert 0.1 < s["muE"] < 0.8                               # the glazed/unglazed range of the model
     assert "μ_e" in page.inner_text("#readout")
     assert page.evaluate("physcan.audioState()")["peak"] > 0       # and it was heard
     assert v.errors == []

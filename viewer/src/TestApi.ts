@@ -1,6 +1,4 @@
-import { AudioEngine } from './audio/AudioEngine';
 import type { Mode } from './modes/Mode';
-import { Vector3 } from 'three';
 import type { PokeMode } from './modes/PokeMode';
 import type { RubMode } from './modes/RubMode';
 import { ContactSolver } from './physics/ContactSolver';
@@ -8,6 +6,7 @@ import { PortableRng } from './physics/PortableRng';
 import { RngNoise } from './physics/NoiseSource';
 import { TextureRenderer } from './physics/TextureRenderer';
 import type { Overlay } from './ui/OverlayColors';
+import { renderOffline } from './testing/OfflineRender';
 import type { Viewer } from './Viewer';
 
 function toBase64(a: Float32Array | Float64Array): string {
@@ -20,7 +19,8 @@ function toBase64(a: Float32Array | Float64Array): string {
 /**
  * `window.physcan`: scripted access for the browser tests and the benchmark — the same
  * code paths the pointer uses, with inputs and outputs as plain data (arrays as base64
- * little-endian bytes).
+ * little-endian bytes). Its own bundle (test-api.js), loaded only by a page opened with
+ * `?test=1` (main.ts); a user's page does not run it.
  */
 export class TestApi {
   constructor(readonly viewer: Viewer) {}
@@ -54,8 +54,11 @@ export class TestApi {
     const v = this.viewer;
     if (!v.gainField || !v.model?.sound) throw new Error('no sound in this model');
     const c = v.contactGains!.at(face[0], face[1], face[2], bary[0], bary[1], bary[2]);
-    const y = await AudioEngine.renderStrikeOffline(v.processorUrl, v.model.sound, Float32Array.from(c.re),
-      c.im ? Float32Array.from(c.im) : null, widthS, impulseNs, durationS, fs);
+    const snd = v.model.sound;
+    const y = await renderOffline(v.processorUrl, Math.round(durationS * fs), fs, {
+      scale: 1, seed: 1, model: { type: 'model', frequencies: snd.frequencies, decayRates: snd.decayRates },
+      strike: { type: 'strike', gains: Float32Array.from(c.re), gainsIm: c.im ? Float32Array.from(c.im) : null, widthS, impulseNs },
+    });
     return toBase64(y);
   }
 
@@ -109,7 +112,10 @@ export class TestApi {
       script.mu[b] = mix.mu;
       script.sigma[b] = mix.sigma;
     }
-    return toBase64(await AudioEngine.renderScrapeOffline(v.processorUrl, snd, script, seed, frames, fs));
+    const scripted = new URL('test-synth-processor.js', v.processorUrl).href;   // the shipped worklet + the script
+    return toBase64(await renderOffline(scripted, frames, fs, {
+      scale: 1, seed, model: { type: 'model', frequencies: snd.frequencies, decayRates: snd.decayRates }, scrapeScript: script,
+    }));
   }
 
   /** Show a poke on screen: free vertex `j` pushed `depth` m (mode switches to poke). */
@@ -188,7 +194,7 @@ export class TestApi {
     }
     const p = v.handlers.poke as PokeMode;
     if (kind === 'poke') this.showPoke(j, amplitude);
-    const axis = new Vector3(0, 0, 1), target = v.controls.target;
+    const axis = v.camera.up.clone().set(0, 0, 1), target = v.controls.target;   // z up (no three import: test-api.js stays small)
     const work: number[] = [];
     return new Promise((resolve) => {
       // frames are the ones drawn (v.renders); the driver runs at the start of every loop

@@ -1,6 +1,6 @@
 import type { SoundData } from '../model/BehaviorData';
 import type { ContactGains } from './ContactGains';
-import { MuEMessage, PROCESSOR_NAME, ScrapeMessage, ScrapeScript, StrikeMessage, SynthOptions } from './SynthMessages';
+import { MuEMessage, PROCESSOR_NAME, ScrapeMessage, StrikeMessage, SynthOptions } from './SynthMessages';
 
 /**
  * Main-thread side of the modal synth: an AudioContext (made on the first gesture), the
@@ -103,44 +103,5 @@ export class AudioEngine {
     m.sigma = sigma;
     m.step = step;
     this.node.port.postMessage(m);
-  }
-
-  /**
-   * Render a scripted scrape offline (OfflineAudioContext, the same worklet and exciter):
-   * (frames,) float32 Pa. Used by the browser tests against physcan.sound.render.render_scrape_wav.
-   */
-  static async renderScrapeOffline(processorUrl: string, sound: SoundData, script: ScrapeScript, seed: number,
-    frames: number, fs: number): Promise<Float32Array> {
-    const ctx = new OfflineAudioContext(1, frames, fs);
-    await ctx.audioWorklet.addModule(processorUrl);
-    const opts: SynthOptions = {
-      scale: 1, seed,
-      model: { type: 'model', frequencies: sound.frequencies, decayRates: sound.decayRates },
-      scrapeScript: script,
-    };
-    const node = new AudioWorkletNode(ctx, PROCESSOR_NAME, { numberOfInputs: 0, outputChannelCount: [1], processorOptions: opts });
-    node.connect(ctx.destination);
-    const buf = await ctx.startRendering();
-    return buf.getChannelData(0);
-  }
-
-  /**
-   * Render one strike offline (OfflineAudioContext, the same worklet): (T,) float32 Pa.
-   * Used by the browser tests against physcan.sound.synth.render_impact.
-   */
-  static async renderStrikeOffline(processorUrl: string, sound: SoundData, gains: Float32Array, gainsIm: Float32Array | null, widthS: number,
-    impulseNs: number, durationS: number, fs: number): Promise<Float32Array> {
-    const frames = Math.round(durationS * fs);
-    const ctx = new OfflineAudioContext(1, frames, fs);
-    await ctx.audioWorklet.addModule(processorUrl);
-    const opts: SynthOptions = {
-      scale: 1, seed: 1,
-      model: { type: 'model', frequencies: sound.frequencies, decayRates: sound.decayRates },
-      strike: { type: 'strike', gains, gainsIm, widthS, impulseNs },
-    };
-    const node = new AudioWorkletNode(ctx, PROCESSOR_NAME, { numberOfInputs: 0, outputChannelCount: [1], processorOptions: opts });
-    node.connect(ctx.destination);
-    const buf = await ctx.startRendering();
-    return buf.getChannelData(0);
   }
 }

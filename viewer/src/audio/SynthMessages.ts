@@ -8,7 +8,7 @@ export interface ScrapeMessage {
   /** Ask the worklet to answer with a {@link MuEMessage} (the μ_e now sounding). */
   report: boolean;
 }
-/** Worklet → main thread: μ_e (≥ 0; NaN: not sounding yet) of the scrape exciter's last sample and its μ. */
+/** Worklet → main thread: μ_e (≥ 0, finite: a not-yet-sounding exciter sends none) of the scrape exciter's last sample and its μ. */
 export interface MuEMessage { type: 'muE'; muE: number; mu: number }
 /**
  * A scripted scrape for offline rendering (the Python comparison): contact blocks starting at

@@ -2,6 +2,7 @@ import type { GLTF, GLTFLoaderPlugin, GLTFParser } from 'three/examples/jsm/load
 import {
   BEHAVIOR_NAMES, BehaviorData, BehaviorName, ContactTextureData, DeformationData, DisplayData, MeshData, SoundData,
 } from './BehaviorData';
+import { checkModel } from './ModelCheck';
 
 /** Extension name on the glTF root (docs/format.md). */
 export const EXTENSION = 'PHYSCAN_behavior';
@@ -47,6 +48,7 @@ export class BehaviorPlugin implements GLTFLoaderPlugin {
       version: String(ext.version ?? ''), name: String(ext.name ?? ''), mesh, deformation, contactTexture, sound, display,
       provenance: ext.provenance ?? {}, missing: BEHAVIOR_NAMES.filter((b) => present[b] === null),
     } satisfies BehaviorData;
+    checkModel(result.userData.physcan);   // clamps or drops what cannot play (ModelCheck.ts)
   }
 
   /** The typed array behind an extension reference (a zero-length one for an empty array). */
