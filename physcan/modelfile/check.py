@@ -179,6 +179,17 @@ def check_sound(file: str, s, mesh) -> None:
         _range(file, "sound.phases", s.phases, -np.pi, np.pi, hint="rad, the phase of each mode's complex residue")
     _ids(file, "sound.vertex_ids", s.vertex_ids, len(mesh.vertices), "mesh.vertices")
     _scalar(file, "sound.sample_rate", s.sample_rate, float)
+    res = [getattr(s, a, None) for a in ("residual_edges_hz", "residual_rates", "residual_envelopes")]
+    if any(r is not None for r in res):
+        if any(r is None for r in res):
+            raise ModelFileError(file, "sound.residual_*", "partly given",
+                                 "all of residual_edges_hz, residual_rates, residual_envelopes or none")
+        edges, rates, env = res
+        if len(edges) < 2 or not np.all(np.diff(edges.astype(np.float64)) > 0):
+            raise ModelFileError(file, "sound.residual_edges_hz", f"shape {edges.shape}", "≥ 2 increasing band edges, Hz")
+        _range(file, "sound.residual_rates", rates, 0.0, lo_open=True, hint="envelope decay rates, 1/s")
+        _shape(file, "sound.residual_envelopes", env, (len(edges) - 1, len(rates), k), "bands × rates × K vertices")
+        _range(file, "sound.residual_envelopes", env, 0.0, hint="band RMS coefficients, Pa/(N·s)")
 
 
 def _arrays(file, behavior, obj):

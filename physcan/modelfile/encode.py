@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .fields import ARRAY_FIELDS, COMPONENT_TYPE, EXTENSION, SCALAR_FIELDS, TYPE_OF_WIDTH, VERSION
+from .fields import ARRAY_FIELDS, COMPONENT_TYPE, EXTENSION, RESIDUAL_VERSION, SCALAR_FIELDS, TYPE_OF_WIDTH, VERSION
 from .glb import align4
 from .greens import NEAR_RADIUS_EDGES, encode_greens_U
 from .metadata import to_json
@@ -194,6 +194,8 @@ def encode_model(model, file: str, generator: str, u_encoding: str = "float32") 
         from .display import DISPLAY_EXTENSION_VERSION, encode_display
         scene, ext["display"] = encode_display(model, chunk, scene)
         ext["version"] = DISPLAY_EXTENSION_VERSION
+    if getattr(model.sound, "residual_envelopes", None) is not None:   # 1.5: the sound residual
+        ext["version"] = RESIDUAL_VERSION
     ext["provenance"] = to_json(model.provenance, file, "provenance")
     gltf = {
         "asset": {"version": "2.0", "generator": generator},

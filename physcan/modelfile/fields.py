@@ -11,10 +11,12 @@ import numpy as np
 
 #: Name of the vendor extension on the glTF root object.
 EXTENSION = "PHYSCAN_behavior"
+#: Version a file with a sound residual (sound.residual_*) is written as (older files keep theirs)
+RESIDUAL_VERSION = "1.5"
 #: Versions this reader understands (readers reject any other; see docs/format.md).
 VERSION = "1.3"
 #: 1.0 files have no sound phases (the paper's real gains); they read as phases = None
-SUPPORTED_VERSIONS = ("1.0", "1.1", "1.2", "1.3", "1.4")   # 1.4: the optional display surface (display.py)
+SUPPORTED_VERSIONS = ("1.0", "1.1", "1.2", "1.3", "1.4", "1.5")   # 1.4: the optional display surface (display.py); 1.5: the optional sound residual
 
 F32, U32, U8 = np.dtype(np.float32), np.dtype(np.uint32), np.dtype(np.uint8)
 
@@ -56,11 +58,14 @@ ARRAY_FIELDS = {
         ("gains", F32, 2),
         ("vertex_ids", U32, 1),
         ("phases", F32, 2),
+        ("residual_edges_hz", F32, 1),
+        ("residual_rates", F32, 1),
+        ("residual_envelopes", F32, 3),
     ],
 }
 
 #: behavior -> array fields that may be absent (attribute None; not written, read as None)
-OPTIONAL_ARRAYS = {"sound": ("phases",)}
+OPTIONAL_ARRAYS = {"sound": ("phases", "residual_edges_hz", "residual_rates", "residual_envelopes")}
 
 #: behavior attribute -> [(scalar field, Python type)] stored as JSON numbers
 SCALAR_FIELDS = {

@@ -246,13 +246,14 @@ def tap_recordings(bundle, ids) -> tuple[list, np.ndarray]:
 
 def fit_sound(bundle, mesh, *, method: str = "pencil", progress=None, snr_min_db: float = 15.0,
               f_range=(20.0, 20000.0), max_modes: int | None = DEFAULT_MAX_MODES,
-              gains: str = "complex") -> ModalModel:
+              gains: str = "complex", residual: bool = True) -> ModalModel:
     """The modal model of the pinged vertices from a scan bundle (never reads the truth).
 
     ``max_modes`` is the mode budget (``budget.py``; default ``DEFAULT_MAX_MODES`` = 100, so
     a tap model stays compact; None: every mode above the noise). ``gains``: "complex"
     (default) stores each mode's phase per vertex with its amplitude (``model.py``);
-    "real" is the paper's Eq. 3 (zero-phase sines).
+    "real" is the paper's Eq. 3 (zero-phase sines). ``residual``: also fit the residual
+    (noise) model of what the modes leave out of each recording (``with_residual``).
 
     Raises
     ------
@@ -297,8 +298,35 @@ def fit_sound(bundle, mesh, *, method: str = "pencil", progress=None, snr_min_db
             f"density, median over {f_range[0]:g}–{f_range[1]:g} Hz: {dg['noise_floor_pa2_per_hz_median']:.3g} "
             "Pa²/Hz); a model with zero modes would be silent. The object is too heavily damped or too quiet "
             "to scan for sound (e.g. a soft toy): leave 'sound' out, or ping harder / record in a quieter room")
-    return ModalModel(frequencies=res["frequencies"].astype(np.float32),
-                      decay_rates=res["decay_rates"].astype(np.float32),
-                      gains=res["gains"].astype(np.float32), vertex_ids=ids.astype(np.uint32),
-                      sample_rate=fs, diagnostics=res["diagnostics"],
-                      phases=None if gains == "real" or res["phases"] is None else res["phases"].astype(np.float32))
+    model = ModalModel(frequencies=res["frequencies"].astype(np.float32),
+                       decay_rates=res["decay_rates"].astype(np.float32),
+                       gains=res["gains"].astype(np.float32), vertex_ids=ids.astype(np.uint32),
+                       sample_rate=fs, diagnostics=res["diagnostics"],
+                       phases=None if gains == "real" or res["phases"] is None else res["phases"].astype(np.float32))
+    if not residual:
+        return model
+    return with_residual(model, Y[:, trig:], bg, J, clipped=max(clip_end(p.audio for p in bundle.sound.pings) - trig, 0),
+                         contact_time_s=manifest_key(man, "instruments.pinger.pulse_width_s"))
+
+
+def with_residual(model: ModalModel, recordings: np.ndarray, background, impulse_n_s: float, *,
+                  clipped: int = 0, contact_time_s: float | None = None) -> ModalModel:
+    """``model`` with a residual (noise) model (``residual.py``) fitted to what its own
+    rendering leaves of ``recordings`` (K, T) Pa (row k at ``model.vertex_ids[k]``, t = 0 at
+    the trigger, struck with ``impulse_n_s`` N·s over ``contact_time_s`` s, None: an ideal
+    impulse); the first ``clipped`` samples (a clipped head, masked out of the fit) are left
+    out of the residual too. When nothing is left above the noise (e.g. the facility's
+    pings: modes plus room noise) the model is returned without a residual."""
+    from dataclasses import replace
+
+    from .residual import fit_residual
+    from .synth import render_impact
+    Y = np.atleast_2d(np.asarray(recordings, dtype=np.float64))
+    fs = float(model.sample_rate)
+    M = np.stack([render_impact(model, int(v), impulse_n_s=impulse_n_s, duration_s=Y.shape[1] / fs, fs=fs,
+                                contact_time_s=contact_time_s, residual=False)[:Y.shape[1]]
+                  for v in model.vertex_ids]).astype(np.float64)
+    Y = Y.copy()
+    Y[:, :clipped] = M[:, :clipped]
+    res = fit_residual(Y, M, fs, background, impulse_n_s)
+    return replace(model, **res) if np.any(res["residual_envelopes"]) else model

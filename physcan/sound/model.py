@@ -6,6 +6,8 @@ pascal at the microphone per newton-second of impulse (Pa/(N·s)) and φ in rad.
 paper's Eq. 3 has φ = 0 (real gains: ``phases`` None); a fit to real recordings keeps the
 phase of each mode's complex residue a·e^{iφ} (φ in (−π/2, π/2], the sign in a), which
 matches the recording's onset and decay far better (issue 12; benchmarks/sound_real).
+Optionally a residual r_k(t) — band noise with a decaying envelope, what the modes leave out
+of a strike — is rendered beside the modes (``residual.py``).
 """
 from __future__ import annotations
 
@@ -25,6 +27,9 @@ class ModalModel:
     sample_rate : float, Hz, the rate of the recordings the model was fitted to
     diagnostics : dict, JSON-serialisable fit figures (residuals, noise floor, method)
     phases : (N, K) float32 rad, or None for the real-gain model (φ = 0)
+    residual_edges_hz, residual_rates, residual_envelopes : the optional residual (noise)
+        model beside the modes (``residual.py``): band edges (B+1,) Hz, envelope decay rates
+        (J,) 1/s and coefficients (B, J, K) Pa/(N·s), float32; all None without one
     """
 
     frequencies: np.ndarray
@@ -34,6 +39,9 @@ class ModalModel:
     sample_rate: float
     diagnostics: dict = field(default_factory=dict)
     phases: np.ndarray | None = None
+    residual_edges_hz: np.ndarray | None = None
+    residual_rates: np.ndarray | None = None
+    residual_envelopes: np.ndarray | None = None
 
     def complex_gains(self) -> np.ndarray:
         """(N, K) complex128 residues a·e^{iφ} (real when ``phases`` is None), Pa/(N·s): what

@@ -39,6 +39,7 @@ from numpy.lib.stride_tricks import as_strided
 from .kernel import kernel_block, kernel_poles, load_kernel
 from .model import ModalModel
 from .pulse import pulse_samples
+from .residual import has_residual, init_residual, residual_block, set_residual
 
 _FLUSH = 1e-20
 
@@ -288,6 +289,16 @@ def contact_gains(model: ModalModel, where, *, columns: dict | None = None) -> n
     ValueError
         On a vertex id the model has no gains for, or bad barycentric weights.
     """
+    def column(c):   # one column, not the whole (N, K) table: this runs per contact change
+        g = np.asarray(model.gains[:, c], dtype=np.float64)
+        return g if model.phases is None else g * np.exp(1j * np.asarray(model.phases[:, c], np.float64))
+    return sum(b * column(c) for c, b in contact_columns(model, where, columns=columns))
+
+
+def contact_columns(model: ModalModel, where, *, columns: dict | None = None) -> list:
+    """[(gain column, weight)] of a contact ``where`` (as in ``contact_gains``): one column
+    with weight 1 at a vertex, three barycentric ones on a triangle. Raises ValueError as
+    ``contact_gains`` does."""
     ids = np.asarray(model.vertex_ids, dtype=np.int64)
     col = columns if columns is not None else {int(v): i for i, v in enumerate(ids)}
     def column(v):
@@ -296,24 +307,23 @@ def contact_gains(model: ModalModel, where, *, columns: dict | None = None) -> n
                              f"{ids.min() if ids.size else None}…{ids.max() if ids.size else None} "
                              f"({len(ids)} ids, see model.vertex_ids); pass "
                              "columns=gain_columns(model, mesh) to sound any vertex")
-        c = col[int(v)]   # one column, not the whole (N, K) table: this runs per contact change
-        g = np.asarray(model.gains[:, c], dtype=np.float64)
-        return g if model.phases is None else g * np.exp(1j * np.asarray(model.phases[:, c], np.float64))
+        return col[int(v)]
 
     if np.ndim(where) == 0:
-        return column(where)
+        return [(column(where), 1.0)]
     verts, bary = where
     verts, bary = np.asarray(verts).reshape(-1), np.asarray(bary, dtype=np.float64).reshape(-1)
     if len(verts) != 3 or len(bary) != 3 or not np.all(np.isfinite(bary)) \
             or np.any(bary < -1e-9) or abs(bary.sum() - 1.0) > 1e-6:
         raise ValueError(f"barycentric contact needs 3 vertex ids and 3 weights ≥ 0 summing to 1; "
                          f"got ids {verts!r}, weights {bary!r}")
-    return sum(b * column(v) for v, b in zip(verts, bary))
+    return [(column(v), float(b)) for v, b in zip(verts, bary)]
 
 
 def render_impact(model: ModalModel, where, *, impulse_n_s: float = 1e-3, duration_s: float = 1.0,
                   fs: float = 44100.0, contact_time_s: float | None = None,
-                  block: int = 512, columns: dict | None = None, backend: str = "auto") -> np.ndarray:
+                  block: int = 512, columns: dict | None = None, backend: str = "auto",
+                  residual: bool = True) -> np.ndarray:
     """Render a strike at ``where`` (see ``contact_gains``; ``columns`` from ``gain_columns``
     lets it be any mesh vertex or triangle): (T,) float32 sound pressure, Pa. ``backend`` as
     in ``init_synth`` ("numpy" is the reference path the golden files are made with).
@@ -321,6 +331,9 @@ def render_impact(model: ModalModel, where, *, impulse_n_s: float = 1e-3, durati
     The contact force is an ideal impulse of ``impulse_n_s`` N·s (contact_time_s None), or a
     raised-cosine pulse of that area lasting ``contact_time_s`` s (harder surfaces: shorter;
     its area is integrated exactly per sample).
+
+    ``residual``: when the model carries a residual (noise) model (``residual.py``), it is
+    rendered beside the modes (False: the modes alone).
 
     Raises
     ------
@@ -339,4 +352,16 @@ def render_impact(model: ModalModel, where, *, impulse_n_s: float = 1e-3, durati
     p = pulse_samples(contact_time_s, impulse_n_s, fs)[:T]
     x[:len(p)] = p
     out = np.zeros(T, np.float32)
-    return synth_block(state, x, out)
+    synth_block(state, x, out)
+    if residual and has_residual(model):
+        rs = init_residual(model, fs, max_block=block)
+        set_residual(rs, contact_residual(model, where, columns=columns))
+        out += residual_block(rs, x, np.zeros(T, np.float32))
+    return out
+
+
+def contact_residual(model: ModalModel, where, *, columns: dict | None = None) -> np.ndarray:
+    """Residual coefficients (B, J) float64 Pa/(N·s) of a contact ``where`` (as in
+    ``contact_gains``; barycentric weights mix the vertices' envelopes)."""
+    env = np.asarray(model.residual_envelopes, dtype=np.float64)
+    return sum(b * env[:, :, c] for c, b in contact_columns(model, where, columns=columns))
