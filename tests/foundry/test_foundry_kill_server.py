@@ -2,8 +2,8 @@
 database connections mid-fit: every job completes after recovery with exactly one model,
 bit-identical to a local fit, and no half-written file.
 
-- server killed: its worker sees its lifeline pipe close, stops the job process, queues the
-  job again and exits (no orphan keeps claiming); a restarted ``serve`` runs the job;
+- server killed (SQLite): its worker sees its lifeline pipe close, stops the job process,
+  queues the job again and exits (no orphan keeps claiming); a restarted ``serve`` runs it;
 - database connection killed (``pg_terminate_backend`` of every backend of the worker, over
   and over while it fits): the worker reconnects (``Worker._retrying``) and finishes.
 """
@@ -81,9 +81,12 @@ def _gone(pid: int) -> bool:
         return True
 
 
-def test_sigkill_server_mid_fit(tmp_path, database_url, bundles, local_sound_sha):
+def test_sigkill_server_mid_fit(tmp_path, bundles, local_sound_sha):
+    """On SQLite, the embedded default, where ``serve`` owns the workers (two ``serve`` starts
+    cost ~15 CPU s: PostgreSQL's path through the same queue calls is the test below and
+    tests/foundry/test_foundry_queue.py)."""
     from physcan.foundry.server import open_foundry
-    cfg, engine = open_foundry(tmp_path / "data", database_url, lease_s=2.0)
+    cfg, engine = open_foundry(tmp_path / "data", lease_s=2.0)
     job_id = _submit_sound_fit(cfg, engine, bundles)
     log = tmp_path / "serve.log"
     first = _serve(cfg, log)
