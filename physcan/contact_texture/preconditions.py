@@ -43,6 +43,8 @@ VERTEX_TOL_M = 5e-3            # distance of the planned path from the rubbed ve
 RATE_TOL = 0.05                # relative disagreement of t's step with force_sensor.rate_hz
 SPEED_RATIO_MAX = 2.0          # measured tip speed / speed_m_s outside [1/x, x]
 MIN_STROKE_SAMPLES = 4
+FRICTION_COS_MIN = 0.5         # |cos| of the friction (strokes' force difference) with the motion: below, a frame slip
+FRICTION_SIGNAL = 0.02         # ... judged only when the friction is ≥ this × the normal force (μ ≳ 0.02)
 
 
 def _g(x: float) -> float:
@@ -90,6 +92,12 @@ def _rub_findings(rub, line, name, normal, vertex_pos, manifest) -> list[Finding
         add("warning", "path_file (distance from the rubbed vertex, m)", _g(to_vertex[0]),
             f"≤ {VERTEX_TOL_M:g} m", "the rub is attributed to this vertex: centre the path on it",
             "path_far_from_vertex")
+    cos = _friction_cos(f, np.asarray(rub.position, dtype=np.float64), stroke, normal, fn)
+    if cos is not None and abs(cos) < FRICTION_COS_MIN:
+        add("error", "samples_file columns Fx, Fy, Fz (cosine of the friction with the motion)", _g(cos),
+            f"|cos| ≥ {FRICTION_COS_MIN:g} (friction along the motion)",
+            "write the force in the world frame of the positions (a sensor frame left unrotated "
+            "puts the friction across the stroke and the roughness is lost)", "friction_direction")
     t = np.asarray(rub.t, dtype=np.float64)
     for sgn, label in ((1, "forward"), (-1, "reverse")):
         m = stroke == sgn
@@ -115,6 +123,24 @@ def _rub_findings(rub, line, name, normal, vertex_pos, manifest) -> list[Finding
             "a rub's samples keep their own t (force and position share the rows): "
             "t in seconds?", "rate_mismatch")
     return out
+
+
+def _friction_cos(f, x, stroke, normal, fn) -> float | None:
+    """Cosine between the friction — half the difference of the forward and reverse strokes'
+    mean forces f (T, 3) N, in the tangent plane of ``normal`` (the normal force and any error
+    of the normal cancel in the difference) — and the forward stroke's chord (its first to
+    last tip position, x (T, 3) m). None when it cannot tell: no normal, a missing stroke,
+    a chord under 1 mm, or friction under FRICTION_SIGNAL × |fn|."""
+    fwd, rev = stroke == 1, stroke == -1
+    if normal is None or fwd.sum() < 2 or rev.sum() < 2:
+        return None
+    n = np.asarray(normal, dtype=np.float64)
+    d = 0.5 * (f[fwd].mean(axis=0) - f[rev].mean(axis=0))
+    chord = x[fwd][-1] - x[fwd][0]
+    d, chord = d - (d @ n) * n, chord - (chord @ n) * n
+    if np.linalg.norm(chord) < 1e-3 or np.linalg.norm(d) < FRICTION_SIGNAL * abs(fn):
+        return None
+    return float(d @ chord / (np.linalg.norm(d) * np.linalg.norm(chord)))
 
 
 def check_contact_texture(bundle, mesh=None) -> list[Finding]:
