@@ -4,8 +4,7 @@ import pytest
 
 from physcan.contact_texture.explore import explore_contact_texture
 from physcan.facility.instruments.rubber import VirtualRubbingProbe
-from physcan.facility.objects.block import make_block
-from physcan.geometry.model import MultiresMesh
+from physcan.facility.objects.block import make_block, top_face_mesh
 from physcan.plan.rubs import plan_rubs_at
 from physcan.rig import ReplayRubbingProbe, RubbingProbe
 
@@ -14,13 +13,7 @@ from physcan.rig import ReplayRubbingProbe, RubbingProbe
 def top():
     """A small block with a friction step at x = 0 and its top face as the scanned mesh."""
     block = make_block()
-    v = np.asarray(block.surface_vertices, float)
-    f = np.asarray(block.surface_faces)
-    keep = f[np.all(v[f][:, :, 2] > v[:, 2].max() - 1e-9, axis=1)]
-    used, inv = np.unique(keep, return_inverse=True)
-    mesh = MultiresMesh(vertices=v[used].astype(np.float32), level_faces=(inv.reshape(-1, 3).astype(np.uint32),),
-                        source="simplified-truth")
-    return block, mesh
+    return block, top_face_mesh(block)
 
 
 def test_virtual_and_replay_rubbers_implement_the_protocol(top):

@@ -12,9 +12,9 @@ from physcan.contact_texture.figure import figure_contact_texture
 from physcan.contact_texture.fit import analyze_rub, fit_contact_texture, roughness_segments
 from physcan.contact_texture.validate import validate_contact_texture
 from physcan.facility.instruments.rubber import VirtualRubbingProbe, acquire_rubs
+from physcan.facility.objects.block import top_face_mesh
 from physcan.plan.rubs import plan_rubs_at
 from physcan.facility.truth.texture import true_contact_texture
-from physcan.geometry.model import MultiresMesh
 from physcan.modelfile.behavior import BehaviorModel
 
 MU_TOL_GLAZED = 0.005
@@ -116,16 +116,6 @@ def test_fit_rejects_bundle_without_rubs(scan):
     mesh, bundle, _, _ = scan
     with pytest.raises(ValueError, match="no contact_texture"):
         fit_contact_texture(dataclasses.replace(bundle, contact_texture=ContactTextureRecords(())), mesh)
-
-
-def top_face_mesh(obj):
-    """The block's top face alone (an open sheet): no edges to rub across."""
-    v = np.asarray(obj.surface_vertices, float)
-    f = np.asarray(obj.surface_faces)
-    keep = f[np.all(v[f][:, :, 2] > v[:, 2].max() - 1e-9, axis=1)]
-    used, inv = np.unique(keep, return_inverse=True)
-    return MultiresMesh(vertices=v[used].astype(np.float32),
-                        level_faces=(inv.reshape(-1, 3).astype(np.uint32),), source="simplified-truth")
 
 
 def test_active_exploration_refines_at_the_boundary(block):

@@ -10,8 +10,8 @@ from physcan.contact_texture.fit import analyze_rub, fit_contact_texture, fit_ve
 from physcan.meshops import edge_lengths, geodesic_fill
 from physcan.contact_texture.segment import find_changes, spike_mask
 from physcan.facility.instruments.rubber import acquire_rubs
+from physcan.facility.objects.block import top_face_mesh
 from physcan.plan.rubs import plan_rubs_at
-from physcan.geometry.model import MultiresMesh
 
 SIGMA_INFLATION_MAX = 2.0    # σ of a boundary-crossing rub vs the truth of its vertex's region
 MU_TOL_GLAZED = 0.005
@@ -20,12 +20,7 @@ MU_TOL_GLAZED = 0.005
 @pytest.fixture(scope="module")
 def flat(block):
     """Open top face of the block (no creases) as the registration mesh."""
-    v = np.asarray(block.surface_vertices, float)
-    f = np.asarray(block.surface_faces)
-    keep = f[np.all(v[f][:, :, 2] > v[:, 2].max() - 1e-9, axis=1)]
-    used, inv = np.unique(keep, return_inverse=True)
-    return MultiresMesh(vertices=v[used].astype(np.float32),
-                        level_faces=(inv.reshape(-1, 3).astype(np.uint32),), source="simplified-truth")
+    return top_face_mesh(block)
 
 
 def _boundary_rubs(block, mesh, x_offset):

@@ -164,14 +164,18 @@ def test_buffer_view_beyond_bin_chunk(model, tmp_path):
         read_model(p)
 
 
-def test_accessor_byte_offset_beyond_view(model, tmp_path):
+@pytest.mark.parametrize("field, key, value, message", [
+    ("frequencies", "byteOffset", 8, "accessor out of range"),     # the accessor runs past its view
+    ("vertex_ids", "componentType", 5126, "uint32"),               # float32 where the field is uint32
+])
+def test_sound_accessor_must_agree_with_its_view_and_field(model, tmp_path, field, key, value, message):
     p = write_model(model, tmp_path / "m.glb")
 
     def edit(g):
-        g["accessors"][g["extensions"]["PHYSCAN_behavior"]["sound"]["frequencies"]["accessor"]]["byteOffset"] = 8
+        g["accessors"][g["extensions"]["PHYSCAN_behavior"]["sound"][field]["accessor"]][key] = value
 
     rewrite_json(p, edit)
-    with pytest.raises(ModelFileError, match="accessor out of range"):
+    with pytest.raises(ModelFileError, match=message):
         read_model(p)
 
 
@@ -181,17 +185,6 @@ def test_recorded_shape_must_match_accessor(model, tmp_path):
     with pytest.raises(ModelFileError) as e:
         read_model(p)
     assert e.value.field == "deformation.U.shape"
-
-
-def test_component_type_must_match_field(model, tmp_path):
-    p = write_model(model, tmp_path / "m.glb")
-
-    def edit(g):
-        g["accessors"][g["extensions"]["PHYSCAN_behavior"]["sound"]["vertex_ids"]["accessor"]]["componentType"] = 5126
-
-    rewrite_json(p, edit)
-    with pytest.raises(ModelFileError, match="uint32"):
-        read_model(p)
 
 
 def test_level_vertex_count_must_match_faces(model, tmp_path):

@@ -88,3 +88,16 @@ def make_block_mesh(divisions=(4, 3, 2), size=(0.08, 0.05, 0.04)):
     v, f = subdivide_midpoint(c.surface_vertices, c.surface_faces)
     return MultiresMesh(vertices=v.astype(np.float32), source="simplified-truth",
                         level_faces=(c.surface_faces.astype(np.uint32), f.astype(np.uint32)))
+
+
+def top_face_mesh(obj: VirtualObject):
+    """The top face of a block-like object (its vertices at the largest z, within 1 nm) alone,
+    as a one-level MultiresMesh: an open, flat sheet with no edges or creases to rub across,
+    for tests and quick experiments of the contact texture."""
+    from physcan.geometry.model import MultiresMesh
+    v = np.asarray(obj.surface_vertices, float)
+    f = np.asarray(obj.surface_faces)
+    keep = f[np.all(v[f][:, :, 2] > v[:, 2].max() - 1e-9, axis=1)]
+    used, inv = np.unique(keep, return_inverse=True)
+    return MultiresMesh(vertices=v[used].astype(np.float32),
+                        level_faces=(inv.reshape(-1, 3).astype(np.uint32),), source="simplified-truth")
