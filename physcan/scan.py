@@ -16,6 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from . import __version__
+from .bundle.keys import manifest_key
 from .bundle.records import ScanBundle, GeometryRecords
 from .modalities import MODALITIES
 from .modelfile.behavior import BehaviorModel
@@ -201,7 +202,7 @@ def fit_bundle(bundle: ScanBundle, *, stage=None, bundle_id: dict | None = None,
     from .geometry.fit import fit_geometry
     stage = stage or (lambda name: null_progress)
     mesh = fit_geometry(bundle.geometry)
-    if bundle.manifest.get("geometry", {}).get("images"):
+    if manifest_key(bundle.manifest, "geometry.images"):
         from .geometry.from_bundle import texture_from_bundle
         report = stage("geometry: texture map")
         mesh = texture_from_bundle(bundle, mesh)
@@ -221,15 +222,15 @@ def fit_bundle(bundle: ScanBundle, *, stage=None, bundle_id: dict | None = None,
                   "software": f"physcan {__version__}",
                   "geometry_source": mesh.source,
                   "residuals": residuals,
-                  "created_by": bundle.manifest.get("created_by", {}),
-                  **({"preparation": prep} if (prep := bundle.manifest.get("object", {}).get("preparation")) else {})}
+                  "created_by": manifest_key(bundle.manifest, "created_by", {}),
+                  **({"preparation": prep} if (prep := manifest_key(bundle.manifest, "object.preparation")) else {})}
     return BehaviorModel(name=bundle.name, mesh=mesh, provenance=provenance, **parts)
 
 
 def failed_modalities(bundle: ScanBundle) -> dict:
     """{modality: [{"item", "why"}]} of the modalities the acquisition could not measure
     (``acquire_bundle``), in the form ``facility.outcome.merge_into_status`` takes."""
-    plan = bundle.manifest.get("plan") or {}
+    plan = manifest_key(bundle.manifest, "plan") or {}
     return {k: v["failed"] for k, v in plan.items() if isinstance(v, dict) and v.get("failed")}
 
 

@@ -5,7 +5,7 @@ from pathlib import Path
 
 import pytest
 
-from manifest_reads import manifest_reads, reads_in
+from manifest_reads import direct_reads, direct_reads_in, manifest_reads, reads_in
 from physcan.bundle.keys import key_schema, manifest_key, probe_position_noise_m
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -25,6 +25,23 @@ def test_the_scanner_sees_reads_through_chains_variables_and_the_accessor():
            '    return manifest_key(manifest, "a.b")\n')
     assert reads_in(src) == {"instruments", "instruments.force_sensor", "instruments.force_sensor.gain",
                              "plan", "plan.sound", "plan.sound.holdout", "a.b"}
+
+
+def test_the_scanner_tells_a_direct_read_from_one_through_the_accessor():
+    src = ('def f(bundle):\n'
+           '    m = bundle.manifest\n'
+           '    pinger = manifest_key(m, "instruments.pinger")\n'
+           '    a = manifest_key(m, "plan.sound.holdout")\n'
+           '    return a, pinger.get("trigger_s"), m["plan"]["geometry"]\n')
+    assert direct_reads_in(src) == {("instruments.pinger.trigger_s", 5), ("plan", 5), ("plan.geometry", 5)}
+    assert {"plan.sound.holdout", "instruments.pinger.trigger_s", "plan.geometry"} <= reads_in(src)
+
+
+def test_outside_the_bundle_reader_the_manifest_is_read_only_through_the_accessor():
+    """A new ``manifest.get(...)`` / ``manifest["…"]`` anywhere in physcan but physcan/bundle/
+    fails here: read it with ``physcan.bundle.keys.manifest_key`` and declare the key."""
+    direct = direct_reads(ROOT / "physcan")
+    assert not direct, f"read these through physcan.bundle.keys.manifest_key: {direct}"
 
 
 def test_every_key_the_code_reads_is_declared_in_the_schema():
