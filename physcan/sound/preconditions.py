@@ -24,6 +24,15 @@ from physcan.bundle.keys import manifest_key, pinger_trigger_sample
 CLIP_LEVEL = 1.0 - 2.0 ** -15
 #: Fewest samples the fit needs after the trigger (and after the last clipped sample)
 MIN_FIT_SAMPLES = 256
+#: Where the strike may lie against the trigger: its largest sample no more than
+#: STRIKE_EARLY_S before it, its onset (first |x| ≥ ONSET_FRACTION of the largest) no more
+#: than STRIKE_LATE_S after it (a microphone a metre away hears the strike 3 ms late); both
+#: widened by twice the pulse width. Chosen on analytic pings (tests/bundle/test_bundle_foreign.py)
+#: and checked for no finding on the facility's pot and the imported real percussion.
+STRIKE_EARLY_S, STRIKE_LATE_S, ONSET_FRACTION = 1e-3, 0.01, 0.1
+#: A strike is placed only when its largest sample stands this far above the noise RMS (a
+#: ping at a vertex where no mode sounds is noise, its largest sample anywhere)
+STRIKE_SNR = 10.0
 
 
 def clip_extent(x: np.ndarray) -> tuple[int | None, int]:
@@ -59,12 +68,44 @@ def clip_finding(x: np.ndarray, file: str, start: int = 0) -> Finding | None:
                    "tap softer or lower the input gain for a better fit", "sound.clipped")
 
 
+def trigger_finding(x: np.ndarray, file: str, trigger: int, fs: float, pulse_width_s=None,
+                    noise_rms: float = 0.0) -> Finding | None:
+    """None if the strike in ``x`` (T,) starts at the trigger sample ``trigger`` (or if ``x``
+    does not stand ``STRIKE_SNR`` above ``noise_rms``, full-scale units); else an error: the
+    fit reads the ring-down from the trigger on, so a trigger after the strike scales every
+    gain by exp(decay · delay) and one long before it models the silence as modes."""
+    a = np.abs(np.asarray(x, dtype=np.float64))
+    if a.size and trigger + MIN_FIT_SAMPLES > a.size:
+        return Finding("error", file, "trigger", f"sample {trigger}",
+                       f"at least {MIN_FIT_SAMPLES} samples after the trigger (the recording has {a.size})",
+                       "instruments.pinger.trigger_sample counts samples, trigger_s seconds, from the "
+                       "recording's first sample", "sound.trigger_past_end")
+    if a.size == 0 or trigger < 0 or a.max() <= STRIKE_SNR * noise_rms or not a.max():
+        return None
+    widen = 2.0 * float(pulse_width_s or 0.0)
+    peak = int(np.argmax(a))
+    if peak < trigger - (STRIKE_EARLY_S + widen) * fs:
+        return Finding("error", file, "samples before the trigger", f"largest sample {peak}, "
+                       f"{(trigger - peak) / fs * 1e3:.1f} ms before the trigger (sample {trigger})",
+                       "the strike at or after instruments.pinger.trigger_sample / trigger_s",
+                       "set the trigger to the strike's start (a late trigger scales every gain "
+                       "by exp(decay × delay))", "sound.strike_before_trigger")
+    onset = trigger + int(np.argmax(a[trigger:] >= ONSET_FRACTION * a[peak]))
+    if onset - trigger > (STRIKE_LATE_S + widen) * fs:
+        return Finding("error", file, "samples after the trigger", f"onset at sample {onset}, "
+                       f"{(onset - trigger) / fs * 1e3:.1f} ms after the trigger (sample {trigger})",
+                       f"the strike within {STRIKE_LATE_S * 1e3:g} ms after the trigger",
+                       "set the trigger to the strike's start (the fit would model the silence "
+                       "before it as modes)", "sound.strike_after_trigger")
+    return None
+
+
 def check_sound(bundle) -> list[Finding]:
     """Every finding about a bundle's sound records that ``fit_sound`` acts on.
 
     Errors: no microphone calibration, a microphone rate that disagrees with the
     recordings', an empty or multichannel ping, every ping in the holdout, a recording
-    clipped so badly that too little is left. Warnings: clipping that the fit masks out,
+    clipped so badly that too little is left, a strike that does not start at the trigger. Warnings: clipping that the fit masks out,
     no background recording (the noise floor then comes from the signal's own floor).
     A bundle without sound has no findings.
     """
@@ -85,6 +126,8 @@ def check_sound(bundle) -> list[Finding]:
     trig = pinger_trigger_sample(man, fs)
     hold = set(manifest_key(man, "plan.sound.holdout"))
     fitted = 0
+    width = manifest_key(man, "instruments.pinger.pulse_width_s")
+    bg = np.asarray(snd.background if snd.background is not None else [], dtype=np.float64)
     for p in snd.pings:
         a = np.asarray(p.audio)
         file = layout.ping_file(p.ping_id)
@@ -93,9 +136,14 @@ def check_sound(bundle) -> list[Finding]:
                                code="sound.empty_ping"))
             continue
         fitted += p.vertex not in hold
+        tail = np.asarray(a[-max(len(a) // 10, 1):], dtype=np.float64)
+        noise = float(np.sqrt(np.mean((bg if bg.size and np.any(bg) else tail) ** 2)))
         clip = clip_finding(a, file, trig)
         if clip is not None:
             out.append(clip)
+        late = trigger_finding(a, file, trig, fs, width, noise)
+        if late is not None:
+            out.append(late)
     if snd.pings and not fitted:
         out.append(Finding("error", layout.MANIFEST, "plan.sound.holdout", sorted(hold),
                            "at least one pinged vertex outside the holdout", code="sound.all_held_out"))

@@ -229,3 +229,38 @@ def test_silent_pings_written_by_another_tool_exit_3_or_are_refused(tmp_path):
     assert code in (2, 3) and "sound" in out, out
     if code == 3:
         assert _fit(root, tmp_path / "m2.glb", "--allow-partial")[0] == 0
+
+
+def _codes(root: Path, level: str = "error") -> set:
+    from physcan.bundle.validate import validate_bundle
+    return {f["code"] for f in validate_bundle(root)["findings"] if f["level"] == level}
+
+
+def _edit_manifest(root: Path, edit) -> None:
+    m = json.loads((root / "bundle.json").read_text("utf-8"))
+    edit(m)
+    (root / "bundle.json").write_text(json.dumps(m), "utf-8")
+
+
+@pytest.mark.parametrize("trigger_s, code", [(0.2, "sound.strike_before_trigger"),     # gains × exp(d·0.15 s)
+                                             (0.0, "sound.strike_after_trigger"),      # silence fitted as modes
+                                             (5.0, "sound.trigger_past_end")])
+def test_a_trigger_that_misses_the_strike_is_an_error(tmp_path, trigger_s, code):
+    """Each of these validated and fitted before (the first two with exit 0: gains 3.9× low,
+    or three spurious ~600 Hz modes with gains 1e7)."""
+    root = tmp_path / "b.bundle"
+    write_sound_bundle(root)
+    _edit_manifest(root, lambda m: m["instruments"]["pinger"].update(trigger_s=trigger_s))
+    assert _codes(root) == {code}
+
+
+def test_forces_left_in_a_sensor_frame_are_an_error(tmp_path):
+    """Fx and Fy swapped (a sensor frame turned 90° about z, written unrotated): μ still came
+    out right, but the friction lay across the stroke and every roughness σ came out 0."""
+    root = tmp_path / "b.bundle"
+    write_contact_bundle(root)
+    for f in (root / "contact_texture").glob("s*.npy"):
+        a = np.load(f)
+        a[:, [4, 5]] = a[:, [5, 4]]
+        np.save(f, a)
+    assert "contact_texture.friction_direction" in _codes(root)

@@ -38,7 +38,10 @@ def test_clipped_head_warns_and_clipped_to_the_end_is_an_error():
 def test_check_sound_reports_clipping_and_a_missing_background(plate_scan):
     _, _, _, bundle = plate_scan
     assert [f.code for f in check_sound(bundle)] == []
-    p0 = dataclasses.replace(bundle.sound.pings[0], audio=_ring(len(bundle.sound.pings[0].audio)))
+    from physcan.bundle.keys import pinger_trigger_sample
+    n, trig = len(bundle.sound.pings[0].audio), pinger_trigger_sample(bundle.manifest, bundle.sound.sample_rate)
+    ring = np.concatenate([np.zeros(trig), _ring(n - trig)])      # the strike at the trigger
+    p0 = dataclasses.replace(bundle.sound.pings[0], audio=ring)
     snd = SoundRecords(bundle.sound.sample_rate, (p0,) + bundle.sound.pings[1:], np.zeros(0))
     codes = [f.code for f in check_sound(dataclasses.replace(bundle, sound=snd))]
     assert codes == ["sound.clipped", "sound.no_background"]
