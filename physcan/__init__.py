@@ -8,7 +8,8 @@ Objects (the virtual facility's ground truth)
 Measurement (plan → acquire → scan bundle)
     acquire_bundle, ScanBundle, read_bundle, write_bundle, validate_bundle, bundle_hash
     rigs (physcan.rig): RangeScanner, ColorCamera, ContactProbe, RubbingProbe, Pinger,
-    ReplayRubbingProbe; planners: plan_rubs, plan_rubs_at; explore_contact_texture
+    ReplayRubbingProbe; planners (physcan.plan, mesh only): plan_range_scans, plan_probes,
+    plan_rubs, plan_rubs_at, plan_pings; explore_contact_texture
 Estimation (bundle → behavior model; never reads the truth)
     fit_bundle, fit_geometry, build_multires, fit_deformation, fit_contact_texture, fit_sound
 Model (one .glb file)
@@ -38,6 +39,7 @@ _API = {
     "validate_bundle": "bundle", "bundle_hash": "bundle",
     "RangeScanner": "rig", "ColorCamera": "rig", "ContactProbe": "rig", "RubbingProbe": "rig",
     "Pinger": "rig", "ReplayRubbingProbe": "rig", "plan_rubs": "plan.rubs", "plan_rubs_at": "plan.rubs",
+    "plan_range_scans": "plan.range_scans", "plan_probes": "plan.probes", "plan_pings": "plan.pings",
     "explore_contact_texture": "contact_texture.explore",
     "fit_geometry": "geometry.fit", "build_multires": "geometry.multires",
     "fit_deformation": "deformation.fit", "fit_contact_texture": "contact_texture.fit",
