@@ -39,6 +39,8 @@ def clip_extent(x: np.ndarray) -> tuple[int | None, int]:
     """(first clipped sample or None, one past the last clipped sample (0 if none)) of
     samples ``x`` (T,) in full-scale units (module docstring)."""
     rail = np.abs(np.asarray(x, dtype=np.float64)) >= CLIP_LEVEL
+    if not rail.any():                     # most recordings: no run to look for (reading a pot's 451 pings: 2.2 s)
+        return None, 0
     n = max(layout.CLIP_RUN, 1)
     run = np.convolve(rail.astype(np.int32), np.ones(n, np.int32), "valid")
     hits = np.flatnonzero(run == n)
