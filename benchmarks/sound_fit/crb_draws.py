@@ -17,10 +17,9 @@ import argparse  # noqa: E402
 import sys  # noqa: E402
 from pathlib import Path  # noqa: E402
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-from record import write_result  # noqa: E402
-from run import METHODS, case_crb, clean_job, ensure_harminv, fit_recordings, FS  # noqa: E402
+sys.path.insert(0, str(Path(__file__).resolve().parents[2]))     # package-style imports (see run.py)
+from benchmarks.record import write_result  # noqa: E402
+from benchmarks.sound_fit.run import METHODS, case_crb, clean_job, ensure_harminv, fit_recordings, FS  # noqa: E402
 
 
 def main(argv=None) -> dict:

@@ -35,9 +35,11 @@ from pathlib import Path  # noqa: E402
 
 import numpy as np  # noqa: E402
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from crb import crb_damped_sinusoids  # noqa: E402
-from harminv import ensure_harminv, harminv_poles  # noqa: E402
+# package-style imports (the repository root on sys.path): sound_real also has a run.py, so a
+# script with both folders on sys.path would import the wrong bare "run"/"crb"/"harminv"
+sys.path.insert(0, str(Path(__file__).resolve().parents[2]))
+from benchmarks.sound_fit.crb import crb_damped_sinusoids  # noqa: E402
+from benchmarks.sound_fit.harminv import ensure_harminv, harminv_poles  # noqa: E402
 
 from physcan.sound.fit import fit_recordings  # noqa: E402
 from physcan.sound.pulse import pulse_response  # noqa: E402
@@ -182,7 +184,7 @@ def main(argv=None):
         res[name] = {"clean": case_clean(m), "snr40": case_crb(m, draws), "pair": case_pair(m, draws),
                      "fifty": case_fifty(m)}
     if not args.quick:
-        from pot_case import case_pot, pot_bundle
+        from benchmarks.sound_fit.pot_case import case_pot, pot_bundle
         pb = pot_bundle()
         for name, m in METHODS.items():
             print(f"[sound_fit] pot {name} …", flush=True)

@@ -4,12 +4,19 @@ Run: ``.venv/bin/python benchmarks/sound_real/run.py [--quick] [--cases clave,ag
 (``make sound-bench-deps`` installs the recordings and harminv). Prints a markdown table and
 writes benchmarks/results/sound_real.json (after every case, so a long run keeps what it has).
 
-Recordings: Debian ``hydrogen-drumkits`` (installed here with apt-get if missing): a cowbell
+Recordings: Debian ``hydrogen-drumkits`` (installed here with apt-get if missing), in two
+sets. **Tuning** (``TUNING``; the mode budget's flattening constants and the residual
+model's estimator were chosen on these, so their numbers grade nothing): a cowbell
 (``Gimme A Hand 1.0/Cowbell-*.wav``, mono 16-bit 44.1 kHz, 1.13 s, two strike strengths
 imported as two taps at one vertex), two agogo bells (``ForzeeStereo/AgogoHigh-0.wav``,
 ``AgogoLow-0.wav``, stereo 24-bit 48 kHz → mono), a clave (``Gimme A Hand 1.0/Clave-Hard``),
 a Paiste bell (``The Black Pearl 1.0/PaisteBell-Hard``) and a dunun bell (``circAfrique
-v4/Sangban1 Bell Hit``). These are struck metal and wood objects recorded by their authors.
+v4/Sangban1 Bell Hit``). **Held-out** (``HELD_OUT``, never looked at while tuning; the
+figures): another kit's cowbell (``The Black Pearl 1.0/Cowbell-Hard``, 0.17 s), a cowbell
+as FLAC (``Millo-Drums_v.1/misc_Cowbell.flac``, stereo, 0.15 s), a wood block (``Gimme A
+Hand 1.0/WoodBlock-Hard``), two dunun bells (``circAfrique v4/Kenkeni1 Bell Hit``,
+``Dununba1 Bell``) and a ride cymbal's bell (``ForzeeStereo/RideBell-0``, 24-bit 48 kHz).
+These are struck metal and wood objects recorded by their authors.
 
 What is synthetic, stated: there is no mesh of these objects, so the taps are placed on a
 stand-in icosphere (r = 5 cm; the geometry plays no role in a one-vertex fit), and the
@@ -55,19 +62,20 @@ import numpy as np  # noqa: E402
 from scipy.signal import butter, sosfiltfilt  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT))
-sys.path.insert(0, str(ROOT / "benchmarks" / "sound_fit"))
+sys.path.insert(0, str(ROOT))           # package-style imports only: benchmarks.sound_fit.harminv, not "run"
 
 from physcan.bundle import read_bundle  # noqa: E402
 from physcan.bundle.calibration import calibrate_audio  # noqa: E402
 from physcan.bundle.import_sound import import_sound  # noqa: E402
-from physcan.sound.fit import fit_recordings, fit_sound, ping_matrix  # noqa: E402
+from physcan.sound.fit import fit_recordings, fit_sound, ping_matrix, with_residual  # noqa: E402
 from physcan.sound.metrics import edc_error_db, lsd_db  # noqa: E402
 from physcan.sound.model import ModalModel  # noqa: E402
 from physcan.sound.synth import render_impact  # noqa: E402
 
 KITS = Path("/usr/share/hydrogen/data/drumkits")
-CASES = {
+#: The six recordings the sound budget's constants (TIME_FLATTEN, SPECTRAL_FLATTEN) and the
+#: residual model's estimator (sound/residual.py) were chosen on: a tuning set, not a test
+TUNING = {
     "cowbell": [KITS / "Gimme A Hand 1.0" / "Cowbell-Hard.wav", KITS / "Gimme A Hand 1.0" / "Cowbell-Med.wav"],
     "agogo": [KITS / "ForzeeStereo" / "AgogoHigh-0.wav"],
     "agogo_low": [KITS / "ForzeeStereo" / "AgogoLow-0.wav"],
@@ -75,6 +83,17 @@ CASES = {
     "paiste_bell": [KITS / "The Black Pearl 1.0" / "PaisteBell-Hard.wav"],
     "sangban_bell": [KITS / "circAfrique v4" / "Sangban1 Bell Hit.wav"],
 }
+#: Other struck objects from the same Debian package, never looked at while tuning: the figures
+HELD_OUT = {
+    "blackpearl_cowbell": [KITS / "The Black Pearl 1.0" / "Cowbell-Hard.wav"],
+    "millo_cowbell": [KITS / "Millo-Drums_v.1" / "misc_Cowbell.flac"],
+    "woodblock": [KITS / "Gimme A Hand 1.0" / "WoodBlock-Hard.wav"],
+    "kenkeni_bell": [KITS / "circAfrique v4" / "Kenkeni1 Bell Hit.wav"],
+    "dununba_bell": [KITS / "circAfrique v4" / "Dununba1 Bell.wav"],
+    "ride_bell": [KITS / "ForzeeStereo" / "RideBell-0.wav"],
+}
+CASES = {**HELD_OUT, **TUNING}                 # held-out first: the figures
+METHODS = ("pencil", "pencil_modes", "pencil_real", "harminv100", "harminv100_residual", "harminv")
 BACKGROUND_DBFS = -66.0
 DURATION_S = 0.8
 #: harminv's model cut to its strongest modes, for the same budget as fit_sound's default
@@ -114,7 +133,7 @@ def octave_edc_error_db(x: np.ndarray, y: np.ndarray, fs: float) -> float:
 
 def _harminv_model(bundle) -> tuple[ModalModel, float]:
     """The same fit as ``fit_sound`` with harminv as the pole estimator."""
-    from harminv import ensure_harminv, harminv_poles
+    from benchmarks.sound_fit.harminv import ensure_harminv, harminv_poles
     ensure_harminv()
     ids, Y, reps = ping_matrix(bundle)
     fs = float(bundle.sound.sample_rate)
@@ -157,8 +176,17 @@ def run_case(name: str, wavs: list, work: Path, duration_s: float) -> dict:
     theirs, t_theirs = _harminv_model(bundle)
     row = {"files": [str(w) for w in wavs], "sample_rate_hz": fs, "seconds": len(rec) / fs,
            "import_s": t_import, "pencil_budget": ours.diagnostics.get("budget")}
-    runs = (("pencil", ours, t_ours), ("pencil_real", dataclasses.replace(ours, phases=None), t_ours),
-            ("harminv", theirs, t_theirs), ("harminv100", strongest(theirs, HARMINV_BUDGET), t_theirs))
+    modes_only = dataclasses.replace(ours, residual_edges_hz=None, residual_rates=None, residual_envelopes=None)
+    h100 = strongest(theirs, HARMINV_BUDGET)
+    bg = calibrate_audio(bundle.sound.background, bundle.manifest)
+    J = float(bundle.manifest["instruments"]["pinger"]["impulse_n_s"])
+    runs = (("pencil", ours, t_ours), ("pencil_modes", modes_only, t_ours),
+            ("pencil_real", dataclasses.replace(modes_only, phases=None), t_ours),
+            ("harminv", theirs, t_theirs), ("harminv100", h100, t_theirs),
+            ("harminv100_residual", with_residual(h100, Y[:, trig:], bg, J), t_theirs))
+    row["set"] = "tuning" if name in TUNING else "held-out"
+    row["residual_bands_kept"] = int(np.sum(np.any(ours.residual_envelopes > 0, axis=(1, 2)))) \
+        if ours.residual_envelopes is not None else 0
     for label, model, secs in runs:
         if len(model.frequencies) == 0:
             row[label] = {"n_modes": 0, "fit_s": secs[0], "fit_cpu_s": secs[1]}
@@ -183,28 +211,50 @@ def main(argv=None) -> dict:
     commit = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "HEAD"], capture_output=True, text=True).stdout.strip()
     results = {"background_dbfs": BACKGROUND_DBFS, "mesh": "stand-in icosphere r=0.05 m", "cases": {},
                "git_commit": commit, "machine": {"cpus": os.cpu_count(), "platform": platform.platform(),
-                                                 "python": platform.python_version(), "shared_by": "5 engineers"},
-               "fit": "fit_sound defaults (pencil, max_modes=100, complex gains); pencil_real: the same "
-                      "model with its phases dropped (the paper's Eq. 3); harminv: the same fit_recordings "
-                      "with harminv's poles (complex gains too); harminv100: its 100 most energetic modes",
+                                                 "python": platform.python_version(), "shared_by": "8 engineers",
+                                                 "load_average_at_start": list(os.getloadavg())},
+               "fit": "fit_sound defaults (pencil, max_modes=100, complex gains, residual model); pencil_modes: "
+                      "the same model without its residual; pencil_real: that with its phases dropped (the paper's "
+                      "Eq. 3); harminv: the same fit_recordings with harminv's poles (complex gains too); "
+                      "harminv100: its 100 most energetic modes; harminv100_residual: those with the same residual fit",
+               "sets": {"tuning": sorted(TUNING), "held-out": sorted(HELD_OUT)},
                "timing": "wall and process CPU seconds of the fit alone; the machine is shared (load ~8 on 2 cores)"}
     with tempfile.TemporaryDirectory() as tmp:
         for name in args.cases.split(","):
             wavs = CASES[name]
             results["cases"][name] = run_case(name, wavs, Path(tmp), 0.3 if args.quick else DURATION_S)
             _save(results, args.quick)                  # after every case: a long run keeps what it has
-    print("| recording | method | modes | fit s (wall) | fit s (CPU) | LSD dB | EDC err dB | octave EDC err dB | rel. residual |")
-    print("|---|---|---|---|---|---|---|---|---|")
+    print("| set | recording | method | modes | fit s (wall) | fit s (CPU) | LSD dB | EDC err dB | octave EDC err dB | rel. residual |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     for name, row in results["cases"].items():
-        for m in ("pencil", "pencil_real", "harminv", "harminv100"):
+        for m in METHODS:
             r = row[m]
             if r["n_modes"] == 0:
-                print(f"| {name} | {m} | 0 | {r['fit_s']:.1f} | {r['fit_cpu_s']:.1f} | – | – | – | – |")
+                print(f"| {row['set']} | {name} | {m} | 0 | {r['fit_s']:.1f} | {r['fit_cpu_s']:.1f} | – | – | – | – |")
                 continue
-            print(f"| {name} ({row['sample_rate_hz']} Hz, {row['seconds']:.2f} s) | {m} | {r['n_modes']} | "
+            print(f"| {row['set']} | {name} ({row['sample_rate_hz']} Hz, {row['seconds']:.2f} s) | {m} | {r['n_modes']} | "
                   f"{r['fit_s']:.1f} | {r['fit_cpu_s']:.1f} | {r['lsd_db']:.2f} | {r['edc_rms_db']:.2f} | {r['edc_octave_rms_db']:.2f} | "
                   f"{r['relative_residual']:.3f} |")
+    results["medians"] = medians(results["cases"])
+    print("\n| set | method | median LSD dB | median EDC err dB | max modes | recordings |")
+    print("|---|---|---|---|---|---|")
+    for key, v in results["medians"].items():
+        print(f"| {key.split('/')[0]} | {key.split('/')[1]} | {v['lsd_db']:.2f} | {v['edc_rms_db']:.2f} | {v['max_modes']} | {v['n']} |")
+    _save(results, args.quick)
     return results
+
+
+def medians(cases: dict) -> dict:
+    """Per set ("tuning", "held-out") and method: median LSD, EDC error, the largest model."""
+    out = {}
+    for st in ("held-out", "tuning"):
+        for m in METHODS:
+            rows = [c[m] for c in cases.values() if c["set"] == st and c[m]["n_modes"] > 0]
+            if rows:
+                out[f"{st}/{m}"] = {"lsd_db": float(np.median([r["lsd_db"] for r in rows])),
+                                    "edc_rms_db": float(np.median([r["edc_rms_db"] for r in rows])),
+                                    "max_modes": max(r["n_modes"] for r in rows), "n": len(rows)}
+    return out
 
 
 def _save(results: dict, quick: bool) -> None:
