@@ -92,8 +92,12 @@ def check_workers(client) -> int:
         If the cluster has no worker, or a worker's physcan code, numpy version or BLAS thread
         count differs from this process's (naming the worker and the field).
     """
-    mine = environment()
-    theirs = client.run(environment)
+    for attempt in range(3):   # the sources are hashed as they are now: a file saved in between differs once
+        mine = environment()
+        theirs = client.run(environment)
+        if all(env == mine for env in theirs.values()):
+            break
+        time.sleep(0.5)
     if not theirs:
         raise PhyscanError(f"the Dask cluster at {client.scheduler.address} has no worker")
     for worker, env in sorted(theirs.items()):
@@ -151,7 +155,8 @@ class LocalProcessCluster:
         self._dask("scheduler", "--host", "127.0.0.1", "--port", "0", "--dashboard-address", ":0",
                    "--no-show", "--scheduler-file", str(sched_file))
         for _ in range(self.n_workers):
-            self._dask("worker", "--scheduler-file", str(sched_file), "--nthreads", "1", "--nworkers", "1",
+            # --no-nanny: the worker is this process itself (no supervising process per worker)
+            self._dask("worker", "--scheduler-file", str(sched_file), "--nthreads", "1", "--no-nanny",
                        "--no-dashboard", "--host", "127.0.0.1", "--local-directory", self.dir)
         deadline = time.monotonic() + timeout_s
         while not sched_file.exists():
