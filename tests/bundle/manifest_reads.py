@@ -14,6 +14,7 @@ the manifest directly.
 from __future__ import annotations
 
 import ast
+import functools
 from pathlib import Path
 
 ROOT_NAMES = {"manifest", "man"}
@@ -49,7 +50,8 @@ def _accessor_key(node):
     return None
 
 
-def _reads(source: str):
+@functools.lru_cache(maxsize=None)
+def _reads(source: str) -> frozenset:
     """(dotted key, line, through the accessor?) for every manifest read in ``source``."""
     tree, found = ast.parse(source), set()
     for func in [n for n in ast.walk(tree) if isinstance(n, (ast.FunctionDef, ast.Module))]:
@@ -66,7 +68,7 @@ def _reads(source: str):
             k = _accessor_key(node)
             if k:
                 found.add((k, node.lineno, True))
-    return found
+    return frozenset(found)
 
 
 def reads_in(source: str) -> set[str]:
