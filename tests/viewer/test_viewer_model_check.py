@@ -69,6 +69,27 @@ def test_a_good_model_shows_no_findings(full_viewer):
     assert page.inner_text("#model-check").strip() == ""
 
 
+def test_models_of_other_makers_show_no_findings(open_viewer, models, tmp_path):
+    """Files the check must pass: the sparse-sound test model (sound at some vertices only) and
+    the full model rewritten by glTF-Transform (dedup: accessors and buffer views laid out by
+    another tool). The demo scans (tiger, pot) are checked in test_viewer_demo_models.py."""
+    import shutil
+    import subprocess
+
+    root = Path(__file__).resolve().parents[2] / "tools" / "gltf-transform-physcan"
+    cli = root / "node_modules" / ".bin" / "gltf-transform"
+    paths = [models["sparse_sound"]]
+    if cli.exists() and shutil.which("node"):
+        out = tmp_path / "dedup.glb"
+        subprocess.run([str(cli), "dedup", str(models["full"]), str(out), "--config", str(root / "gltf-transform.config.mjs")],
+                       cwd=root, check=True, capture_output=True, timeout=300)
+        paths.append(out)
+    for p in paths:
+        v = open_viewer(p)
+        assert v.page.evaluate("document.body.dataset.state") == "ready", p.name
+        assert v.page.evaluate("document.body.dataset.modelFindings") == "0", (p.name, v.page.inner_text("#model-check"))
+
+
 def test_a_users_page_has_no_test_hooks(browser, models, full_viewer):
     """Without ``?test=1`` the page neither fetches test-api.js nor the scripted worklet, and
     ``window.physcan`` is undefined; with it (every other browser test) the API is there."""

@@ -72,6 +72,10 @@ test('reflection coefficients are clamped inside the unit interval; one finding 
   assert.match(f[0].found, /^1\.5 at index 0 \(and 2 more\)$/);
   assert.deepEqual([...m.contactTexture!.reflection], [Math.fround(MAX_REFLECTION), Math.fround(0.2), -Math.fround(MAX_REFLECTION), 0]);
   for (const k of m.contactTexture!.reflection) assert.ok(Math.abs(k) < 1);
+  const ok = model();
+  ok.contactTexture!.reflection.fill(0.9995);                   // inside (−1, 1): what check.py accepts is kept
+  assert.deepEqual(checkModel(ok), []);
+  assert.equal(ok.contactTexture!.reflection[0], Math.fround(0.9995));
 });
 
 test('a decay rate ≤ 0 is clamped; modes at or past Nyquist and non-positive frequencies are silenced', () => {

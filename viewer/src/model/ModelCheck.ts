@@ -16,7 +16,7 @@ import type { BehaviorData, BehaviorName } from './BehaviorData';
 
 /** Extension versions this viewer reads (physcan/modelfile/fields.py SUPPORTED_VERSIONS). */
 export const SUPPORTED_VERSIONS = ['1.0', '1.1', '1.2', '1.3', '1.4'] as const;
-/** Largest |k| a reflection coefficient is clamped to (|k| < 1 keeps the AR filter stable). */
+/** What a reflection coefficient with |k| ≥ 1 is clamped to, keeping its sign (|k| < 1 keeps the AR filter stable). */
 export const MAX_REFLECTION = 0.999;
 /** Decay rate (1/s) a mode with decay ≤ 0 gets: it then falls 60 dB in 6.9 s instead of ringing forever. */
 export const MIN_DECAY_PER_S = 1;
@@ -116,7 +116,7 @@ function checkContactTexture(c: Checker, m: BehaviorData, vertexCount: number): 
     c.note('contact_texture.step', String(t.step), 'a finite number > 0 (m)', 'ignored');
     return false;
   }
-  c.clamp('contact_texture.reflection', t.reflection, (x) => finite(x) && Math.abs(x) <= MAX_REFLECTION,
+  c.clamp('contact_texture.reflection', t.reflection, (x) => finite(x) && Math.abs(x) < 1,
     (x) => (finite(x) ? Math.sign(x) * MAX_REFLECTION : 0), '|value| < 1 for a stable filter', `clamped to ±${MAX_REFLECTION}`);
   c.clamp('contact_texture.mu', t.mu, (x) => finite(x) && x >= 0, () => 0, '0 ≤ value (Coulomb coefficient)', 'set to 0');
   c.clamp('contact_texture.sigma', t.sigma, (x) => finite(x) && x >= 0, () => 0, '0 ≤ value', 'set to 0');
