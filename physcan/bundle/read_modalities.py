@@ -135,7 +135,7 @@ def read_sound(src, manifest, used, n_vertices) -> SoundRecords:
         used.add(r["file"])
         audio = decode_wav(src.read(r["file"], f"{name} line {line}, column file"), r["file"], rate)
         pings.append(PingRecord(ping_id=ping_id, vertex=vertex, repeat=repeat, audio=audio,
-                                impulse=impulse))
+                                impulse=impulse, file=r["file"]))
     used.add(s["background"])
     background = decode_wav(src.read(s["background"], "bundle.json: $.sound.background"),
                             s["background"], rate)

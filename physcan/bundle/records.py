@@ -84,13 +84,15 @@ class ContactTextureRecords:
 @dataclass(frozen=True, eq=False)
 class PingRecord:
     """One ping: vertex id, repeat index, audio (T,) float64 raw samples in [−1, 1]
-    (the WAV's full scale), nominal impulse N·s."""
+    (the WAV's full scale), nominal impulse N·s; ``file``: the bundle path it was read from
+    ("" for records not read from a bundle), for messages."""
 
     ping_id: int
     vertex: int
     repeat: int
     audio: np.ndarray
     impulse: float
+    file: str = ""
 
 
 @dataclass(frozen=True, eq=False)

@@ -132,7 +132,7 @@ def check_sound(bundle) -> list[Finding]:
     bg = np.asarray(snd.background if snd.background is not None else [], dtype=np.float64)
     for p in snd.pings:
         a = np.asarray(p.audio)
-        file = layout.ping_file(p.ping_id)
+        file = getattr(p, "file", "") or layout.ping_file(p.ping_id)      # the name in pings.csv
         if a.ndim != 1 or a.size == 0:
             out.append(Finding("error", file, "audio", f"shape {a.shape}", "a non-empty mono recording",
                                code="sound.empty_ping"))

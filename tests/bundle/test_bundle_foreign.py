@@ -251,7 +251,10 @@ def test_a_trigger_that_misses_the_strike_is_an_error(tmp_path, trigger_s, code)
     root = tmp_path / "b.bundle"
     write_sound_bundle(root)
     _edit_manifest(root, lambda m: m["instruments"]["pinger"].update(trigger_s=trigger_s))
-    assert _codes(root) == {code}
+    from physcan.bundle.validate import validate_bundle
+    findings = validate_bundle(root)["findings"]
+    assert {f["code"] for f in findings if f["level"] == "error"} == {code}
+    assert findings and all(f["file"].startswith("sound/v") for f in findings)   # named as in pings.csv
 
 
 def test_forces_left_in_a_sensor_frame_are_an_error(tmp_path):
