@@ -1,12 +1,12 @@
 import {
-  AmbientLight, ArrowHelper, BufferAttribute, BufferGeometry, Color, DirectionalLight, Mesh, MeshStandardMaterial,
+  AmbientLight, ArrowHelper, BufferGeometry, Color, DirectionalLight, Mesh, MeshStandardMaterial,
   Object3D, PerspectiveCamera, Ray, Raycaster, Scene, SphereGeometry, Sphere, Vector2, Vector3, WebGLRenderer,
   MeshBasicMaterial, MeshLambertMaterial, Material,
 } from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import { AudioEngine } from './audio/AudioEngine';
-import { BehaviorData, MeshData } from './model/BehaviorData';
+import { BehaviorData } from './model/BehaviorData';
 import { BehaviorPlugin } from './model/BehaviorPlugin';
 import { GainField } from './model/GainField';
 import { ContactGains } from './audio/ContactGains';
@@ -25,7 +25,8 @@ import { Panel } from './ui/Panel';
 import { Spectrum } from './ui/Spectrum';
 import { RenderOptions, defaultRenderOptions } from './render/RenderOptions';
 import { VertexLitMaterial } from './render/VertexLitMaterial';
-import { DisplaySurface } from './render/DisplaySurface';
+import type { DisplaySurface } from './render/DisplaySurface';
+import { ModelSurface } from './render/ModelSurface';
 
 /** Seed of the live rub's noise (the tests pass their own noise stream). */
 export const RUB_SEED = 1;
@@ -34,12 +35,9 @@ export const RUB_SEED = 1;
  * The viewer: a three.js scene with one physcan model, the three modes, overlays, panel,
  * audio and frame-rate meter. The frame loop (`frame`) allocates nothing: deformation goes
  * through preallocated solver and field arrays into the existing position/normal buffers.
- * A textured model's display mesh splits vertices at texture seams (`mesh.render`,
- * docs/format.md): picking maps display vertices to model vertices through `toModel`,
- * normals and overlay colours are computed on the model mesh and copied to the seam copies.
- * A model with a display surface (format 1.4: a user mesh's own detail and look) draws that
- * instead: the model mesh (finest level) is built from the extension and not drawn, and the
- * `DisplaySurface` follows it (deformation, overlays) and takes the picks.
+ * The model's surface — the drawn mesh, its texture-seam map, positions, normals and a
+ * format-1.4 model's display surface — is `render/ModelSurface.ts`; this class wires it to
+ * the scene, the camera, the pointer, the modes and the physics.
  */
 export class Viewer {
   readonly renderer: WebGLRenderer;
@@ -58,29 +56,10 @@ export class Viewer {
   overlay: Overlay = 'surface';
   model: BehaviorData | null = null;
   fileName = '';
-  mesh: Mesh | null = null;
-  /** The display primitive (V_R vertices: split at texture seams when the model has an atlas). */
-  geometry: BufferGeometry | null = null;
-  /**
-   * A textured model's mesh on its V_L model vertices (indexed, shared corners; null without
-   * an atlas): drawn whenever the texture is not shown (every overlay but the textured
-   * surface), so the per-vertex work is V_L, not the atlas's up to 3 vertices per triangle.
-   * Its attributes view the first V_L entries of the display arrays (the same memory).
-   */
-  vertexGeometry: BufferGeometry | null = null;
-  rest = new Float32Array(0);
-  positions = new Float32Array(0);
-  private normals = new Float32Array(0);
-  /** Finest-level triangles on the model's vertices (the display's are split at texture seams). */
-  private modelFaces: Uint32Array<ArrayBufferLike> = new Uint32Array(0);
-  /** V_L: model vertices; display vertices k < V_L are model vertex k, seam copies follow. */
-  modelCount = 0;
-  /** (V_R,) model vertex of each display vertex (identity without a texture atlas). */
-  toModel: Uint32Array<ArrayBufferLike> = new Uint32Array(0);
+  /** The model's surface: mesh, seam map, positions, normals, display surface (render/ModelSurface.ts). */
+  surface: ModelSurface | null = null;
   diameter = 1;
   overlays: OverlayColors | null = null;
-  /** The drawn display surface of a format-1.4 model (null: the model mesh is drawn). */
-  display: DisplaySurface | null = null;
   gainField: GainField | null = null;
   /** The contact's complex gains (amplitude and phase; real for a model without phases). */
   contactGains: ContactGains | null = null;
@@ -94,10 +73,8 @@ export class Viewer {
   /** How this viewer draws (RenderOptions: cheap defaults on a software rasteriser). */
   readonly options: RenderOptions;
   private readonly vertexMaterial: Material;
-  private originalMaterial: Material | null = null;
   private readonly raycaster = new Raycaster();
   private readonly ndc = new Vector2();
-  private readonly hitList: { point: Vector3; face?: { a: number; b: number; c: number } | null; barycoord?: Vector3 }[] = [];
   private capturing = false;
   private readoutAt = 0;
   private pendingReadout = '';
@@ -205,61 +182,32 @@ export class Viewer {
     return this.model!;
   }
 
-  private install(mesh: Mesh, model: BehaviorData, name: string): void {
+  /** The model surface's parts, for the modes and the tests (null/empty before a model is loaded). */
+  get mesh(): Mesh | null { return this.surface?.mesh ?? null; }
+  get geometry(): BufferGeometry | null { return this.surface?.geometry ?? null; }
+  get vertexGeometry(): BufferGeometry | null { return this.surface?.vertexGeometry ?? null; }
+  get display(): DisplaySurface | null { return this.surface?.display ?? null; }
+  get rest(): Float32Array { return this.surface?.rest ?? Viewer.NONE; }
+  get positions(): Float32Array { return this.surface?.positions ?? Viewer.NONE; }
+  get modelCount(): number { return this.surface?.modelCount ?? 0; }
+  get toModel(): Uint32Array<ArrayBufferLike> { return this.surface?.toModel ?? new Uint32Array(0); }
+  private static readonly NONE = new Float32Array(0);
+
+  private install(found: Mesh, loaded: BehaviorData, name: string): void {
     this.handlers[this.mode].exit();
-    if (this.mesh) this.scene.remove(this.mesh);
-    if (this.display) this.scene.remove(this.display.mesh);
-    this.display = null;
-    mesh.removeFromParent();
-    // The file's node turns the z-up scan upright for y-up glTF viewers; this viewer works
-    // in the scan's own z-up frame (camera.up = z), where every behavior array lives.
-    mesh.position.set(0, 0, 0);
-    mesh.quaternion.identity();
-    mesh.scale.set(1, 1, 1);
-    mesh.updateMatrixWorld();
-    let displayMesh: Mesh | null = null;
-    if (model.display && model.mesh) {   // draw the display surface; simulate on the finest level
-      displayMesh = mesh;
-      model = { ...model, mesh: { ...model.mesh, toMeshVertex: null } };
-      mesh = Viewer.modelMesh(model.mesh!);
-    }
-    const geom = mesh.geometry as BufferGeometry;
-    if (!geom.index) throw new Error(`${name}: the mesh is not indexed`);
-    const pos = geom.getAttribute('position') as BufferAttribute;
-    this.setVertexMap(model, Uint32Array.from(geom.index.array as ArrayLike<number>), pos.count, name);
-    this.rest = new Float32Array(pos.array as Float32Array);
-    this.positions = new Float32Array(this.rest);          // own copy: the loader shares accessor arrays
-    geom.setAttribute('position', new BufferAttribute(this.positions, 3));
-    this.normals = new Float32Array(3 * pos.count);
-    this.updateNormals();
-    geom.setAttribute('normal', new BufferAttribute(this.normals, 3));
-    const V = this.modelCount;
-    const base = geom.getAttribute('color')   // display vertex k < V_L is model vertex k
-      ? new Float32Array(((geom.getAttribute('color') as BufferAttribute).array as Float32Array).subarray(0, 3 * V)) : null;
-    geom.setAttribute('color', new BufferAttribute(new Float32Array(3 * pos.count).fill(0.75), 3));
-    this.originalMaterial = mesh.material as Material;
-    this.mesh = mesh;
-    this.geometry = geom;
+    const surface = new ModelSurface(found, loaded, name);
+    if (this.surface) this.scene.remove(this.surface.drawn);
+    this.surface?.dispose();
+    this.surface = surface;
+    const model = surface.model, V = surface.modelCount;
     this.model = model;
     this.fileName = name;
-    this.scene.add(displayMesh ?? mesh);
-    geom.computeBoundingSphere();
-    const bs = geom.boundingSphere as Sphere;
-    this.vertexGeometry?.dispose();
-    this.vertexGeometry = null;
-    if (V < pos.count) {
-      const vg = new BufferGeometry();
-      vg.setIndex(new BufferAttribute(Uint32Array.from(this.modelFaces), 1));
-      vg.setAttribute('position', new BufferAttribute(this.positions.subarray(0, 3 * V), 3));
-      vg.setAttribute('normal', new BufferAttribute(this.normals.subarray(0, 3 * V), 3));
-      vg.setAttribute('color', new BufferAttribute(((geom.getAttribute('color') as BufferAttribute).array as Float32Array).subarray(0, 3 * V), 3));
-      vg.boundingSphere = bs.clone();
-      this.vertexGeometry = vg;
-    }
+    this.scene.add(surface.drawn);
+    const bs = surface.boundingSphere;
     this.diameter = 2 * bs.radius;
     this.marker.scale.setScalar(0.012 * this.diameter);
     this.frameCamera(bs);
-    const g = new VertexGraph(this.modelFaces, V);
+    const g = new VertexGraph(surface.modelFaces, V);
     this.gainField = model.sound && model.sound.vertexCount > 0 ? new GainField(model.sound, g) : null;
     this.contactGains = this.gainField ? new ContactGains(model.sound!, this.gainField, this.usePhases) : null;
     this.solver = model.deformation && model.mesh && model.deformation.freeCount > 0 ? new ContactSolver(model.deformation, model.mesh!) : null;
@@ -267,8 +215,7 @@ export class Viewer {
     this.textureRows = model.contactTexture ? g.nearestSource(model.contactTexture.vertexIds) : new Int32Array(0);
     this.texture = model.contactTexture && model.contactTexture.vertexIds.length > 0
       ? new TextureRenderer(model.contactTexture, new RngNoise(RUB_SEED), this.textureRows) : null;
-    this.overlays = new OverlayColors(model, this.modelFaces, V, base);
-    this.display = displayMesh ? new DisplaySurface(displayMesh, model.display!, this.modelFaces, V, this.normals, name) : null;
+    this.overlays = new OverlayColors(model, surface.modelFaces, V, surface.baseColors);
     if (this.gainField) {
       const J1 = 2 * 0.01 * 1.0;  // the loudest 1 m/s tap maps to about a quarter of full scale
       this.audio.setModel(model.sound, 0.25 / Math.max(this.gainField.peakBound() * J1, 1e-12));
@@ -277,74 +224,6 @@ export class Viewer {
     this.panel.showModel(model, name);
     this.panel.setStatus(`${name} loaded`);
     this.setMode(this.mode);
-    this.invalidate();
-  }
-
-  /** The finest level as an indexed mesh (a display-surface model's simulation surface, not drawn). */
-  private static modelMesh(m: MeshData): Mesh {
-    const L = m.levels.length, V = m.levels[L - 1].vertexCount;
-    const g = new BufferGeometry();
-    g.setIndex(new BufferAttribute(Uint32Array.from(m.levels[L - 1].faces), 1));
-    g.setAttribute('position', new BufferAttribute(new Float32Array(m.vertices.subarray(0, 3 * V)), 3));
-    return new Mesh(g, new MeshBasicMaterial());
-  }
-
-  /**
-   * The display → model vertex map: `mesh.render.to_mesh_vertex` when the primitive splits
-   * vertices at texture seams, else the identity; checked against the model's finest level.
-   */
-  private setVertexMap(model: BehaviorData, displayFaces: Uint32Array, displayCount: number, name: string): void {
-    const mesh = model.mesh, map = mesh?.toMeshVertex ?? null;
-    const V = mesh ? mesh.levels[mesh.levels.length - 1].vertexCount : displayCount;
-    if (map) {
-      if (map.length !== displayCount || V > displayCount) {
-        throw new Error(`${name}: mesh.render.to_mesh_vertex has ${map.length} entries for ${displayCount} `
-          + `displayed vertices and ${V} model vertices; it must have one per displayed vertex`);
-      }
-      for (let k = 0; k < displayCount; k++) {
-        if (k < V ? map[k] !== k : map[k] >= V) {
-          throw new Error(`${name}: mesh.render.to_mesh_vertex[${k}] = ${map[k]}; allowed: ${k < V ? k : `< ${V}`}`);
-        }
-      }
-      this.toModel = map;
-      this.modelFaces = mesh!.levels[mesh!.levels.length - 1].faces;
-    } else {
-      if (mesh && V !== displayCount) {
-        throw new Error(`${name}: the mesh has ${displayCount} displayed vertices but ${V} model vertices and no mesh.render map`);
-      }
-      this.toModel = new Uint32Array(displayCount);
-      for (let k = 0; k < displayCount; k++) this.toModel[k] = k;
-      this.modelFaces = displayFaces;
-    }
-    this.modelCount = V;
-  }
-
-  /** Copy per-vertex triples (V_R·3) from each seam copy's model vertex (k ≥ V_L); no allocation. */
-  spreadToCopies(a: Float32Array): void {
-    const map = this.toModel;
-    for (let k = this.modelCount; k < map.length; k++) {
-      const m = 3 * map[k];
-      a[3 * k] = a[m]; a[3 * k + 1] = a[m + 1]; a[3 * k + 2] = a[m + 2];
-    }
-  }
-
-  /** True when the drawn geometry is the split display primitive (seam copies must be kept current). */
-  private get copiesShown(): boolean {
-    return !this.vertexGeometry || this.mesh?.geometry !== this.vertexGeometry;
-  }
-
-  /** Normals of the model mesh at the current positions, copied to seam copies when they are drawn. */
-  private updateNormals(): void {
-    VertexGraph.normalsInto(this.positions, this.modelFaces, this.modelCount, this.normals);
-    if (this.copiesShown) this.spreadToCopies(this.normals);
-  }
-
-  /** Positions and normals changed: upload them for the drawn geometry. */
-  private markMoved(): void {
-    const g = this.mesh?.geometry as BufferGeometry | undefined;
-    if (!g) return;
-    g.getAttribute('position').needsUpdate = true;
-    g.getAttribute('normal').needsUpdate = true;
     this.invalidate();
   }
 
@@ -370,30 +249,11 @@ export class Viewer {
   }
 
   setOverlay(o: Overlay): void {
-    if (!this.overlays || !this.mesh || !this.geometry) return;
+    if (!this.overlays || !this.surface) return;
     const info = this.overlays.info.get(o);
     if (!info?.available) o = 'surface';
     this.overlay = o;
-    const colors = this.overlays.colors.get(o)!;
-    const attr = this.geometry.getAttribute('color') as BufferAttribute;
-    (attr.array as Float32Array).set(colors);    // model vertex colours into display k < V_L …
-    this.spreadToCopies(attr.array as Float32Array);   // … and each seam copy from its vertex
-    attr.needsUpdate = true;
-    const textured = o === 'surface' && (this.originalMaterial as MeshStandardMaterial | null)?.map;
-    this.mesh.material = textured ? this.originalMaterial! : this.vertexMaterial;
-    const g = textured || !this.vertexGeometry ? this.geometry : this.vertexGeometry;
-    if (this.mesh.geometry !== g) {
-      this.mesh.geometry = g;
-      // the arrays may have moved while this geometry was not drawn: bring copies and GL buffers up to date
-      if (g === this.geometry) {   // a seam copy sits where its model vertex is (rest and displacement)
-        this.spreadToCopies(this.positions);
-        this.spreadToCopies(this.normals);
-      }
-      g.getAttribute('position').needsUpdate = true;
-      g.getAttribute('normal').needsUpdate = true;
-    }
-    (g.getAttribute('color') as BufferAttribute).needsUpdate = true;
-    this.display?.showColors(colors, o === 'surface', this.vertexMaterial);
+    this.surface.showColors(this.overlays.colors.get(o)!, o === 'surface', this.vertexMaterial);
     this.panel.setOverlayInfo(this.overlays.info, o);
     this.invalidate();
   }
@@ -407,18 +267,9 @@ export class Viewer {
 
   /** Surface point under the pointer into `out` (face ids are model vertex ids); false on a miss. */
   pick(clientX: number, clientY: number, out: SurfaceHit): boolean {
-    if (!this.mesh) return false;
+    if (!this.surface) return false;
     this.rayAt(clientX, clientY);
-    if (this.display) return this.display.pick(this.raycaster, out);
-    this.hitList.length = 0;
-    this.raycaster.intersectObject(this.mesh, false, this.hitList as never);
-    const h = this.hitList[0];
-    if (!h || !h.face || !h.barycoord) return false;
-    out.x = h.point.x; out.y = h.point.y; out.z = h.point.z;
-    const map = this.toModel;   // display vertex → model vertex (texture seams)
-    out.i0 = map[h.face.a]; out.i1 = map[h.face.b]; out.i2 = map[h.face.c];
-    out.b0 = h.barycoord.x; out.b1 = h.barycoord.y; out.b2 = h.barycoord.z;
-    return true;
+    return this.surface.pick(this.raycaster, out);
   }
 
   private readonly downHit: SurfaceHit = { x: 0, y: 0, z: 0, i0: 0, i1: 0, i2: 0, b0: 1, b1: 0, b2: 0 };
@@ -453,19 +304,15 @@ export class Viewer {
   showDeformation(uFree: Float64Array): number {
     const field = this.field!;
     field.prolong(uFree);
-    const maxU = field.apply(this.rest, this.positions, 1, this.copiesShown ? Infinity : this.modelCount);
-    this.updateNormals();
-    this.display?.follow(field.u, this.normals);
-    this.markMoved();
+    const maxU = this.surface!.deform(field);
+    this.invalidate();
     return maxU;
   }
 
   restoreRest(): void {
-    if (!this.geometry) return;
-    this.positions.set(this.rest);
-    this.updateNormals();
-    this.display?.restore();
-    this.markMoved();
+    if (!this.surface) return;
+    this.surface.restore();
+    this.invalidate();
   }
 
   private readonly arrowDir = new Vector3();

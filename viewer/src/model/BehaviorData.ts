@@ -22,6 +22,8 @@ export interface MeshData {
    * null when the primitive's vertices are the model's vertices.
    */
   toMeshVertex: Uint32Array | null;
+  /** (V_L, 3) linear RGB per model vertex (`mesh.vertex_colors`), when the file has them. */
+  vertexColors?: Float32Array | null;
 }
 
 export interface SoundData {

@@ -66,7 +66,8 @@ export class BehaviorPlugin implements GLTFLoaderPlugin {
       faces: await this.array(l.faces, Uint32Array), vertexCount: Number(l.vertex_count),
     })));
     const toMeshVertex = m.render ? await this.array(m.render.to_mesh_vertex, Uint32Array) : null;
-    return { source: String(m.source), vertices, levels, toMeshVertex };
+    const vertexColors = m.vertex_colors ? await this.array(m.vertex_colors, Float32Array) : null;
+    return { source: String(m.source), vertices, levels, toMeshVertex, vertexColors };
   }
 
   /** The display surface's binding (its positions, faces and look are the glTF primitive's). */
