@@ -267,3 +267,12 @@ def test_forces_left_in_a_sensor_frame_are_an_error(tmp_path):
         a[:, [4, 5]] = a[:, [5, 4]]
         np.save(f, a)
     assert "contact_texture.friction_direction" in _codes(root)
+
+
+def test_holding_out_every_pinged_vertex_is_an_error(tmp_path):
+    root = tmp_path / "b.bundle"
+    write_sound_bundle(root)
+    with open(root / "sound/pings.csv", newline="", encoding="utf-8") as fh:
+        struck = sorted({int(r["vertex"]) for r in csv.DictReader(fh)})
+    _edit_manifest(root, lambda m: m.setdefault("plan", {}).update(sound={"holdout": struck}))
+    assert _codes(root) == {"sound.all_held_out"}
