@@ -3,18 +3,20 @@
 Why this renderer: the foundry runs on servers with no GPU and often no display, so
 neither an OpenGL off-screen context (pyrender/pyglet need EGL or OSMesa) nor trimesh's
 ``scene.save_image`` (pyglet, a window) can be counted on; a headless Chromium running the
-viewer would work but costs a browser per model (~1 s start, hundreds of MB). matplotlib's
-3-D axes sort whole faces (painter's algorithm: wrong occlusion on interlocking faces) and
-take seconds for 10⁵ faces. So the picture is made with numpy alone, by *surface splatting*
-(Pfister et al., "Surfels: surface elements as rendering primitives", SIGGRAPH 2000, in its
-simplest form): the surface is sampled uniformly by area (``trimesh.sample.sample_surface``,
-with the base-colour texture looked up at each sample), the samples are projected
-orthographically, a z-buffer keeps the nearest per pixel, a pixel that most of its
-neighbours are in front of (a gap between splats, through which the background or a
-surface behind shows) takes the nearest neighbour's colour, and the image rendered at twice the size is reduced
-by a Lanczos filter (anti-aliasing). Shading: Lambert with a head light from the upper left
-plus ambient, two-sided (scanned meshes are not always consistently oriented). Cost: linear
-in the pixel count, not the face count (~0.2 s CPU for 256 px on an idle core).
+viewer would work but means a browser process per model in the worker. matplotlib's 3-D
+axes sort whole faces (the painter's algorithm: wrong occlusion where faces interlock) and
+build one Python polygon per face. So the picture is made with numpy alone, by *surface
+splatting* (Pfister et al., "Surfels: surface elements as rendering primitives", SIGGRAPH
+2000, in its simplest form): the surface is sampled uniformly by area
+(``trimesh.sample.sample_surface``, with the base-colour texture looked up at each sample),
+the samples are projected orthographically, a z-buffer keeps the nearest per pixel, a pixel
+that most of its neighbours are in front of (a gap between splats, through which the
+background or a surface behind shows) takes the nearest neighbour's colour, and the image,
+rendered at 1.5 times the size, is reduced by a Lanczos filter (anti-aliasing). Shading:
+Lambert with a head light from the upper left plus ambient, two-sided (scanned meshes are
+not always consistently oriented). Cost: linear in the pixel count, not the face count
+(0.7-0.9 CPU-s for 256 px at load ~17 on the 2-core development machine, a dragon of
+20,000 faces and an armadillo of 52,000 alike).
 
 ``render_thumbnail(path) -> PNG bytes``; ``attach_thumbnail`` renders a model's picture and
 records its blob (``models.thumbnail_sha256``): called by the worker when it stores a model,
@@ -113,7 +115,7 @@ def render_thumbnail(path, size: int = SIZE_PX, seed: int = 0) -> bytes:
     """
     from PIL import Image
     meshes = _surface(path)
-    w = 2 * size                                         # rendered at 2×, reduced at the end
+    w = (3 * size) // 2                                  # rendered at 1.5×, reduced at the end
     pts, nrm, col = _samples(meshes, 2 * w * w, np.random.default_rng(seed))
     rot = _view_rotation()
     cam, ncam = pts @ rot.T, nrm @ rot.T
@@ -123,9 +125,10 @@ def render_thumbnail(path, size: int = SIZE_PX, seed: int = 0) -> bytes:
     ix = np.clip(((cam[:, 0] - centre[0]) * scale + w / 2).astype(int), 0, w - 1)
     iy = np.clip((w / 2 - (cam[:, 1] - centre[1]) * scale).astype(int), 0, w - 1)
     pixel = iy * w + ix
-    # The nearest sample per pixel (largest z: towards the viewer).
-    order = np.lexsort((-cam[:, 2], pixel))
-    first = order[np.r_[True, pixel[order][1:] != pixel[order][:-1]]]
+    # The nearest sample per pixel (largest z: towards the viewer): a z-buffer in one pass.
+    zbuf = np.full(w * w, -np.inf)
+    np.maximum.at(zbuf, pixel, cam[:, 2])
+    first = np.flatnonzero(cam[:, 2] >= zbuf[pixel])
     light = _LIGHT / np.linalg.norm(_LIGHT)
     shade = 0.3 + 0.7 * np.abs(ncam[first] @ light)
     rgb = np.zeros((w * w, 3))
@@ -161,9 +164,9 @@ def attach_thumbnail(engine, store, model_id: str, path: Path | None = None) -> 
                 png = render_thumbnail(store.copy_verified(model.sha256, Path(tmp) / "model.glb"))
         else:
             png = render_thumbnail(path)
-    except (ValueError, OSError, IndexError) as err:
+    except Exception as err:                 # a model trimesh cannot draw: never worth a failed job
         import logging
-        logging.getLogger(__name__).warning("thumbnail of model %s: %s", model_id, err)
+        logging.getLogger(__name__).warning("thumbnail of model %s: %s: %s", model_id, type(err).__name__, err)
         return None
     sha256, _ = store.put_chunks([png])
     with write_session(engine) as s:

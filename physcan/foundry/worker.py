@@ -46,6 +46,7 @@ from .blobs import BlobError, BlobStore
 from .config import FoundryConfig
 from .db import Job, Upload, loads, make_engine, read_session
 from .queue import claim_job, finish_succeeded, finish_unsuccessful, recover_expired, renew_lease
+from .thumbnails import attach_thumbnail
 
 PR_SET_PDEATHSIG = 1
 
@@ -248,7 +249,10 @@ class Worker:
         if outcome[0] == "done":
             _, path, name, summary = outcome
             sha256, size = self.store.put_file(path)
-            self._retrying(finish_succeeded, job.id, token, name=name, sha256=sha256, size=size, summary=summary)
+            model_id = self._retrying(finish_succeeded, job.id, token, name=name, sha256=sha256, size=size,
+                                      summary=summary)
+            if model_id:                      # the catalog's picture; a failure never fails the job
+                self._retrying(attach_thumbnail, self.store, model_id, Path(path))
         elif outcome[0] == "cancel":
             self._retrying(finish_unsuccessful, job.id, token, "cancelled", retry=False, cancelled=True)
         else:

@@ -5,8 +5,10 @@ Skipped, saying why, without Chromium or Playwright — failed instead under ``m
 from __future__ import annotations
 
 import os
+import time
 
 import pytest
+from sqlalchemy import select
 
 from foundry_helpers import add_user
 from physcan.viewer.browser import browser_unavailable, launched_chromium
@@ -23,6 +25,12 @@ def browser():
         pytest.skip(why)
     with launched_chromium() as b:
         yield b
+
+
+def _thumbnail(engine):
+    from physcan.foundry.db import Model
+    with engine.connect() as conn:
+        return conn.execute(select(Model.thumbnail_sha256)).scalar()
 
 
 @pytest.fixture
@@ -55,6 +63,10 @@ def test_token_upload_progress_viewer(worker_first, live_server, foundry, bundle
         page.wait_for_url("**/models/*")
         frame = page.frame_locator("iframe.viewer")
         frame.locator("body[data-state=ready]").wait_for(timeout=60_000)
+        deadline = time.monotonic() + 60                                      # the worker draws its picture
+        while _thumbnail(engine) is None and time.monotonic() < deadline:
+            time.sleep(0.2)
+        assert _thumbnail(engine) is not None
         page.goto(live_server + "/")
         assert page.locator(".card").count() == 1                             # the catalog lists it
         thumb = page.locator(".card .thumb img")                              # with its picture
