@@ -44,8 +44,9 @@ PARTS = {
     "deformation": """- `deformation/probes.csv`: one line per push: `vertex` pushed, unit push direction
   `dir_x..dir_z` (into the object), a force log `t, Fx..Tz` (raw sensor units at
   `force_sensor.rate_hz`; the force the probe applies to the object: pressing down gives
-  Fz < 0) with the rest before `instruments.probe.rest_s` and the steady hold after
-  `rest_s + ramp_s`, tip positions `t, x, y, z` (m), and range-flow files (K, 6):
+  Fz < 0): a rest at ~0 N, the push, then a steady hold to the end of the log (the fit finds
+  the three from the force series itself; `instruments.probe.rest_s`/`ramp_s` are not read),
+  tip positions `t, x, y, z` (m) on the same clock, and range-flow files (K, 6):
   `x0 y0 z0` on the undeformed surface and the displacement `dx dy dz` (m) at the hold.
 - `deformation/fixed_vertices.csv`: vertex ids held by the fixture (here the bottom one).
 """,
@@ -57,8 +58,10 @@ PARTS = {
   (here 10 mm/s at 1 kHz: 10 per 0.1 mm).
 """,
     "sound": """- `sound/pings.csv`: one line per strike: `vertex` struck, `repeat` index, nominal
-  `impulse_n_s` (N·s) and a 16-bit mono PCM WAV at `sound.sample_rate_hz`, the strike at
-  `instruments.pinger.trigger_s`; `sound/background.wav`: the room with no strike, same gain.
+  `impulse_n_s` (N·s) and a 16-bit mono PCM WAV at `sound.sample_rate_hz`, the strike
+  starting at `instruments.pinger.trigger_s` (an error if it lies before it or more than
+  10 ms after it); `sound/background.wav`: the room with no strike, same gain (required: a
+  silent WAV if you have none).
 """,
 }
 
