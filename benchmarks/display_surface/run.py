@@ -101,7 +101,9 @@ def main(quick: bool = False, mesh_file: str | None = None) -> dict:
     out = {"benchmark": "display_surface", "seconds": seconds, "repeats": repeats, "load_average_1min": loads,
            "rows": out_rows, "model_bytes": sizes, "bind": {str(k): v for k, v in binds.items()}}
     if mesh_file:
-        out["from_file"] = time_from_file(mesh_file, base)
+        out["from_file"] = [time_from_file(mesh_file, base)]
+        with tempfile.TemporaryDirectory() as tmp:      # the same mesh subdivided twice: ~1.2 M triangles
+            out["from_file"].append(time_from_file(subdivided_copy(mesh_file, Path(tmp) / "big.ply"), base))
     print(f"display surface: median of {repeats} × {seconds:g} s, 1280×720, 1-min load {min(loads):.1f}–{max(loads):.1f}")
     print(f"{'model':<28} {'case':<6} {'fps':>6} {'runs':<14} {'CPU ms/f':>8} {'JS ms':>6} {'tris':>7}")
     for r in out_rows:
@@ -110,14 +112,23 @@ def main(quick: bool = False, mesh_file: str | None = None) -> dict:
               f"{cpf:>8} {r['work_mean_ms']:6.2f} {r['triangles']:7d}")
     print("model size: " + ", ".join(f"{k} {v / 1e6:.2f} MB" for k, v in sizes.items()))
     print("bind: " + ", ".join(f"{v['triangles']:,} triangles {v['seconds']:.1f} s" for v in binds.values()))
-    if mesh_file:
-        print(f"from file {out['from_file']['file']}: {out['from_file']['seconds']:.1f} s "
-              f"({out['from_file']['input_faces']:,} → {out['from_file']['triangles']:,} triangles)")
+    for r in out.get("from_file", []):
+        print(f"from file {r['file']}: {r['seconds']:.1f} s ({r['input_faces']:,} → {r['triangles']:,} triangles)")
     write_result("display_surface", out, indent=2)
     return out
 
 
-def time_from_file(path: str, model) -> dict:
+def subdivided_copy(path, out: Path) -> Path:
+    """``path``'s mesh split 1:4 twice (16× the triangles; positions unchanged), as PLY."""
+    import trimesh
+    m = trimesh.load(path, process=False, force="mesh")
+    v, f = trimesh.remesh.subdivide(np.asarray(m.vertices), np.asarray(m.faces))
+    v, f = trimesh.remesh.subdivide(v, f)
+    trimesh.Trimesh(v, f, process=False).export(out)
+    return out
+
+
+def time_from_file(path, model) -> dict:
     """Read, decimate (≤ 100k), keep the look and bind a user's mesh file (scaled onto the model)."""
     import trimesh
     from physcan.geometry.appearance import display_surface_from_file
