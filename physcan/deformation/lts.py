@@ -11,6 +11,8 @@ then readmits every probe whose outputs mostly fit within ``cutoff`` robust σ (
 corrected), as ``robustbase::ltsReg`` reweights, so efficiency returns to that of least
 squares. Squared residuals are clipped per output at (clip·σ)² in the LTS objective, so a
 probe with only a local patch of bad flow outputs is not mistaken for a spoiled one.
+``column.py`` takes the raw subset (``refine=False``) and decides spoiled probes by its own
+traction test instead of this reweighting.
 """
 from __future__ import annotations
 
