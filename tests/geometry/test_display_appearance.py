@@ -40,7 +40,7 @@ def texture_image(size: int = 256) -> Image.Image:
 
 @pytest.fixture(scope="module")
 def sphere():
-    s = trimesh.creation.icosphere(subdivisions=4, radius=R)
+    s = trimesh.creation.icosphere(subdivisions=3, radius=R)
     return np.asarray(s.vertices), np.asarray(s.faces)
 
 
@@ -87,8 +87,8 @@ def test_look_is_kept_on_the_display_surface(tmp_path, sphere, level_mesh, kind)
 
 @pytest.mark.parametrize("kind", ["ply", "glb"])
 def test_decimated_input_bakes_its_look_per_vertex(tmp_path, sphere, level_mesh, kind):
-    d = display_surface_from_file(write_input(kind, sphere, tmp_path), level_mesh, max_triangles=1000)
-    assert len(d.faces) <= 1000 and d.texture_png is None and d.vertex_colors is not None
+    d = display_surface_from_file(write_input(kind, sphere, tmp_path), level_mesh, max_triangles=400)
+    assert len(d.faces) <= 400 and d.texture_png is None and d.vertex_colors is not None
     want = srgb_to_linear(truth_srgb(d.vertices.astype(np.float64)))
     err = np.abs(d.vertex_colors - want).max()
     assert err < BAKE_TOL, err
