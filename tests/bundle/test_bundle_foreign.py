@@ -7,8 +7,10 @@ and ``physcan fit`` gives the known truth back.
 The truth here is analytic, not physcan's simulator: contact texture μ = 0.25 on the box's
 left half and 0.40 on its right with an AR(1) roughness (a1 = 0.6, innovation σ = 0.01 on
 the 0.1 mm step), forces of 0.5 N with 5 mN white noise and 10 µm tip noise; sound: three
-damped modes (f, decay) at 44.1 kHz, 16-bit PCM, the strike given by ``trigger_s`` only.
-Each modality's degraded case exits 3 (``--allow-partial``: 0).
+damped modes (f, decay) at 44.1 kHz, 16-bit PCM, the strike given by ``trigger_s`` only;
+deformation: an isotropic Gaussian Green's function G(x, y) = 1 mm/N · exp(−|x − y|²/2ℓ²),
+ℓ = 1 cm (a local response), 8 pushes of 1 N in a 40° cone at 4 vertices, one range-flow
+view of 2,000-odd surface points with 20 µm noise. Degraded cases exit 3 (``--allow-partial``: 0).
 """
 from __future__ import annotations
 
@@ -276,3 +278,73 @@ def test_holding_out_every_pinged_vertex_is_an_error(tmp_path):
         struck = sorted({int(r["vertex"]) for r in csv.DictReader(fh)})
     _edit_manifest(root, lambda m: m.setdefault("plan", {}).update(sound={"holdout": struck}))
     assert _codes(root) == {"sound.all_held_out"}
+
+
+ELL2, G0 = 1e-4, 1e-3            # the deformation truth: G(x, y) = G0 exp(-|x - y|^2 / (2 ELL2)) I3, m/N
+
+
+def _green(a, b):
+    return G0 * np.exp(-np.sum((np.asarray(a) - b) ** 2, axis=-1) / (2 * ELL2))
+
+
+def write_deformation_bundle(root: Path, one_direction_at: int | None = None) -> tuple[np.ndarray, list]:
+    """Probes at 4 top vertices (8 pushes each: rest 0.1 s, ramp 0.2 s, hold; the force on
+    the object along the push), tip positions at 100 Hz, one flow view; the bottom fixed.
+    ``one_direction_at``: that probed vertex's 8 pushes share one direction (rank 1)."""
+    geometry, V = _write_geometry(root)
+    F = _box_levels()[-1][1]
+    (root / "deformation").mkdir()
+    rng = np.random.default_rng(2)
+    _write_csv(root / "deformation/fixed_vertices.csv", ["vertex"], [[int(v)] for v in np.flatnonzero(V[:, 2] < 1e-9)])
+    pts = np.asarray(trimesh.sample.sample_surface(trimesh.Trimesh(V, F, process=False), 3000, seed=1)[0])
+    pts = pts[pts[:, 2] > 1e-4]                                 # the camera does not see the table side
+    top = np.flatnonzero((np.abs(V[:, 2] - 0.03) < 1e-9) & (np.abs(V[:, 0]) < 0.03) & (np.abs(V[:, 1]) < 0.02))
+    probed, rows = [int(v) for v in top[:4]], []
+    t, tp = np.arange(600) / 1000.0, np.arange(60) / 100.0
+    for i, v in enumerate(probed):
+        for k in range(8):
+            th, ph = (0.0, 0.0) if i == one_direction_at else (np.radians(20 * (k % 2 + 1) * (k > 0)), np.pi * k / 4)
+            d = np.array([np.sin(th) * np.cos(ph), np.sin(th) * np.sin(ph), -np.cos(th)])
+            force = np.column_stack([t, np.clip((t - 0.1) / 0.2, 0, 1)[:, None] * d, np.zeros((600, 3))])
+            force[:, 1:] += rng.normal(0, 0.005, (600, 6))
+            tip = V[v] + np.clip((tp - 0.1) / 0.2, 0, 1)[:, None] * (_green(V[v], V[v]) * d)
+            flow = np.column_stack([pts, _green(pts, V[v])[:, None] * d + rng.normal(0, 2e-5, pts.shape)])
+            pid = len(rows)
+            names = [f"deformation/p{pid}_force.npy", f"deformation/p{pid}_tip.npy", f"deformation/p{pid}_view0.npy"]
+            for name, a in zip(names, (force, np.column_stack([tp, tip + rng.normal(0, 1e-5, tip.shape)]), flow)):
+                np.save(root / name, a)
+            rows.append([pid, v, *d, *names])
+    _write_csv(root / "deformation/probes.csv",
+               ["probe_id", "vertex", "dir_x", "dir_y", "dir_z", "force_file", "position_file", "flow_files"], rows)
+    man = _manifest(instruments={"force_sensor": {"rate_hz": 1000.0, "gain": [1] * 6, "bias": [0] * 6},
+                                 "probe_position": {"rate_hz": 100.0, "noise_std_m": 1e-5}},
+                    geometry=geometry, deformation={"level": 2, "probe_level": 2, "probes": "deformation/probes.csv",
+                                                    "fixed_vertices": "deformation/fixed_vertices.csv"})
+    (root / "bundle.json").write_text(json.dumps(man, indent=1), "utf-8")
+    return V, probed
+
+
+def test_a_deformation_bundle_from_the_docs_gives_the_true_greens_function(tmp_path):
+    root = tmp_path / "box.bundle"
+    V, probed = write_deformation_bundle(root)
+    assert _validate(root)["errors"] == 0
+    code, out = _fit(root, tmp_path / "d.glb")
+    assert code == 0, out
+    from physcan.modelfile import read_model
+    gf = read_model(tmp_path / "d.glb").deformation
+    free, U, area = list(np.asarray(gf.free_ids)), np.asarray(gf.U, float), np.asarray(gf.vertex_areas, float)
+    true_of = lambda v: np.kron(_green(V[free], V[v])[:, None], np.eye(3))          # noqa: E731  (3n, 3) m/N
+    for v in probed:
+        j = free.index(v)
+        col, true = U[:, 3 * j:3 * j + 3] / area[j], true_of(v)                        # m/Pa → m/N
+        near = np.repeat(np.linalg.norm(V[free] - V[v], axis=1) < 0.015, 3)
+        assert np.linalg.norm(col[near] - true[near]) / np.linalg.norm(true[near]) < 0.05, v
+        assert np.linalg.norm(col - true) / np.linalg.norm(true) < 0.4, v              # measured 0.09-0.26
+
+
+def test_pushes_in_one_direction_make_deformation_partial_exit_3(tmp_path):
+    root = tmp_path / "box.bundle"
+    _, probed = write_deformation_bundle(root, one_direction_at=0)
+    code, out = _fit(root, tmp_path / "d.glb")
+    assert code == 3 and f"vertex {probed[0]}" in out and "deformation: partial" in out, out
+    assert _fit(root, tmp_path / "d2.glb", "--allow-partial")[0] == 0
