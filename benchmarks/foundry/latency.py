@@ -136,7 +136,7 @@ def _stats(xs: list[float]) -> dict:
 
 
 def run_setup(kind: str, workers: int, bundle: Path, pg, seconds: float, poll_s: float,
-              worker_nice: int = 0) -> dict:
+              worker_nice: int | None = None) -> dict:
     from run import _start_server
     from physcan.foundry.server import open_foundry
     from physcan.foundry.users import add_user
@@ -149,7 +149,7 @@ def run_setup(kind: str, workers: int, bundle: Path, pg, seconds: float, poll_s:
         base, base_url = _start_baseline()
         try:
             time.sleep(3.0)                          # the workers import the fitting code
-            reniced = _renice_children(server.pid, worker_nice) if worker_nice else 0
+            reniced = _renice_children(server.pid, worker_nice) if worker_nice is not None else 0
             ctx, start_at = multiprocessing.get_context("fork"), time.time() + 8.0
             out = ctx.Queue()
             # Enough fits to keep the workers busy for the whole measurement (~0.5 s each).
@@ -184,8 +184,9 @@ def run_setup(kind: str, workers: int, bundle: Path, pg, seconds: float, poll_s:
 
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    p.add_argument("--setups", default="sqlite:0,sqlite:2,sqlite:2:10,postgresql:2",
-                   help="DATABASE:WORKERS[:NICE] (NICE: the workers' niceness, set by this benchmark)")
+    p.add_argument("--setups", default="sqlite:0,sqlite:2:0,sqlite:2,postgresql:2",
+                   help="DATABASE:WORKERS[:NICE] (NICE: the workers' niceness, set by this benchmark; "
+                        "without it, what serve gives them: +10)")
     p.add_argument("--seconds", type=float, default=30.0, help="measurement time per set-up")
     p.add_argument("--poll-ms", type=float, default=100.0, help="each client's pause between two status calls")
     p.add_argument("--serve-baseline", type=int, default=None, help=argparse.SUPPRESS)
@@ -198,14 +199,15 @@ def main() -> None:
     from record import write_result
     from pg_server import PostgresServer, postgres_bin
     from physcan.bundle.template import write_template
-    setups = [(s.split(":") + ["0"])[:3] for s in args.setups.split(",") if s]
+    setups = [(s.split(":") + [None])[:3] for s in args.setups.split(",") if s]
     pg = PostgresServer(postgres_bin()).start() if any(k == "postgresql" for k, _, _ in setups) else None
     rows = []
     try:
         with tempfile.TemporaryDirectory() as tmp:
             bundle = write_template("geometry", Path(tmp) / "geometry.zip")
             for kind, workers, nice in setups:
-                rows.append(run_setup(kind, int(workers), bundle, pg, args.seconds, args.poll_ms / 1e3, int(nice)))
+                rows.append(run_setup(kind, int(workers), bundle, pg, args.seconds, args.poll_ms / 1e3,
+                                      None if nice is None else int(nice)))
                 print(f"{kind}:{workers}:{nice} done", flush=True)
     finally:
         if pg:
@@ -215,7 +217,8 @@ def main() -> None:
     for r in rows:
         for name in ("foundry", "baseline"):
             s = r[name]
-            print(f"| {r['database']} | {r['workers']} ({r['worker_nice']}) | {name} | {s['calls']} | {s['median_ms']:.1f} | "
+            nice = "serve's" if r["worker_nice"] is None else r["worker_nice"]
+            print(f"| {r['database']} | {r['workers']} ({nice}) | {name} | {s['calls']} | {s['median_ms']:.1f} | "
                   f"{s['p95_ms']:.1f} | {s['max_ms']:.0f} | {s['server_cpu_ms_per_call']:.2f} | "
                   f"{r['load_1min']}–{r['load_1min_after']} |")
     path = write_result("foundry_latency", {

@@ -282,7 +282,13 @@ def main(argv=None) -> None:
                    help="a Dask scheduler (tcp://HOST:8786) to spread each fit's pieces over")
     p.add_argument("--lifeline-fd", type=int, default=None,
                    help="stop (its job queued again) when this pipe reaches end of file: its parent exited")
+    p.add_argument("--nice", type=int, default=10,
+                   help="niceness added to this worker and its job processes (0: none), so the fits "
+                        "yield the cores to serve's API: status p95 452 -> 286 ms with 2 busy workers "
+                        "at load 17 (benchmarks/foundry/latency.py)")
     args = p.parse_args(argv)
+    if args.nice > 0:
+        os.nice(args.nice)
     run_worker(args.data, args.database, lease_s=args.lease, name=args.name, cluster=args.cluster,
                lifeline_fd=args.lifeline_fd)
 
