@@ -121,3 +121,19 @@ def test_inward_wound_triangles_are_turned_outward(tmp_path, sphere, level_mesh)
         n = np.cross(dv[d.faces[:, 1]] - dv[d.faces[:, 0]], dv[d.faces[:, 2]] - dv[d.faces[:, 0]])
         assert (np.einsum("tc,tc->t", n, dv[d.faces].mean(axis=1)) > 0).all()
         assert (np.einsum("dc,dc->d", d.normals, dv) > 0).all()
+
+
+def test_attach_display_binds_the_scanned_file_and_records_it(tmp_path, sphere, level_mesh):
+    """What ``physcan scan MESH`` does after the fit: the file in mm, brought into the model's
+    frame by the preparation's scale and offset, bound, and recorded in the provenance."""
+    from physcan.geometry.appearance import attach_display
+    from physcan.modelfile import BehaviorModel
+    v, f = sphere
+    path = write_input("ply", (v * 1000.0 - [0, 0, 50.0], f), tmp_path)          # mm, 5 cm low
+    model = BehaviorModel(name="s", mesh=level_mesh, provenance={"software": "test"})
+    out = attach_display(model, path, {"metres_per_unit": 1e-3, "offset_m": [0.0, 0.0, 0.05]})
+    rec = out.provenance["display"]
+    assert out.provenance["software"] == "test" and rec["triangles"] == len(f) and rec["appearance"] == "vertex colours"
+    np.testing.assert_allclose(out.display.vertices, v, atol=1e-6)
+    # the icosphere(3) sits at most its chord sag away from the icosphere(2) level
+    assert 0 < rec["median_distance_to_level_m"] <= rec["max_distance_to_level_m"] < 0.05 * R
