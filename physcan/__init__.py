@@ -15,6 +15,8 @@ Estimation (bundle → behavior model; never reads the truth)
 Model (one .glb file)
     BehaviorModel, MultiresMesh, GreensFunction, ContactTexture, ModalModel,
     write_model, read_model, summarize_model
+    display surface (a user mesh's own detail and look, format 1.4): DisplaySurface,
+    display_surface_from_file, display_displacement, display_friction, display_gains
 Rendering (the contract of physcan.realtime: init → state, block(state, input, out), clear)
     sound:            init_synth, synth_block, clear_synth, render_impact
     deformation:      init_contact, contact_block, clear_contact, step_contact, render_deformation
@@ -47,6 +49,9 @@ _API = {
     "BehaviorModel": "modelfile.behavior", "MultiresMesh": "geometry.model",
     "GreensFunction": "deformation.model", "ContactTexture": "contact_texture.model",
     "ModalModel": "sound.model",
+    "DisplaySurface": "geometry.display", "display_surface_from_file": "geometry.appearance",
+    "display_displacement": "geometry.display_fields", "display_friction": "geometry.display_fields",
+    "display_gains": "geometry.display_fields",
     "write_model": "modelfile", "read_model": "modelfile", "summarize_model": "modelfile",
     "init_synth": "sound.synth", "synth_block": "sound.synth", "clear_synth": "sound.synth",
     "render_impact": "sound.synth",
