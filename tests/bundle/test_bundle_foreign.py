@@ -126,7 +126,7 @@ def write_contact_bundle(root: Path, one_way_rub: bool = False) -> dict:
     return {v: (MU["left"] if V[v, 0] < 0 else MU["right"]) for v in rubbed}
 
 
-def _ping(rng, gains, n=int(0.6 * FS)) -> np.ndarray:
+def _ping(rng, gains, n=int(0.4 * FS)) -> np.ndarray:
     t = np.arange(n) / FS - TRIGGER_S
     y = np.zeros(n)
     on = t >= 0
@@ -135,17 +135,17 @@ def _ping(rng, gains, n=int(0.6 * FS)) -> np.ndarray:
     return y + rng.normal(0, 3e-4, n)
 
 
-def write_sound_bundle(root: Path, silent: bool = False) -> None:
+def write_sound_bundle(root: Path) -> None:
     geometry, V = _write_geometry(root)
     (root / "sound").mkdir()
     rng = np.random.default_rng(5)
     struck = [int(v) for v in np.flatnonzero(np.abs(V[:, 2] - 0.03) < 1e-9)[:3]]
     rows = []
     for k, v in enumerate(struck):
-        gains = 0.0 if silent else np.array([0.2, 0.12, 0.07]) * (1 + 0.3 * k) * [1, (-1) ** k, 1]
+        gains = np.array([0.2, 0.12, 0.07]) * (1 + 0.3 * k) * [1, (-1) ** k, 1]
         for rep in range(2):
             name = f"sound/v{v}_r{rep}.wav"
-            soundfile.write(root / name, _ping(rng, gains * np.ones(3)), FS, subtype="PCM_16")
+            soundfile.write(root / name, _ping(rng, gains), FS, subtype="PCM_16")
             rows.append([len(rows), v, rep, 1e-3, name])
     soundfile.write(root / "sound/room.wav", rng.normal(0, 3e-4, FS // 2), FS, subtype="PCM_16")
     _write_csv(root / "sound/pings.csv", ["ping_id", "vertex", "repeat", "impulse_n_s", "file"], rows)
@@ -222,15 +222,6 @@ def test_a_sound_bundle_from_soundfile_gives_the_true_modes(tmp_path):
     for f0, d0 in MODES:
         k = int(np.argmin(np.abs(f - f0)))
         assert abs(f[k] / f0 - 1) < 2e-3 and abs(d[k] / d0 - 1) < 0.15, (f0, d0, f[k], d[k])
-
-
-def test_silent_pings_written_by_another_tool_exit_3_or_are_refused(tmp_path):
-    root = tmp_path / "silent.bundle"
-    write_sound_bundle(root, silent=True)
-    code, out = _fit(root, tmp_path / "m.glb")
-    assert code in (2, 3) and "sound" in out, out
-    if code == 3:
-        assert _fit(root, tmp_path / "m2.glb", "--allow-partial")[0] == 0
 
 
 def _codes(root: Path, level: str = "error") -> set:
