@@ -10,6 +10,10 @@ differences relative to their scale.
 
     python benchmarks/bundle_size/run.py /tmp/tiger1 /tmp/pot1 [--model-1.0 tiger=/tmp/tiger0/tiger.glb]
 
+With ``--rewrite`` the 1.1 side is the scan's records written again by this code's writer
+(an earlier scan's bundle then measures this code's manifest layout and grids; records
+already on the 1.1 grids are unchanged by the rewrite).
+
 Prints a Markdown table and writes benchmarks/results/bundle_size.json (with the git
 commit and a machine record). Timings are not pass/fail figures: the machine is shared.
 """
@@ -47,13 +51,12 @@ def sizes(bundle_dir: Path) -> dict:
     return out
 
 
-def read_seconds(path: Path, repeats: int) -> float:
-    times = []
-    for _ in range(repeats):
-        t = time.perf_counter()
-        read_bundle(path)
-        times.append(time.perf_counter() - t)
-    return statistics.median(times)
+def read_seconds(path: Path) -> tuple[float, float]:
+    """(wall, CPU) seconds of one ``read_bundle(path)``: on a shared machine the wall time is
+    mostly waiting for a core, the CPU time (``time.process_time``) what the read costs."""
+    t, c = time.perf_counter(), time.process_time()
+    read_bundle(path)
+    return time.perf_counter() - t, time.process_time() - c
 
 
 def compare_models(a_path: Path, b_path: Path) -> dict:
@@ -108,6 +111,7 @@ def main() -> None:
     ap.add_argument("--model-1.0", dest="model10", action="append", default=[],
                     help="NAME=PATH.glb, a model fitted from a 1.0 bundle of the same scan")
     ap.add_argument("--refit", action="store_true", help="fit the 1.0 and 1.1 bundles with this code and compare")
+    ap.add_argument("--rewrite", action="store_true", help="measure the 1.1 records as this code writes them")
     ap.add_argument("--refit-parts", default="", help="with --refit: comma-separated modalities to fit (default all)")
     ap.add_argument("--lenient-deformation", action="store_true",
                     help="with --refit: deformation precondition errors kept as warnings (see refit_and_compare)")
@@ -123,14 +127,21 @@ def main() -> None:
         m["schema_version"] = "1.0"
         with tempfile.TemporaryDirectory(dir=scan) as tmp:
             old = write_bundle(dataclasses.replace(b, manifest=m), Path(tmp) / f"{name}.bundle")
-            s10, s11 = sizes(old), sizes(bundle_dir)
-            r10, r11 = read_seconds(old, args.repeats), read_seconds(bundle_dir, args.repeats)
+            new = write_bundle(b, Path(tmp) / "v11" / f"{name}.bundle") if args.rewrite else bundle_dir
+            s10, s11 = sizes(old), sizes(new)
+            t10, t11 = [], []
+            for _ in range(args.repeats):      # interleaved, so both see the same load
+                t10.append(read_seconds(old))
+                t11.append(read_seconds(new))
+            (r10, c10), (r11, c11) = ((statistics.median(x[0] for x in t), statistics.median(x[1] for x in t))
+                                      for t in (t10, t11))
             parts = [p for p in args.refit_parts.split(",") if p]
-            refit = (refit_and_compare(old, bundle_dir, scan, args.lenient_deformation, parts)
+            refit = (refit_and_compare(old, new, scan, args.lenient_deformation, parts)
                      if args.refit else None)
-        rec = {"format_1.0": {"bytes": s10, "read_s": round(r10, 2)},
-               "format_1.1": {"bytes": s11, "read_s": round(r11, 2)},
-               "goal_mb": GOALS_MB.get(name), "schema_version_scanned": b.manifest["schema_version"]}
+        rec = {"format_1.0": {"bytes": s10, "read_s": round(r10, 2), "read_cpu_s": round(c10, 2)},
+               "format_1.1": {"bytes": s11, "read_s": round(r11, 2), "read_cpu_s": round(c11, 2)},
+               "goal_mb": GOALS_MB.get(name), "schema_version_scanned": b.manifest["schema_version"],
+               "rewritten_by_this_code": bool(args.rewrite), "load_average": list(os.getloadavg())}
         if name in ref:
             rec["model_vs_1.0"] = compare_models(Path(ref[name]), scan / f"{name}.glb")
         if refit is not None:
@@ -138,9 +149,10 @@ def main() -> None:
             rec["lenient_deformation"] = bool(args.lenient_deformation)
             rec["refit_parts"] = parts or "all"
         result["objects"][name] = rec
-        rows.append(f"| {name} | {s10['total'] / 1e6:.1f} | {s11['total'] / 1e6:.1f} | "
-                    f"{GOALS_MB.get(name, float('nan')):g} | {r10:.1f} | {r11:.1f} |")
-    print("| object | 1.0 MB | 1.1 MB | goal MB | read 1.0 s | read 1.1 s |\n|---|---|---|---|---|---|")
+        rows.append(f"| {name} | {s10['total'] / 1e6:.2f} | {s11['total'] / 1e6:.2f} | "
+                    f"{GOALS_MB.get(name, float('nan')):g} | {r10:.1f} | {r11:.1f} | {c10:.2f} | {c11:.2f} |")
+    print("| object | 1.0 MB | 1.1 MB | goal MB | read 1.0 s | read 1.1 s | read CPU 1.0 s | read CPU 1.1 s |\n"
+          "|---|---|---|---|---|---|---|---|")
     print("\n".join(rows))
     for name, rec in result["objects"].items():
         if "model_vs_1.0" in rec:
