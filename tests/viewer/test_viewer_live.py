@@ -47,13 +47,21 @@ def test_live_rub_readout_is_the_sounding_mu_e(open_viewer, models):
     page.wait_for_function("physcan.audioState().state === 'running'", timeout=10_000)
     page.click("button[data-mode=rub]")
     _rub_stroke(page, steps=12)
+    # on a loaded machine moves may arrive > 120 ms apart and each restarts the scrape, whose
+    # first report is skipped: the stroke goes on (same line, same pace) until 4 readouts showed
+    box = page.locator("#view").bounding_box()
+    cx, cy = box["x"] + box["width"] * 0.5, box["y"] + box["height"] * 0.45
+    k = 12
+    while page.evaluate("physcan.rubState().shown") <= 3 and k < 36:   # stays on the ball
+        page.mouse.move(cx + 6 * k, cy + 3 * k)
+        page.wait_for_timeout(25)
+        k += 1
     page.wait_for_function("physcan.rubState().shown > 3", timeout=5_000)
     s = page.evaluate("physcan.rubState()")
     # a pause longer than RubMode's 120 ms stop (a slow hand, or moves arriving late on a loaded
     # machine) ends the scrape; the next move's report must not be the silent exciter's NaN
-    box = page.locator("#view").bounding_box()
     page.wait_for_timeout(300)
-    page.mouse.move(box["x"] + box["width"] * 0.5 + 6 * 12, box["y"] + box["height"] * 0.45 + 3 * 12)
+    page.mouse.move(cx + 6 * k, cy + 3 * k)
     page.wait_for_timeout(150)
     after = page.evaluate("physcan.rubState()")
     page.mouse.up()

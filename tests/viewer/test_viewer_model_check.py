@@ -44,6 +44,17 @@ def patched_model(src: Path, dst: Path, *, version=None, values=()) -> Path:
     return dst
 
 
+def test_the_viewer_reads_the_versions_the_python_reader_reads():
+    """ModelCheck.ts's SUPPORTED_VERSIONS is physcan.modelfile.fields.SUPPORTED_VERSIONS: a new
+    format version added on one side only fails here (no browser needed)."""
+    import re
+
+    from physcan.modelfile.fields import SUPPORTED_VERSIONS
+    ts = (Path(__file__).resolve().parents[2] / "viewer" / "src" / "model" / "ModelCheck.ts").read_text()
+    listed = re.search(r"SUPPORTED_VERSIONS = \[([^\]]*)\]", ts).group(1)
+    assert tuple(re.findall(r"'([^']+)'", listed)) == tuple(SUPPORTED_VERSIONS)
+
+
 def test_a_broken_model_shows_what_the_check_found_and_still_plays(open_viewer, models, tmp_path):
     bad = patched_model(models["full"], tmp_path / "broken.glb", version="9.9",
                         values=[("sound", "decay_rates", 0, -2.0), ("contact_texture", "reflection", 0, 1.5)])

@@ -60,7 +60,7 @@ test('an unknown version is named with the versions this viewer reads', () => {
   const f = quietly(() => checkModel(model({ version: '9.9' })));
   assert.equal(f.length, 1);
   assert.equal(f[0].field, 'version');
-  assert.match(f[0].allowed, /1\.0 \| 1\.1 \| 1\.2 \| 1\.3 \| 1\.4/);
+  assert.match(f[0].allowed, /1\.0 \| 1\.1 \| 1\.2 \| 1\.3 \| 1\.4 \| 1\.5/);
 });
 
 test('reflection coefficients are clamped inside the unit interval; one finding names the first and counts the rest', () => {

@@ -14,8 +14,12 @@ import type { BehaviorData, BehaviorName } from './BehaviorData';
  * `missing`, so the other behaviors still play. Nothing here runs per sample.
  */
 
-/** Extension versions this viewer reads (physcan/modelfile/fields.py SUPPORTED_VERSIONS). */
-export const SUPPORTED_VERSIONS = ['1.0', '1.1', '1.2', '1.3', '1.4'] as const;
+/**
+ * Extension versions this viewer reads: physcan/modelfile/fields.py SUPPORTED_VERSIONS
+ * (tests/viewer/test_viewer_model_check.py fails when the two differ). 1.5's sound residual is
+ * read past, not played.
+ */
+export const SUPPORTED_VERSIONS = ['1.0', '1.1', '1.2', '1.3', '1.4', '1.5'] as const;
 /** What a reflection coefficient with |k| ≥ 1 is clamped to, keeping its sign (|k| < 1 keeps the AR filter stable). */
 export const MAX_REFLECTION = 0.999;
 /** Decay rate (1/s) a mode with decay ≤ 0 gets: it then falls 60 dB in 6.9 s instead of ringing forever. */
