@@ -24,16 +24,13 @@ import subprocess
 import sys
 import tempfile
 import time
+import uuid
 from contextlib import contextmanager
 from pathlib import Path
 from typing import Callable, Iterator
 
 from ..errors import PhyscanError
 from ..parallel import using
-
-#: Shared arguments larger than this are sent to the workers once (scattered), not per task.
-SCATTER_BYTES = 64 * 1024
-
 
 def environment() -> dict:
     """What must match between a fit's processes for bit-identical results: physcan's code
@@ -53,13 +50,9 @@ def environment() -> dict:
             "blas_threads": threads}
 
 
-def _nbytes(value) -> int:
-    return int(getattr(value, "nbytes", 0))
-
-
 class DaskExecutor:
     """``physcan.parallel`` executor on a ``distributed.Client``: one task per item, results
-    in input order; large shared arguments scattered once; a single item runs here."""
+    in input order; the shared arguments sent to each worker once; a single item runs here."""
 
     def __init__(self, client):
         self.client = client
@@ -70,17 +63,22 @@ class DaskExecutor:
         return self._gather(fn, items, shared)
 
     def _gather(self, fn, items, shared):
-        big = {k: v for k, v in shared.items() if _nbytes(v) > SCATTER_BYTES}
-        # On every worker (broadcast): no worker is preferred for holding the data.
-        sent = self.client.scatter(big, hash=False, broadcast=True) if big else {}
-        futures = self.client.map(fn, items, pure=False, **{**shared, **sent})
+        # The shared arguments travel as ONE scattered object, on every worker (broadcast: no
+        # worker is preferred for holding it), under a random key: a dict or string passed
+        # into a task graph as it is may be read by Dask as a reference to another key.
+        [sent] = self.client.scatter([shared], hash=False, broadcast=True)
+        run = uuid.uuid4().hex[:12]
+        futures = self.client.map(_call, items, fn=fn, shared=sent, pure=False,
+                                  key=[f"{fn.__name__}-{run}-{i}" for i in range(len(items))])
         try:
             for f in futures:
                 yield f.result()
         finally:
-            self.client.cancel(futures)
-            if sent:
-                self.client.cancel(list(sent.values()))
+            self.client.cancel(futures + [sent])
+
+
+def _call(item, *, fn, shared):
+    return fn(item, **shared)
 
 
 def check_workers(client) -> int:
