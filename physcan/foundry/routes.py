@@ -333,7 +333,10 @@ def model_thumbnail(model_id: str, request: Request, user: User = Depends(curren
     state = request.app.state
     with read_session(state.engine) as s:
         model = owned(s, Model, model_id, user, "model")
-    sha256 = model.thumbnail_sha256 or attach_thumbnail(state.engine, state.store, model.id)
+    try:
+        sha256 = model.thumbnail_sha256 or attach_thumbnail(state.engine, state.store, model.id)
+    except BlobError:
+        sha256 = None
     if sha256 is None or not state.store.exists(sha256):
         raise HTTPException(404, f"model {model_id}: no picture could be drawn of it")
     return FileResponse(state.store.path(sha256), media_type="image/png",

@@ -18,9 +18,11 @@ not always consistently oriented). Cost: linear in the pixel count, not the face
 (0.7-0.9 CPU-s for 256 px at load ~17 on the 2-core development machine, a dragon of
 20,000 faces and an armadillo of 52,000 alike).
 
-``render_thumbnail(path) -> PNG bytes``; ``attach_thumbnail`` renders a model's picture and
-records its blob (``models.thumbnail_sha256``): called by the worker when it stores a model,
-and by the API for a model that has none (made before, or its worker killed in between).
+``render_thumbnail(path) -> PNG bytes``; ``draw_thumbnail`` stores it as a blob and
+``set_thumbnail`` records it (``models.thumbnail_sha256``): the worker draws the picture
+from the model file before the job shows succeeded and records it after its work directory
+is gone; ``attach_thumbnail`` does both from the stored model, for the API, for a model that
+has none (made before, or its worker killed in between).
 """
 from __future__ import annotations
 
@@ -47,7 +49,10 @@ def _view_rotation() -> np.ndarray:
 def _surface(path):
     """The model's surface as one Trimesh in world coordinates (scene transforms applied)."""
     import trimesh
-    scene = trimesh.load(str(path), force="scene")
+    if hasattr(path, "read"):                # an open .glb (a verified blob)
+        scene = trimesh.load(path, file_type="glb", force="scene")
+    else:
+        scene = trimesh.load(str(path), force="scene")
     meshes = [g for g in scene.dump() if isinstance(g, trimesh.Trimesh) and len(g.faces)]
     if not meshes:
         raise ValueError(f"{path}: no triangle mesh to draw")
@@ -144,31 +149,39 @@ def render_thumbnail(path, size: int = SIZE_PX, seed: int = 0) -> bytes:
     return out.getvalue()
 
 
-def attach_thumbnail(engine, store, model_id: str, path: Path | None = None) -> str | None:
-    """Render model ``model_id``'s picture (from ``path``, else its verified blob), store it as
-    a blob and record it; its sha256, or None when the model cannot be drawn (the catalog
-    then shows a placeholder tile). Never raises for a bad model: a thumbnail is never worth
-    a failed job."""
-    import tempfile
+def draw_thumbnail(store, source) -> str | None:
+    """Render the model ``source`` (a path, or a .glb file object) and store the PNG as a
+    blob; its sha256, or None when the model cannot be drawn (logged; the catalog then shows
+    a placeholder tile). Never raises for a bad model: a picture is never worth a failed job."""
+    try:
+        png = render_thumbnail(source)
+    except Exception as err:                 # a model trimesh cannot draw
+        import logging
+        logging.getLogger(__name__).warning("thumbnail of %s: %s: %s", source, type(err).__name__, err)
+        return None
+    return store.put_chunks([png])[0]
 
+
+def set_thumbnail(engine, model_id: str, sha256: str) -> None:
+    """Record blob ``sha256`` as model ``model_id``'s picture."""
     from sqlalchemy import update
 
-    from .db import Model, read_session, write_session
+    from .db import Model, write_session
+    with write_session(engine) as s:
+        s.execute(update(Model).where(Model.id == model_id).values(thumbnail_sha256=sha256))
+
+
+def attach_thumbnail(engine, store, model_id: str) -> str | None:
+    """Draw model ``model_id``'s picture from its verified blob and record it (a model made
+    before thumbnails, or whose worker was killed between storing it and drawing it); its
+    sha256, or None."""
+    from .db import Model, read_session
     with read_session(engine) as s:
         model = s.get(Model, model_id)
     if model is None:
         return None
-    try:
-        if path is None:
-            with tempfile.TemporaryDirectory(dir=store.tmp) as tmp:
-                png = render_thumbnail(store.copy_verified(model.sha256, Path(tmp) / "model.glb"))
-        else:
-            png = render_thumbnail(path)
-    except Exception as err:                 # a model trimesh cannot draw: never worth a failed job
-        import logging
-        logging.getLogger(__name__).warning("thumbnail of model %s: %s: %s", model_id, type(err).__name__, err)
-        return None
-    sha256, _ = store.put_chunks([png])
-    with write_session(engine) as s:
-        s.execute(update(Model).where(Model.id == model_id).values(thumbnail_sha256=sha256))
+    with store.open_verified(model.sha256) as f:
+        sha256 = draw_thumbnail(store, f)
+    if sha256 is not None:
+        set_thumbnail(engine, model_id, sha256)
     return sha256

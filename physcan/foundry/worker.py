@@ -28,6 +28,7 @@ from __future__ import annotations
 
 import argparse
 import ctypes
+import io
 import multiprocessing
 import os
 import re
@@ -46,7 +47,7 @@ from .blobs import BlobError, BlobStore
 from .config import FoundryConfig
 from .db import Job, Upload, loads, make_engine, read_session
 from .queue import claim_job, finish_succeeded, finish_unsuccessful, recover_expired, renew_lease
-from .thumbnails import attach_thumbnail
+from .thumbnails import draw_thumbnail, set_thumbnail
 
 PR_SET_PDEATHSIG = 1
 
@@ -126,6 +127,7 @@ class Worker:
         self._stopping = False
         self._orphaned = False
         self._proc = None
+        self._picture = None          # (model id, .glb bytes) to draw after the job's clean-up
         self._next_recovery = 0.0
 
     def stop(self, *_):
@@ -172,6 +174,12 @@ class Worker:
         if claim is None:
             return False
         self._run_claimed(*claim)
+        if self._picture:                     # the catalog's picture (thumbnails): never fails the job
+            model_id, glb = self._picture
+            self._picture = None
+            picture = draw_thumbnail(self.store, io.BytesIO(glb))
+            if picture:
+                self._retrying(set_thumbnail, model_id, picture)
         return True
 
     def _input(self, job: Job, work: Path):
@@ -251,8 +259,8 @@ class Worker:
             sha256, size = self.store.put_file(path)
             model_id = self._retrying(finish_succeeded, job.id, token, name=name, sha256=sha256, size=size,
                                       summary=summary)
-            if model_id:                      # the catalog's picture; a failure never fails the job
-                self._retrying(attach_thumbnail, self.store, model_id, Path(path))
+            if model_id:                      # its picture is drawn once the lease and work directory are gone
+                self._picture = (model_id, Path(path).read_bytes())
         elif outcome[0] == "cancel":
             self._retrying(finish_unsuccessful, job.id, token, "cancelled", retry=False, cancelled=True)
         else:
