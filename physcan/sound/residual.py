@@ -22,10 +22,11 @@ Fit (``fit_residual``), per vertex and band, a pure function of its inputs: the 
 recording after the modal model, STFT (Hann ≈ 23 ms, hop ¼); the band's noise level in a frame
 is the median of its bins' power in that frame and its two neighbours / ln 2 (the mean of noise-like bins, and not moved by the
 partials' own misfit, which the modes already carry); the noise floor — the background's
-level, or the recording's own 10th percentile over frames when that is lower (a background
-recorded at another time can be louder than the tap's floor) — is subtracted, and the
+level, or the recording's own 10th percentile over frames when that is 6 dB lower (a
+background recorded at another time can be louder than the tap's floor) — is subtracted, and the
 amplitude envelope is fitted on the fixed rates, c ≥ 0, by least squares on the log of
-(level + floor): a relative error, so the tail counts as the loud onset does. Last, a band
+(level + floor): a relative error, so the tail counts as the loud onset does. A band whose
+envelope never rises 6 dB above its noise floor is dropped (nothing was measured there). Last, a band
 is dropped where adding its noise does not lower the recording's own log-spectral error
 (``keep_bands_that_help``: a band of weak, stable partials is better left to the modes).
 These choices (median of three frames, the log fit, the octave rates, the band test) were
@@ -57,6 +58,12 @@ WINDOW_S = 0.023
 TABLE_LENGTH, TABLE_SEED = 1 << 16, 12
 #: Fraction of frames below which a band's level is taken for the recording's own floor
 FLOOR_QUANTILE = 0.1
+#: ... used instead of the background's level where it is below this fraction of it (6 dB: a
+#: background recorded elsewhere); else the background's (the quantile of noisy levels is low)
+OWN_FLOOR_BELOW = 0.25
+#: A band's envelope must rise this many times above its floor's RMS somewhere (6 dB; a level
+#: estimate over noise alone fluctuates by ±2 dB) or the band is dropped
+FLOOR_MARGIN = 2.0
 #: Largest λ·(chunk length)/fs in the closed-form block (r^{−m} ≤ e^{CHUNK_EXPONENT})
 CHUNK_EXPONENT = 200.0
 _FLUSH = 1e-30
@@ -106,7 +113,8 @@ def fit_residual_envelope(residual: np.ndarray, background, fs: float, edges: np
     floor = np.full(len(members), np.inf)
     if background is not None and len(background) >= n:
         floor = np.mean(_band_power(np.asarray(background, np.float64), fs, n, members, robust=False)[1], axis=1)
-    floor = np.minimum(floor, np.quantile(P, FLOOR_QUANTILE, axis=1))
+    own = np.quantile(P, FLOOR_QUANTILE, axis=1)
+    floor = np.where(own < OWN_FLOOR_BELOW * floor, own, floor)   # the background is not this recording's
     level = np.sqrt(np.maximum(P - floor[:, None], 0.0) * (to_var * nbins)[:, None])   # band RMS per frame
     floor_rms = np.sqrt(floor * to_var * nbins)
     G = _envelope_basis(times, fs, n, rates)
@@ -114,6 +122,8 @@ def fit_residual_envelope(residual: np.ndarray, background, fs: float, edges: np
         if nbins[b] == 0 or not np.any(level[b] > 0):
             continue
         C[b] = _fit_log_envelope(G, level[b], floor_rms[b])
+        if np.max(G @ C[b]) < FLOOR_MARGIN * floor_rms[b]:   # never clear of the floor: nothing measured
+            C[b] = 0.0
     return C
 
 

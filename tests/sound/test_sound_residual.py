@@ -121,14 +121,13 @@ def test_rendered_band_noise_has_the_stored_band_rms():
 
 
 def test_pure_modes_over_a_noise_floor_leave_no_residual():
-    """A second truth: modes + white background only — the floor is subtracted, nothing is left
-    ≥ the floor itself (the model is of the object, not of the room)."""
+    """A second truth: modes + white background only — the floor is subtracted and nothing
+    rises above it, so no band is kept (the model is of the object, not of the room)."""
     rng = np.random.default_rng(3)
     t = np.arange(T) / FS
     modes = 0.3 * np.exp(-6 * t) * np.sin(2 * np.pi * 440 * t)
     res = fit_residual((modes + FLOOR * rng.normal(size=T))[None], modes[None], FS, FLOOR * rng.normal(size=T))
-    y = _rendered(res)
-    assert np.sqrt(np.mean(y ** 2)) < FLOOR
+    assert not np.any(res["residual_envelopes"])     # fit_sound then attaches no residual at all
 
 
 def test_block_output_equals_one_shot_and_clear_repeats():
