@@ -120,7 +120,8 @@ def fit(bundle: Path = typer.Argument(..., help="scan bundle directory or .zip")
         texture: bool = typer.Option(True, "--texture/--no-texture", help="pack the texture atlas when the bundle has colour images"),
         as_json: bool = typer.Option(False, "--json", help="print the model summary as JSON"),
         allow_partial: bool = typer.Option(False, "--allow-partial", help="exit 0 even when a modality came out partial or unusable"),
-        max_modes: int = typer.Option(100, "--max-modes", min=0, help="sound: keep at most N modes, those that matter most for resynthesis (0: every mode above the noise)")):
+        max_modes: int = typer.Option(100, "--max-modes", min=0, help="sound: keep at most N modes, those that matter most for resynthesis (0: every mode above the noise)"),
+        display_mesh: Optional[Path] = typer.Option(None, "--display-mesh", help="the mesh file a user-mesh bundle was scanned from: its detail and look become the model's display surface (as physcan scan does)")):
     """Estimate a behavior model from any scan bundle (virtual or a real rig's).
 
     Exit status: 0 a whole model; 2 bad input (nothing written); 3 the model was written but
@@ -141,6 +142,9 @@ def fit(bundle: Path = typer.Argument(..., help="scan bundle directory or .zip")
                 model = fit_bundle(records, stage=stage, texture=texture,
                                    bundle_id={"name": Path(bundle).name, "sha256": bundle_hash(bundle)},
                                    fit_options={"sound": {"max_modes": max_modes or None}})
+                if display_mesh is not None:   # scale and offset as the scan prepared the mesh
+                    from .geometry.appearance import attach_display
+                    model = attach_display(model, display_mesh, model.provenance.get("preparation", {}), stage=stage)
             from .modelfile.greens import PRODUCT_ENCODING
             write_model(model, out, u_encoding=PRODUCT_ENCODING)   # int8 + near field (docs/format.md)
     except USER_ERRORS as err:
