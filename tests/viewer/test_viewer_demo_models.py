@@ -46,7 +46,7 @@ def test_demo_models_load_and_name_what_they_lack(open_viewer, demo):
         assert st["name"] == name and st["mode"] == "tap"
         assert st["missing"] == [lacks]
         assert lacks in v.page.inner_text("#missing")
-        assert v.page.evaluate("document.body.dataset.modelFindings") == "0"   # the load check finds nothing in a real scan
+        assert v.page.evaluate("document.body.dataset.modelFindings") == "0", v.page.inner_text("#model-check")   # none in a real scan
         assert v.errors == []
 
 
