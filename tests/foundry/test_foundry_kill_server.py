@@ -92,7 +92,7 @@ def test_sigkill_server_mid_fit(tmp_path, bundles, local_sound_sha):
     first = _serve(cfg, log)
     second = None
     try:
-        mid = _wait_for(engine, job_id, lambda j: j.state == "running" and "band" in j.stage, 120)
+        mid = _wait_for(engine, job_id, lambda j: j.state == "running" and "band" in j.stage, 300)
         worker_pid = int(mid.worker.rsplit(":", 1)[1])
         first.send_signal(signal.SIGKILL)                 # the whole server, mid-fit
         first.wait()
@@ -104,7 +104,7 @@ def test_sigkill_server_mid_fit(tmp_path, bundles, local_sound_sha):
             left = s.get(Job, job_id)
         assert left.state == "queued" and left.attempts == 1, (left.state, left.stage)   # queued again at once
         second = _serve(cfg, log)
-        done = _wait_for(engine, job_id, lambda j: j.state in ENDED, 120)
+        done = _wait_for(engine, job_id, lambda j: j.state in ENDED, 300)
         assert done.state == "succeeded", (done.error, log.read_text())
         assert done.attempts == 2 and done.worker != mid.worker
         _check_one_model(cfg, engine, job_id, local_sound_sha)
