@@ -391,27 +391,11 @@ def fill_holes(v: np.ndarray, f: np.ndarray):
     Returns (vertices, faces, loops filled, faces added); the fan follows the loop's
     orientation so the surface stays consistently oriented.
     """
-    e, _, inv, cnt = edge_keys(f)
-    border = e[cnt[inv] == 1]                  # directed a→b along each hole
-    if len(border) == 0:
-        return v, f, 0, 0
-    nxt = dict(zip(border[:, 0].tolist(), border[:, 1].tolist()))
-    if len(nxt) != len(border):
-        return v, f, 0, 0                      # a vertex starts two border edges: not simple
-    new_v, new_f, loops, seen = [v], [f], 0, set()
-    for start in nxt:
-        if start in seen:
-            continue
-        loop, x = [], start
-        while x not in seen and x in nxt:
-            seen.add(x)
-            loop.append(x)
-            x = nxt[x]
-        if x != start or len(loop) < 3:
-            continue
+    from physcan.geometry.repair_relief import boundary_loops
+    new_v, new_f, loops = [v], [f], 0
+    for ring in boundary_loops(f):             # none where a vertex starts two border edges
         c = len(v) + loops
-        new_v.append(v[loop].mean(0, keepdims=True))
-        ring = np.array(loop)
+        new_v.append(v[ring].mean(0, keepdims=True))
         # border edge a→b belongs to a face with a→b, so the cap uses b→a: (b, a, c)
         new_f.append(np.stack([np.roll(ring, -1), ring, np.full(len(ring), c)], 1))
         loops += 1
