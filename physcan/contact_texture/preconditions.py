@@ -45,14 +45,17 @@ SPEED_RATIO_MAX = 2.0          # measured tip speed / speed_m_s outside [1/x, x]
 MIN_STROKE_SAMPLES = 4
 FRICTION_COS_MIN = 0.5         # |cos| of the friction (strokes' force difference) with the motion: below, a frame slip
 FRICTION_SIGNAL = 0.02         # ... judged only when the friction is ≥ this × the normal force (μ ≳ 0.02)
+FRICTION_SLIP_SHARE = 0.5      # a frame slip turns every rub: an error only when more than this share of
+                               # the judged rubs is across; fewer are single rubs over an edge (warnings)
 
 
 def _g(x: float) -> float:
     return float(f"{float(x):.4g}")
 
 
-def _rub_findings(rub, line, name, normal, vertex_pos, manifest) -> list[Finding]:
-    """Findings of one rub; ``normal`` (3,) and ``vertex_pos`` (3,) m of its vertex, or None."""
+def _rub_findings(rub, line, name, normal, vertex_pos, manifest) -> tuple[list[Finding], float | None]:
+    """Findings of one rub and its friction cosine (None when it cannot be judged);
+    ``normal`` (3,) and ``vertex_pos`` (3,) m of its vertex, or None."""
     out = []
     at = f"line {line} (rub_id {int(rub.rub_id)})"
 
@@ -81,7 +84,7 @@ def _rub_findings(rub, line, name, normal, vertex_pos, manifest) -> list[Finding
         s, dist = polyline_project(path, rub.position)
     except ValueError:
         add("error", "path_file", 0.0, "a planned path of positive length", "", "zero_path")
-        return out
+        return out, None
     off = float(np.median(dist))
     if off > PATH_TOL_M:
         add("error", "samples_file columns x..z (median distance from the planned path, m)", _g(off),
@@ -122,7 +125,18 @@ def _rub_findings(rub, line, name, normal, vertex_pos, manifest) -> list[Finding
             f"{_g(rate)} Hz (instruments.force_sensor.rate_hz) within {RATE_TOL:.0%}",
             "a rub's samples keep their own t (force and position share the rows): "
             "t in seconds?", "rate_mismatch")
-    return out
+    return out, cos
+
+
+def _as_edge_warning(f: Finding) -> Finding:
+    """A friction_direction error of one rub among many that are along their motion: a rub over an
+    edge or a sharp rim (where the vertex normal is not the contact's), not a frame slip."""
+    if f.code != "contact_texture.friction_direction" or f.level != "error":
+        return f
+    return Finding("warning", f.file, f.field, f.value, f.allowed,
+                   "most rubs have their friction along the motion, so this is no frame slip: the rub "
+                   "probably crosses an edge, where the vertex normal is not the contact's; its roughness "
+                   "is less certain", f.code)
 
 
 def _friction_cos(f, x, stroke, normal, fn) -> float | None:
@@ -195,11 +209,15 @@ def check_contact_texture(bundle, mesh=None) -> list[Finding]:
         mesh = fit_geometry(bundle.geometry)
     normals = mesh.vertex_normals(-1) if mesh is not None else None
     verts = np.asarray(mesh.vertices, dtype=np.float64) if mesh is not None else None
+    per_rub = [_rub_findings(r, i + 2, name, None if normals is None else normals[int(r.vertex)],
+                             None if verts is None else verts[int(r.vertex)], man)
+               for i, r in enumerate(ct.rubs)]
+    judged = [c for _, c in per_rub if c is not None]
+    across = sum(abs(c) < FRICTION_COS_MIN for c in judged)
+    if across <= FRICTION_SLIP_SHARE * len(judged):
+        per_rub = [([_as_edge_warning(f) for f in found], c) for found, c in per_rub]
     unusable = 0
-    for i, r in enumerate(ct.rubs):
-        v = int(r.vertex)
-        found = _rub_findings(r, i + 2, name, None if normals is None else normals[v],
-                              None if verts is None else verts[v], man)
+    for r, (found, _) in zip(ct.rubs, per_rub):
         out.extend(found)
         if int(r.rub_id) not in set(hold) and any(f.level == "error" or f.code.endswith("missing_stroke")
                                                   for f in found):

@@ -262,6 +262,20 @@ def test_forces_left_in_a_sensor_frame_are_an_error(tmp_path):
     assert "contact_texture.friction_direction" in _codes(root)
 
 
+def test_one_rub_across_among_many_along_is_a_warning(tmp_path):
+    """A frame slip turns every rub; one rub whose friction lies across (over an edge or a sharp
+    rim, as on a relief's back edge) among rubs along their motion is a warning, not an error."""
+    root = tmp_path / "b.bundle"
+    write_contact_bundle(root)
+    files = sorted((root / "contact_texture").glob("s*.npy"))
+    assert len(files) >= 3
+    a = np.load(files[0])
+    a[:, [4, 5]] = a[:, [5, 4]]
+    np.save(files[0], a)
+    assert "contact_texture.friction_direction" not in _codes(root)
+    assert "contact_texture.friction_direction" in _codes(root, "warning")
+
+
 def test_holding_out_every_pinged_vertex_is_an_error(tmp_path):
     root = tmp_path / "b.bundle"
     write_sound_bundle(root)
