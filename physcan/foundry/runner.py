@@ -11,13 +11,13 @@ from __future__ import annotations
 from pathlib import Path
 
 
-def _scan(target, work_dir: Path, options: dict, stage):
+def _scan(target, work_dir: Path, options: dict, stage, display_mesh: Path | None = None):
     from ..scan import scan_object
     modalities = tuple(options["modalities"]) if options["modalities"] else None
     result = scan_object(target, work_dir / "out", seed=options["seed"], modalities=modalities,
                          levels=options["levels"], base_vertices=options["base_vertices"],
                          plan_options=options["plan_options"], geometry=options["geometry"],
-                         texture=options["texture"], stage=stage)
+                         texture=options["texture"], stage=stage, display_mesh=display_mesh)
     return result.model_path, result.model
 
 
@@ -46,7 +46,8 @@ def run_job(kind: str, options: dict, input_path: Path | None, input_name: str, 
         params = {k: options[k] for k in ("young", "poisson", "density") if options[k] is not None}
         target = get_object(str(input_path), material=options["material"], **params,
                             **mesh_options(str(input_path), options["units"], options["size"], stage))
-        model_path, model = _scan(target, work_dir, options, stage)
+        model_path, model = _scan(target, work_dir, options, stage,   # the upload's own detail and look
+                                  display_mesh=input_path if target.preparation else None)  # as `physcan scan`
         name, status = Path(input_name).stem, fit_status(model)
     elif kind == "virtual":
         from ..facility.objects.registry import get_object
