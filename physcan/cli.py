@@ -121,6 +121,7 @@ def fit(bundle: Path = typer.Argument(..., help="scan bundle directory or .zip")
         as_json: bool = typer.Option(False, "--json", help="print the model summary as JSON"),
         allow_partial: bool = typer.Option(False, "--allow-partial", help="exit 0 even when a modality came out partial or unusable"),
         max_modes: int = typer.Option(100, "--max-modes", min=0, help="sound: keep at most N modes, those that matter most for resynthesis (0: every mode above the noise)"),
+        residual: bool = typer.Option(True, "--residual/--no-residual", help="sound: also store the residual (noise) model of what the modes leave out of each recording (format 1.5)"),
         display_mesh: Optional[Path] = typer.Option(None, "--display-mesh", help="the mesh file a user-mesh bundle was scanned from: its detail and look become the model's display surface (as physcan scan does)")):
     """Estimate a behavior model from any scan bundle (virtual or a real rig's).
 
@@ -141,7 +142,7 @@ def fit(bundle: Path = typer.Argument(..., help="scan bundle directory or .zip")
             with rich_progress(enabled=not as_json) as stage:
                 model = fit_bundle(records, stage=stage, texture=texture,
                                    bundle_id={"name": Path(bundle).name, "sha256": bundle_hash(bundle)},
-                                   fit_options={"sound": {"max_modes": max_modes or None}})
+                                   fit_options={"sound": {"max_modes": max_modes or None, "residual": residual}})
                 if display_mesh is not None:   # scale and offset as the scan prepared the mesh
                     from .geometry.appearance import attach_display
                     model = attach_display(model, display_mesh, model.provenance.get("preparation", {}), stage=stage)
@@ -272,7 +273,8 @@ def render(model: Path = typer.Argument(..., help="behavior model (.glb) with so
                None, "--wavetable", help="with --scrape: a WAV of a contact recorded at --table-speed, "
                "pitch-shifted to the contact speed (FoleyAutomatic) instead of the AR roughness"),
            table_speed: float = typer.Option(0.1, "--table-speed", help="the wave-table's recording speed, m/s"),
-           play: bool = typer.Option(False, "--play", help="also play the result on the audio output device")):
+           play: bool = typer.Option(False, "--play", help="also play the result on the audio output device"),
+           residual: bool = typer.Option(True, "--residual/--no-residual", help="impact: also play the model's residual (noise) model when it has one; --no-residual plays the modes alone (as the browser viewer does today)")):
     """Render an impact or a scrape of the model to a WAV file (paper §7)."""
     from .modelfile import read_model
     from .sound.render import render_impact_wav, render_scrape_wav, render_wavetable_scrape
@@ -290,7 +292,7 @@ def render(model: Path = typer.Argument(..., help="behavior model (.glb) with so
                 except ValueError:
                     hard = hardness
                 y = render_impact_wav(m, _parse_where(impact), out, speed_m_s=speed, hardness=hard, fs=fs,
-                                      duration_s=duration)
+                                      duration_s=duration, residual=residual)
             elif wavetable is not None:
                 from .sound.wavetable import read_wavetable
                 table = read_wavetable(wavetable, reference_speed_m_s=table_speed)

@@ -110,7 +110,8 @@ def resolve_where(mesh, where):
 
 def render_impact_wav(model, where, path, *, speed_m_s: float = 1.0, hardness="hard",
                       fs: float = 44100.0, duration_s: float = 1.5, striker_mass_kg: float = 0.01,
-                      striker_radius_m: float = 0.005, fmt: str = "pcm16") -> np.ndarray:
+                      striker_radius_m: float = 0.005, fmt: str = "pcm16",
+                      residual: bool = True) -> np.ndarray:
     """Strike ``model`` (a BehaviorModel with sound) at ``where`` and write a WAV.
 
     Parameters
@@ -119,6 +120,8 @@ def render_impact_wav(model, where, path, *, speed_m_s: float = 1.0, hardness="h
     path : output WAV; written atomically, peak at −1 dBFS, the gain Pa/full-scale recorded
         in the file (``wav.py``)
     speed_m_s, hardness, striker_mass_kg, striker_radius_m : the impact (``hertz_contact``)
+    residual : also play the model's residual (noise) model when it has one (``residual.py``);
+        False plays the modes alone
 
     Returns
     -------
@@ -134,7 +137,7 @@ def render_impact_wav(model, where, path, *, speed_m_s: float = 1.0, hardness="h
                            striker_radius_m=striker_radius_m)
     at = resolve_where(model.mesh, where)
     y = render_impact(snd, at, impulse_n_s=J, duration_s=duration_s, fs=fs, contact_time_s=tau,
-                      columns=gain_columns(snd, model.mesh))
+                      columns=gain_columns(snd, model.mesh), residual=residual)
     write_rendered_wav(path, y, fs, fmt=fmt)
     return y
 

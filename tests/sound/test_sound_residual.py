@@ -210,3 +210,23 @@ def test_a_partial_or_negative_residual_is_refused(tmp_path):
     neg = dataclasses.replace(m, sound=dataclasses.replace(m.sound, residual_envelopes=-m.sound.residual_envelopes))
     with pytest.raises(ModelFileError, match="residual_envelopes"):
         write_model(neg, tmp_path / "b.glb")
+
+
+def test_render_command_plays_the_residual_unless_told_not_to(tmp_path):
+    """`physcan render --impact` plays the stored residual with the modes; --no-residual plays
+    the modes alone (what the browser viewer plays today), the same WAV as the Python API's
+    render_impact_wav(..., residual=False)."""
+    from typer.testing import CliRunner
+    from physcan.cli import app
+    from physcan.sound.render import render_impact_wav
+    m = _with_residual(make_model())
+    p = write_model(m, tmp_path / "m.glb")
+    vid = str(int(m.sound.vertex_ids[0]))
+    runner = CliRunner()
+    for name, extra in (("with.wav", []), ("modes.wav", ["--no-residual"])):
+        r = runner.invoke(app, ["render", str(p), "--impact", vid, "--duration", "0.05",
+                                "--out", str(tmp_path / name), *extra])
+        assert r.exit_code == 0, r.output
+    render_impact_wav(read_model(p), int(vid), tmp_path / "api.wav", duration_s=0.05, residual=False)
+    assert (tmp_path / "modes.wav").read_bytes() == (tmp_path / "api.wav").read_bytes()
+    assert (tmp_path / "with.wav").read_bytes() != (tmp_path / "modes.wav").read_bytes()
