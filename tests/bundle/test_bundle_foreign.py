@@ -353,3 +353,15 @@ def test_pushes_in_one_direction_make_deformation_partial_exit_3(tmp_path):
     code, out = _fit(root, tmp_path / "d.glb")
     assert code == 3 and f"vertex {probed[0]}" in out and "deformation: partial" in out, out
     assert _fit(root, tmp_path / "d2.glb", "--allow-partial")[0] == 0
+
+
+def test_vertex_ids_of_another_level_are_errors(tmp_path):
+    """Probes and fixed vertices numbered on the finest level while the manifest says the
+    deformation lives on a coarser one: the ids past that level are named, not fitted (the
+    reader already refuses ids past the finest level, naming file, line and value)."""
+    root = tmp_path / "b.bundle"
+    write_deformation_bundle(root)
+    _edit_manifest(root, lambda m: m["deformation"].update(level=0, probe_level=0))
+    assert {"deformation.probe_vertex_range", "deformation.fixed_vertex_range"} <= _codes(root)
+    res = CliRunner().invoke(app, ["bundle", "validate", str(root)])
+    assert res.exit_code == 2 and "probes.csv" in res.output and "fixed_vertices.csv" in res.output
