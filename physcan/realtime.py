@@ -30,6 +30,7 @@ The renderers (paper section → Python module → TypeScript class):
 | renderer | Python | TypeScript |
 |---|---|---|
 | modal sound §7 | ``sound.synth``: ``init_synth``, ``synth_block``, ``clear_synth`` | ``audio/ModalBank.ts`` |
+| sound residual (noise beside the modes; Serra & Smith 1990) | ``sound.residual``: ``init_residual``, ``residual_block``, ``clear_residual`` | — (not played by the viewer yet) |
 | wave-table excitation §7 | ``sound.wavetable``: ``init_wavetable``, ``wavetable_block``, ``clear_wavetable`` | — |
 | contact force §5 | ``deformation.contact``: ``init_contact``, ``contact_block``, ``clear_contact`` | ``physics/ContactSolver.ts`` |
 | contact texture μ_e §6 | ``contact_texture.render``: ``init_texture``, ``texture_block``, ``clear_texture`` | ``physics/TextureRenderer.ts`` |

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import sys
 import tracemalloc
-from dataclasses import dataclass, fields
+from dataclasses import dataclass, fields, replace
 from pathlib import Path
 
 import numpy as np
@@ -19,7 +19,8 @@ from physcan.deformation import kernel as contact_kernel
 from physcan.deformation.contact import clear_contact, contact_block, init_contact
 from physcan.realtime import restore, snapshot
 from physcan.sound import kernel as modal_kernel
-from physcan.sound.synth import clear_synth, init_synth, set_gains, synth_block
+from physcan.sound.residual import RATES, clear_residual, init_residual, residual_bands, residual_block, set_residual
+from physcan.sound.synth import clear_synth, contact_residual, init_synth, set_gains, synth_block
 from physcan.sound.wavetable import clear_wavetable, init_wavetable, make_wavetable, wavetable_block
 
 sys.path.insert(0, str(Path(__file__).parent / "viewer"))
@@ -66,6 +67,13 @@ def _cases():
         cases.append(Case(f"synth-{backend}", init_synth(snd, FS, max_block=128, backend=backend), synth_block,
                           clear_synth, lambda st: set_gains(st, g), (x,), np.zeros(T, np.float32),
                           SYNTH_NUMPY_REL if backend == "numpy" else 0.0))
+    edges = residual_bands(FS)
+    res = replace(snd, residual_edges_hz=edges.astype(np.float32), residual_rates=np.array(RATES, np.float32),
+                  residual_envelopes=rng.uniform(0, 1e-3, (len(edges) - 1, len(RATES), len(snd.vertex_ids)))
+                  .astype(np.float32))
+    coefficients = contact_residual(res, int(res.vertex_ids[0]))
+    cases.append(Case("residual", init_residual(res, FS, max_block=128), residual_block, clear_residual,
+                      lambda st: set_residual(st, coefficients), (x,), np.zeros(T, np.float32)))
     table = make_wavetable(np.sin(np.arange(2000) * 0.05), FS)
     speed = 0.1 + 0.05 * np.sin(np.linspace(0, 9, T))
     cases.append(Case("wavetable", init_wavetable(table, FS, max_block=128), wavetable_block, clear_wavetable,
