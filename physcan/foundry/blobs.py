@@ -125,11 +125,19 @@ class BlobStore:
             shutil.copyfileobj(src, dst, CHUNK)
         return Path(target)
 
-    def clean_temporary(self) -> int:
-        """Remove temporary files left by killed writers; how many. Call only when no writer
-        of this store is running (``serve`` does, before starting its workers)."""
-        removed = 0
+    def clean_temporary(self, older_than_s: float = 0.0) -> int:
+        """Remove temporary files left by killed writers, those last written more than
+        ``older_than_s`` s ago; how many. ``serve`` passes the GC grace, so a second server
+        on the same data directory leaves another's upload in progress alone (a live writer
+        keeps its file's mtime fresh); 0 removes every one (no writer may be running)."""
+        import time
+        before, removed = time.time() - older_than_s, 0
         for p in self.tmp.glob("*.part"):
+            try:
+                if older_than_s and p.stat().st_mtime > before:
+                    continue
+            except FileNotFoundError:
+                continue
             p.unlink(missing_ok=True)
             removed += 1
         return removed

@@ -95,7 +95,7 @@ def serve(data_dir, *, port: int = 8600, host: str = "127.0.0.1", database_url: 
 
     from .api import create_app
     cfg, engine = open_foundry(data_dir, database_url, **limits)
-    BlobStore(cfg.blob_dir).clean_temporary()
+    BlobStore(cfg.blob_dir).clean_temporary(older_than_s=cfg.gc_grace_s)   # others' live uploads stay
     pool = WorkerPool(cfg, workers, cluster=cluster).start() if workers > 0 else None
     print(f"physcan foundry: http://{host}:{port}/  data {Path(cfg.data_dir)}  database "
           f"{cfg.database_url.split('@')[-1]}  workers {workers}", flush=True)

@@ -145,3 +145,16 @@ def test_token_revocation(live_server, foundry):
     with engine.connect() as conn:
         actions = conn.execute(select(Audit.action)).scalars().all()
     assert actions.count("user.revoke") == 2 and actions.count("user.new_token") == 1
+
+
+def test_serve_start_leaves_a_live_upload_in_progress_alone(tmp_path):
+    """``serve`` cleans temporary blob files at start with the GC grace: a killed writer's old
+    file goes, a file another server or a worker on another machine is writing now stays."""
+    store = BlobStore(tmp_path / "blobs")
+    old, live = store.tmp / "old.part", store.tmp / "live.part"
+    old.write_bytes(b"x")
+    live.write_bytes(b"y")
+    os.utime(old, (time.time() - 7200, time.time() - 7200))
+    assert store.clean_temporary(older_than_s=3600) == 1
+    assert not old.exists() and live.exists()
+    assert store.clean_temporary() == 1 and not live.exists()
