@@ -123,15 +123,11 @@ def closest_points_on_surface(points: np.ndarray, vertices: np.ndarray, faces: n
 def welded_normals(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
     """(D, 3) float32 unit area-weighted normals, equal for vertices at the same position (uv
     seams of a textured input shade smoothly); +z where a vertex has no area."""
+    from .model import summed_face_normals
     v = np.asarray(vertices, dtype=np.float64)
-    f = np.asarray(faces, dtype=np.int64)
     _, weld = np.unique(np.round(v, 9), axis=0, return_inverse=True)
     weld = weld.ravel()
-    fn = np.cross(v[f[:, 1]] - v[f[:, 0]], v[f[:, 2]] - v[f[:, 0]])
-    n = np.zeros((weld.max() + 1, 3))
-    for c in range(3):
-        np.add.at(n, weld[f[:, c]], fn)
-    n = n[weld]
+    n = summed_face_normals(v, faces, weld.max() + 1, index=weld)[weld]
     length = np.linalg.norm(n, axis=1, keepdims=True)
     n = np.where(length > 0, n / np.maximum(length, 1e-300), [0.0, 0.0, 1.0])
     return n.astype(np.float32)

@@ -61,11 +61,7 @@ class MultiresMesh:
     def vertex_normals(self, l: int = -1) -> np.ndarray:
         """Area-weighted unit vertex normals (V_l, 3) of level ``l``."""
         v, f = self.level(l)
-        v = v.astype(np.float64)
-        fn = np.cross(v[f[:, 1]] - v[f[:, 0]], v[f[:, 2]] - v[f[:, 0]])
-        n = np.zeros_like(v)
-        for k in range(3):
-            np.add.at(n, f[:, k], fn)
+        n = summed_face_normals(v, f, len(v))
         n /= np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-30)
         return n
 
@@ -78,3 +74,17 @@ class MultiresMesh:
         for k in range(3):
             np.add.at(out, f[:, k], a / 3.0)
         return out
+
+
+def summed_face_normals(vertices: np.ndarray, faces: np.ndarray, n: int, index: np.ndarray | None = None) -> np.ndarray:
+    """(n, 3) float64 sums of the (area-weighted: twice the area) normals of the faces (F, 3)
+    at each vertex, not normalised; ``index`` (V,) maps a vertex to its row (e.g. vertices
+    welded by position), default itself."""
+    v = np.asarray(vertices, dtype=np.float64)
+    f = np.asarray(faces, dtype=np.int64)
+    fn = np.cross(v[f[:, 1]] - v[f[:, 0]], v[f[:, 2]] - v[f[:, 0]])
+    rows = f if index is None else np.asarray(index)[f]
+    out = np.zeros((n, 3))
+    for k in range(3):
+        np.add.at(out, rows[:, k], fn)
+    return out
